@@ -1,0 +1,96 @@
+// Composes every shader program the renderer can build from the .glsl files in src/shaders.
+//
+// Each part is preceded by `#line 1 <part number>`, so a compiler message "ERROR: 2:14: ..." is
+// mapped back to the file and line it came from (see describeShaderLog).
+
+import { MAX_LIGHT_COUNT, SPECULAR_FADE_SLOPE } from '../lighting/limits';
+import lightingChunk from '../shaders/lighting.glsl?raw';
+import litVertex from '../shaders/lit.vert.glsl?raw';
+import litFragment from '../shaders/lit.frag.glsl?raw';
+import emissiveVertex from '../shaders/emissive.vert.glsl?raw';
+import emissiveFragment from '../shaders/emissive.frag.glsl?raw';
+import surfaceProbeFragment from '../shaders/surfaceProbe.frag.glsl?raw';
+
+export type ShaderStage = 'vertex' | 'fragment';
+
+export interface ShaderPart {
+  file: string;
+  source: string;
+}
+
+export interface ComposedShader {
+  stage: ShaderStage;
+  /** Files in the order they were joined; part k of a compiler message is parts[k - 1]. */
+  parts: readonly ShaderPart[];
+  source: string;
+}
+
+export interface ProgramSource {
+  name: ProgramName;
+  vertex: ComposedShader;
+  fragment: ComposedShader;
+}
+
+export type ProgramName = 'lit' | 'emissive' | 'surfaceProbe';
+
+const PRELUDE_FILE = '(prelude)';
+
+function prelude(): string {
+  return [
+    'precision highp float;',
+    'precision highp int;',
+    `#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}`,
+    `#define SPECULAR_FADE_SLOPE ${SPECULAR_FADE_SLOPE.toFixed(1)}`,
+    '',
+  ].join('\n');
+}
+
+function compose(stage: ShaderStage, files: readonly ShaderPart[]): ComposedShader {
+  const parts = [{ file: PRELUDE_FILE, source: prelude() }, ...files];
+  const body = parts.map((part, index) => `#line 1 ${index + 1}\n${part.source}`).join('\n');
+  return { stage, parts, source: `#version 300 es\n${body}` };
+}
+
+const part = (file: string, source: string): ShaderPart => ({ file: `src/shaders/${file}`, source });
+
+const LIGHTING = part('lighting.glsl', lightingChunk);
+const LIT_VERTEX = part('lit.vert.glsl', litVertex);
+
+/** Every program the renderer can build; the shader validation test walks this same list. */
+export const PROGRAM_SOURCES: Readonly<Record<ProgramName, ProgramSource>> = {
+  lit: {
+    name: 'lit',
+    vertex: compose('vertex', [LIT_VERTEX]),
+    fragment: compose('fragment', [LIGHTING, part('lit.frag.glsl', litFragment)]),
+  },
+  emissive: {
+    name: 'emissive',
+    vertex: compose('vertex', [part('emissive.vert.glsl', emissiveVertex)]),
+    fragment: compose('fragment', [part('emissive.frag.glsl', emissiveFragment)]),
+  },
+  surfaceProbe: {
+    name: 'surfaceProbe',
+    vertex: compose('vertex', [LIT_VERTEX]),
+    fragment: compose('fragment', [part('surfaceProbe.frag.glsl', surfaceProbeFragment)]),
+  },
+};
+
+/**
+ * Rewrites a compiler log's "0:12:" / "2:14:" locations as "src/shaders/lit.frag.glsl:14:", the
+ * form a reader can open, and quotes the offending line.
+ */
+export function describeShaderLog(shader: ComposedShader, log: string): string {
+  return log
+    .split('\n')
+    .filter((line) => line.trim() !== '')
+    .map((line) =>
+      line.replace(/\b(\d+):(\d+):/, (match, partText: string, lineText: string) => {
+        const sourcePart = shader.parts[Number(partText) - 1];
+        if (!sourcePart) return match;
+        const lineNumber = Number(lineText);
+        const quoted = sourcePart.source.split('\n')[lineNumber - 1]?.trim();
+        return `${sourcePart.file}:${lineNumber}:${quoted ? ` [${quoted}]` : ''}`;
+      }),
+    )
+    .join('\n');
+}

@@ -1,0 +1,33 @@
+// The seed's fragment stage: the sum over the lights up to light_count, plus the global ambient.
+// The sum is written unclamped: like the seed, the RGBA8 framebuffer clamps an over-saturated
+// colour to white.
+
+uniform vec3 diffuse;
+uniform vec3 specular;
+uniform vec3 ambient;
+uniform uint shininess;
+
+uniform vec3 light_color[MAX_LIGHT_COUNT];
+uniform vec3 light_attenuation[MAX_LIGHT_COUNT];
+uniform uint light_count;
+uniform vec3 global_ambient;
+
+in vec3 to_light[MAX_LIGHT_COUNT];
+in vec3 to_camera;
+in vec3 normal;
+
+out vec4 frag_color;
+
+void main() {
+  vec3 n = safe_normalize(normal);
+  vec3 v = safe_normalize(to_camera);
+  vec3 intensity = vec3(0.0);
+  for (int i = 0; i < MAX_LIGHT_COUNT; ++i) {
+    // Slots past light_count hold nothing uploaded this frame and are never read.
+    if (uint(i) >= light_count) break;
+    intensity += light_color[i] *
+      light_reflection(n, v, to_light[i], light_attenuation[i], diffuse, specular, shininess);
+  }
+  intensity += global_ambient * ambient;
+  frag_color = vec4(intensity, 1.0);
+}

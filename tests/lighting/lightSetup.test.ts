@@ -1,0 +1,176 @@
+// Holds src/lighting/lightSetup.ts (the seed's LightSetup: the lights uploaded each frame) to its packing, ordering and budget rules.
+
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { clearLightSetup, createLightSetup, offerLight, type LightSetup } from '../../src/lighting/lightSetup';
+import { MAX_LIGHT_COUNT } from '../../src/lighting/limits';
+
+/** A light whose vec3s are all derived from its id, exactly representable in float32. */
+function lightOf(id: number): { position: number[]; color: number[]; attenuation: number[] } {
+  return {
+    position: [id, id + 0.5, -id],
+    color: [id / 4, 1, id * 2],
+    attenuation: [id / 8, 0, 1],
+  };
+}
+
+function offer(setup: LightSetup, id: number, influence: number): boolean {
+  const l = lightOf(id);
+  return offerLight(setup, id, influence, l.position, l.color, l.attenuation);
+}
+
+/** The slot's vec3 out of a packed array. */
+function slot(array: Float32Array, index: number): number[] {
+  return Array.from(array.subarray(index * 3, index * 3 + 3));
+}
+
+/** Every filled slot i holds exactly the light its source id names. */
+function expectSlotsMatchSources(setup: LightSetup): void {
+  for (let i = 0; i < setup.count; i++) {
+    const id = setup.source[i]!;
+    const l = lightOf(id);
+    expect(slot(setup.position, i)).toEqual(l.position);
+    expect(slot(setup.color, i)).toEqual(l.color);
+    expect(slot(setup.attenuation, i)).toEqual(l.attenuation);
+  }
+}
+
+function sources(setup: LightSetup): number[] {
+  return Array.from(setup.source);
+}
+
+describe('createLightSetup', () => {
+  it('starts empty: count 0, dropped 0, MAX_LIGHT_COUNT slots, sources -1', () => {
+    const setup = createLightSetup();
+    expect(MAX_LIGHT_COUNT).toBe(8);
+    expect(setup.count).toBe(0);
+    expect(setup.dropped).toBe(0);
+    expect(setup.position).toHaveLength(24);
+    expect(setup.color).toHaveLength(24);
+    expect(setup.attenuation).toHaveLength(24);
+    expect(setup.source).toHaveLength(8);
+    expect(sources(setup)).toEqual([-1, -1, -1, -1, -1, -1, -1, -1]);
+    expect(Array.from(setup.position).every((v) => v === 0)).toBe(true);
+  });
+});
+
+describe('offerLight', () => {
+  it('packs position, colour and attenuation into the slot\'s 3 floats, and the source id', () => {
+    const setup = createLightSetup();
+    expect(offerLight(setup, 42, 1, [1.5, -2, 3], [0.6, 0.3, 1.2], [0.1, 0, 1])).toBe(true);
+    expect(setup.count).toBe(1);
+    expect(setup.source[0]).toBe(42);
+    expect(slot(setup.position, 0)).toEqual([1.5, -2, 3]);
+    // Float32 storage: 0.6 etc. are the nearest float32s.
+    expect(slot(setup.color, 0)).toEqual([Math.fround(0.6), Math.fround(0.3), Math.fround(1.2)]);
+    expect(slot(setup.attenuation, 0)).toEqual([Math.fround(0.1), 0, 1]);
+    // The rest stays untouched.
+    expect(Array.from(setup.position.subarray(3)).every((v) => v === 0)).toBe(true);
+    expect(sources(setup).slice(1)).toEqual([-1, -1, -1, -1, -1, -1, -1]);
+  });
+
+  it('keeps slots sorted by influence, strongest first, moving each light\'s data with it', () => {
+    const setup = createLightSetup();
+    // offered: id 1 (0.5), id 2 (2), id 3 (1), id 4 (0.1), id 5 (3)
+    offer(setup, 1, 0.5);
+    offer(setup, 2, 2);
+    offer(setup, 3, 1);
+    offer(setup, 4, 0.1);
+    offer(setup, 5, 3);
+    expect(setup.count).toBe(5);
+    expect(sources(setup)).toEqual([5, 2, 3, 1, 4, -1, -1, -1]);
+    expect(Array.from(setup.influence.subarray(0, 5))).toEqual([3, 2, 1, 0.5, 0.1]);
+    expect(setup.dropped).toBe(0);
+    expectSlotsMatchSources(setup);
+  });
+
+  it('ties keep the order of offering', () => {
+    const setup = createLightSetup();
+    offer(setup, 10, 1);
+    offer(setup, 11, 2);
+    offer(setup, 12, 1);
+    offer(setup, 13, 2);
+    offer(setup, 14, 1);
+    expect(sources(setup).slice(0, 5)).toEqual([11, 13, 10, 12, 14]);
+    expectSlotsMatchSources(setup);
+  });
+
+  it('once MAX_LIGHT_COUNT are in, a weaker light is refused and counted in dropped', () => {
+    const setup = createLightSetup();
+    for (let id = 1; id <= 8; id++) expect(offer(setup, id, 10 - id)).toBe(true); // 9, 8, ..., 2
+    expect(setup.count).toBe(8);
+    expect(setup.dropped).toBe(0);
+    const before = sources(setup);
+    expect(before).toEqual([1, 2, 3, 4, 5, 6, 7, 8]);
+
+    expect(offer(setup, 99, 1)).toBe(false); // weaker than the weakest (2)
+    expect(setup.dropped).toBe(1);
+    // A tie with the weakest does not displace it either (earlier offers win ties).
+    expect(offer(setup, 98, 2)).toBe(false);
+    expect(setup.dropped).toBe(2);
+    expect(setup.count).toBe(8);
+    expect(sources(setup)).toEqual(before);
+    expectSlotsMatchSources(setup);
+  });
+
+  it('a stronger light displaces the weakest, which is counted in dropped', () => {
+    const setup = createLightSetup();
+    for (let id = 1; id <= 8; id++) offer(setup, id, 10 - id); // influences 9..2
+    expect(offer(setup, 50, 5.5)).toBe(true);
+    expect(setup.count).toBe(8);
+    expect(setup.dropped).toBe(1);
+    // 5.5 goes between 6 (id 4) and 5 (id 5); id 8 (influence 2) falls off the end.
+    expect(sources(setup)).toEqual([1, 2, 3, 4, 50, 5, 6, 7]);
+    expect(Array.from(setup.influence)).toEqual([9, 8, 7, 6, 5.5, 5, 4, 3]);
+    expectSlotsMatchSources(setup);
+
+    expect(offer(setup, 60, 100)).toBe(true); // new strongest
+    expect(setup.dropped).toBe(2);
+    expect(sources(setup)).toEqual([60, 1, 2, 3, 4, 50, 5, 6]);
+    expectSlotsMatchSources(setup);
+  });
+
+  it('property: the kept lights are the strongest offered, sorted, ties in offering order; dropped counts the rest', () => {
+    fc.assert(
+      fc.property(fc.array(fc.integer({ min: 0, max: 6 }), { maxLength: 30 }), (influences) => {
+        const setup = createLightSetup();
+        influences.forEach((influence, id) => offer(setup, id, influence));
+        // Independent model: stable sort by influence descending, keep the first eight.
+        const expected = influences
+          .map((influence, id) => ({ influence, id }))
+          .sort((a, b) => b.influence - a.influence || a.id - b.id)
+          .slice(0, MAX_LIGHT_COUNT);
+        expect(setup.count).toBe(expected.length);
+        expect(setup.dropped).toBe(influences.length - expected.length);
+        expect(sources(setup).slice(0, setup.count)).toEqual(expected.map((e) => e.id));
+        expect(Array.from(setup.influence.subarray(0, setup.count))).toEqual(expected.map((e) => e.influence));
+        expect(sources(setup).slice(setup.count)).toEqual(new Array(MAX_LIGHT_COUNT - setup.count).fill(-1));
+        expectSlotsMatchSources(setup);
+      }),
+      { numRuns: 500 },
+    );
+  });
+});
+
+describe('clearLightSetup', () => {
+  it('resets count, dropped, the packed arrays and the sources (-1)', () => {
+    const setup = createLightSetup();
+    for (let id = 1; id <= 10; id++) offer(setup, id, id);
+    expect(setup.count).toBe(8);
+    expect(setup.dropped).toBe(2);
+
+    clearLightSetup(setup);
+    expect(setup.count).toBe(0);
+    expect(setup.dropped).toBe(0);
+    for (const array of [setup.position, setup.color, setup.attenuation, setup.influence]) {
+      expect(Array.from(array).every((v) => v === 0)).toBe(true);
+    }
+    expect(sources(setup)).toEqual([-1, -1, -1, -1, -1, -1, -1, -1]);
+
+    // Usable again: the next frame starts from slot 0.
+    expect(offer(setup, 3, 0.25)).toBe(true);
+    expect(setup.count).toBe(1);
+    expect(setup.source[0]).toBe(3);
+    expectSlotsMatchSources(setup);
+  });
+});

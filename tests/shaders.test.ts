@@ -1,0 +1,114 @@
+// Every program the renderer can build compiles and links under Khronos' reference compiler as
+// GLSL ES 3.00, and the lit program declares the seed's nine uniforms in the seed's stages.
+
+import { execFileSync, spawnSync } from 'node:child_process';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { MAX_LIGHT_COUNT } from '../src/lighting/limits';
+import { PROGRAM_SOURCES, describeShaderLog, type ComposedShader } from '../src/render/shaderSources';
+
+function findValidator(): string {
+  const candidate = process.env.GLSLANG_VALIDATOR ?? 'glslangValidator';
+  const probe = spawnSync(candidate, ['--version'], { encoding: 'utf8' });
+  if (probe.error || probe.status !== 0) {
+    throw new Error(
+      `glslangValidator not found (tried "${candidate}"). Install Khronos' reference compiler: ` +
+        '`apt-get install glslang-tools`, or set GLSLANG_VALIDATOR to its path.',
+    );
+  }
+  return candidate;
+}
+
+const validator = findValidator();
+const workDirectory = mkdtempSync(join(tmpdir(), 'ghostlight-glsl-'));
+
+function writeStage(programName: string, shader: ComposedShader): string {
+  const path = join(workDirectory, `${programName}.${shader.stage === 'vertex' ? 'vert' : 'frag'}`);
+  writeFileSync(path, shader.source);
+  return path;
+}
+
+function runValidator(args: string[]): { ok: boolean; output: string } {
+  const result = spawnSync(validator, args, { encoding: 'utf8' });
+  return { ok: result.status === 0, output: `${result.stdout}${result.stderr}` };
+}
+
+describe('shader validation (glslangValidator, GLSL ES 3.00)', () => {
+  for (const program of Object.values(PROGRAM_SOURCES)) {
+    it(`${program.name}: both stages compile and link`, () => {
+      expect(program.vertex.source.startsWith('#version 300 es\n')).toBe(true);
+      expect(program.fragment.source.startsWith('#version 300 es\n')).toBe(true);
+      const vertexPath = writeStage(program.name, program.vertex);
+      const fragmentPath = writeStage(program.name, program.fragment);
+      for (const [shader, path] of [
+        [program.vertex, vertexPath],
+        [program.fragment, fragmentPath],
+      ] as const) {
+        const compiled = runValidator([path]);
+        expect(compiled.ok, describeShaderLog(shader, compiled.output)).toBe(true);
+      }
+      const linked = runValidator(['-l', vertexPath, fragmentPath]);
+      expect(linked.ok, linked.output).toBe(true);
+    });
+  }
+
+  it('the validator really rejects a broken stage (the check can fail)', () => {
+    const broken: ComposedShader = {
+      ...PROGRAM_SOURCES.lit.fragment,
+      source: PROGRAM_SOURCES.lit.fragment.source.replace('light_reflection(n, v,', 'light_reflection(n, w,'),
+    };
+    const result = runValidator([writeStage('broken', broken)]);
+    expect(result.ok).toBe(false);
+    // The log points back at the .glsl file and line a reader can open.
+    expect(describeShaderLog(broken, result.output)).toMatch(/src\/shaders\/lit\.frag\.glsl:\d+: \[.*light_reflection/);
+  });
+});
+
+// The seed's "Distribution of the Data" table: name, GLSL type, and the stages that declare it.
+const SEED_UNIFORMS: ReadonlyArray<[name: string, type: string, stages: string]> = [
+  ['light_position', `vec3[${MAX_LIGHT_COUNT}]`, 'vertex'],
+  ['light_count', 'uint', 'vertex & fragment'],
+  ['camera_position', 'vec3', 'vertex'],
+  ['diffuse', 'vec3', 'fragment'],
+  ['specular', 'vec3', 'fragment'],
+  ['shininess', 'uint', 'fragment'],
+  ['light_color', `vec3[${MAX_LIGHT_COUNT}]`, 'fragment'],
+  ['light_attenuation', `vec3[${MAX_LIGHT_COUNT}]`, 'fragment'],
+  ['global_ambient', 'vec3', 'fragment'],
+];
+
+/** Uniform declarations after the preprocessor, as glslangValidator sees them (-E). */
+function declaredUniforms(shader: ComposedShader): Map<string, string> {
+  const path = writeStage(`uniforms-${shader.stage}`, shader);
+  const preprocessed = execFileSync(validator, ['-E', path], { encoding: 'utf8' });
+  const uniforms = new Map<string, string>();
+  for (const match of preprocessed.matchAll(/^\s*uniform\s+(\w+)\s+(\w+)\s*(\[\s*(\d+)\s*\])?\s*;/gm)) {
+    const [, type, name, , size] = match;
+    uniforms.set(name!, size ? `${type}[${size}]` : type!);
+  }
+  return uniforms;
+}
+
+describe("the lit program and the seed's table of nine uniforms", () => {
+  const vertexUniforms = declaredUniforms(PROGRAM_SOURCES.lit.vertex);
+  const fragmentUniforms = declaredUniforms(PROGRAM_SOURCES.lit.fragment);
+
+  for (const [name, type, stages] of SEED_UNIFORMS) {
+    it(`${name}: ${type} in the ${stages} stage`, () => {
+      const expectVertex = stages.includes('vertex');
+      const expectFragment = stages.includes('fragment');
+      expect(vertexUniforms.get(name), `${name} in the vertex stage`).toBe(expectVertex ? type : undefined);
+      expect(fragmentUniforms.get(name), `${name} in the fragment stage`).toBe(expectFragment ? type : undefined);
+    });
+  }
+
+  it('MAX_LIGHT_COUNT is the static #define the loops run to', () => {
+    for (const shader of [PROGRAM_SOURCES.lit.vertex, PROGRAM_SOURCES.lit.fragment]) {
+      expect(shader.source).toContain(`#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}\n`);
+      expect(shader.source).toMatch(/for \(int i = 0; i < MAX_LIGHT_COUNT; \+\+i\) \{\s*(\/\/[^\n]*\s*)?if \(uint\(i\) >= light_count\) break;/);
+    }
+    expect(MAX_LIGHT_COUNT).toBe(8);
+  });
+});
