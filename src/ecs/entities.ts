@@ -1,0 +1,195 @@
+// The API boundary for building a world: each function checks its values first (naming the entity
+// and field on error) and only then adds the component and writes it, so a refused value leaves
+// the entity as it was.
+
+import { addComponent, addEntity, hasComponent } from 'bitecs';
+import { mat3, mat4, quat, vec3 } from 'gl-matrix';
+import { checkAttenuation, checkColor, checkGpuNumber, checkShininess, checkVec3, describeEntity, GhostlightInputError } from '../lighting/validate';
+import type { Vec3 } from '../lighting/model';
+import type { GhostlightWorld } from './world';
+
+function where(world: GhostlightWorld, eid: number, component: string): string {
+  return `${component} of ${describeEntity(eid, world.components.Name[eid])}`;
+}
+
+function ensure(world: GhostlightWorld, eid: number, component: object, create: () => void): void {
+  if (hasComponent(world, eid, component)) return;
+  create();
+  addComponent(world, eid, component);
+}
+
+function positive(at: string, field: string, value: unknown): number {
+  const number = checkGpuNumber(at, field, value);
+  if (!(number > 0)) throw new GhostlightInputError(`${at}: ${field} is ${number}; expected a number > 0`);
+  return number;
+}
+
+export function createNamedEntity(world: GhostlightWorld, name: string): number {
+  const eid = addEntity(world);
+  world.components.Name[eid] = name;
+  return eid;
+}
+
+export interface TransformationValues {
+  position: Vec3;
+  /** Euler angles in degrees, applied x, then y, then z. */
+  rotation?: Vec3;
+  /** A number for uniform scale, or per axis; every axis > 0. */
+  scale?: Vec3 | number;
+}
+
+export function setTransformation(world: GhostlightWorld, eid: number, values: TransformationValues): void {
+  const at = where(world, eid, 'Transformation');
+  const position = checkVec3(at, 'position', values.position);
+  const rotation = checkVec3(at, 'rotation', values.rotation ?? [0, 0, 0]);
+  const scaleValue = values.scale ?? 1;
+  const scale: Vec3 = typeof scaleValue === 'number' ? [scaleValue, scaleValue, scaleValue] : checkVec3(at, 'scale', scaleValue);
+  scale.forEach((s, k) => positive(at, `scale[${k}]`, s));
+  const c = world.components;
+  ensure(world, eid, c.Transformation, () => {
+    c.Transformation.position[eid] = vec3.create();
+    c.Transformation.rotation[eid] = quat.create();
+    c.Transformation.scale[eid] = vec3.create();
+  });
+  ensure(world, eid, c.TransformationMatrix, () => {
+    c.TransformationMatrix.model[eid] = mat4.create();
+    c.TransformationMatrix.normal[eid] = mat3.create();
+  });
+  vec3.set(c.Transformation.position[eid]!, ...position);
+  quat.fromEuler(c.Transformation.rotation[eid]!, ...rotation);
+  vec3.set(c.Transformation.scale[eid]!, ...scale);
+}
+
+export interface MaterialValues {
+  diffuse: Vec3;
+  specular?: Vec3;
+  /** The seed's material_a; defaults to the diffuse colour. */
+  ambient?: Vec3;
+  /** The seed's f, a whole number; defaults to 1. */
+  shininess?: number;
+}
+
+export function setMaterial(world: GhostlightWorld, eid: number, values: MaterialValues): void {
+  const at = where(world, eid, 'ObjectMaterial');
+  const diffuse = checkColor(at, 'diffuse', values.diffuse);
+  const specular = checkColor(at, 'specular', values.specular ?? [0, 0, 0]);
+  const ambient = checkColor(at, 'ambient', values.ambient ?? diffuse);
+  const shininess = checkShininess(at, values.shininess ?? 1);
+  const m = world.components.ObjectMaterial;
+  ensure(world, eid, m, () => {
+    m.diffuse[eid] = vec3.create();
+    m.specular[eid] = vec3.create();
+    m.ambient[eid] = vec3.create();
+  });
+  vec3.set(m.diffuse[eid]!, ...diffuse);
+  vec3.set(m.specular[eid]!, ...specular);
+  vec3.set(m.ambient[eid]!, ...ambient);
+  m.shininess[eid] = shininess;
+}
+
+export interface LightValues {
+  color: Vec3;
+  /** attFactor = x·d² + y·d + z; defaults to the seed's infinite light (0, 0, 1). */
+  attenuation?: Vec3;
+  enabled?: boolean;
+}
+
+export function setLight(world: GhostlightWorld, eid: number, values: LightValues): void {
+  const at = where(world, eid, 'Light');
+  const color = checkColor(at, 'color', values.color);
+  const attenuation = checkAttenuation(at, values.attenuation ?? [0, 0, 1]);
+  const enabled = values.enabled ?? true;
+  if (typeof enabled !== 'boolean') throw new GhostlightInputError(`${at}: enabled is ${String(enabled)}; expected true or false`);
+  const light = world.components.Light;
+  ensure(world, eid, light, () => {
+    light.color[eid] = vec3.create();
+    light.attenuation[eid] = vec3.create();
+  });
+  vec3.set(light.color[eid]!, ...color);
+  vec3.set(light.attenuation[eid]!, ...attenuation);
+  light.enabled[eid] = enabled;
+}
+
+export function setEmissive(world: GhostlightWorld, eid: number, color: Vec3): void {
+  const checked = checkColor(where(world, eid, 'Emissive'), 'color', color);
+  const emissive = world.components.Emissive;
+  ensure(world, eid, emissive, () => (emissive.color[eid] = vec3.create()));
+  vec3.set(emissive.color[eid]!, ...checked);
+}
+
+export function setMesh(world: GhostlightWorld, eid: number, mesh: number): void {
+  if (!Number.isInteger(mesh) || mesh < 0 || mesh >= world.meshes.geometries.length) {
+    throw new GhostlightInputError(
+      `${where(world, eid, 'MeshRef')}: mesh is ${mesh}; expected an index below ${world.meshes.geometries.length} into the mesh library`,
+    );
+  }
+  ensure(world, eid, world.components.MeshRef, () => {});
+  world.components.MeshRef.mesh[eid] = mesh;
+}
+
+export function setVelocity(world: GhostlightWorld, eid: number, velocity: Vec3): void {
+  const checked = checkVec3(where(world, eid, 'Velocity'), 'linear', velocity);
+  const v = world.components.Velocity;
+  ensure(world, eid, v, () => (v.linear[eid] = vec3.create()));
+  vec3.set(v.linear[eid]!, ...checked);
+}
+
+export function setSteering(world: GhostlightWorld, eid: number, responsiveness: number): void {
+  const checked = positive(where(world, eid, 'Steering'), 'responsiveness', responsiveness);
+  const s = world.components.Steering;
+  ensure(world, eid, s, () => (s.desired[eid] = vec3.create()));
+  s.responsiveness[eid] = checked;
+}
+
+export function setCollider(world: GhostlightWorld, eid: number, radius: number, bounce: boolean): void {
+  const at = where(world, eid, 'Collider');
+  const checked = positive(at, 'radius', radius);
+  if (typeof bounce !== 'boolean') throw new GhostlightInputError(`${at}: bounce is ${JSON.stringify(bounce)}; expected true or false`);
+  const collider = world.components.Collider;
+  ensure(world, eid, collider, () => {});
+  collider.radius[eid] = checked;
+  collider.bounce[eid] = bounce;
+}
+
+export function setStaticCollider(world: GhostlightWorld, eid: number, halfExtents: Vec3): void {
+  const at = where(world, eid, 'StaticCollider');
+  const checked = checkVec3(at, 'halfExtents', halfExtents);
+  checked.forEach((h, k) => positive(at, `halfExtents[${k}]`, h));
+  const s = world.components.StaticCollider;
+  ensure(world, eid, s, () => (s.halfExtents[eid] = vec3.create()));
+  vec3.set(s.halfExtents[eid]!, ...checked);
+}
+
+export function setPlayer(world: GhostlightWorld, eid: number, speed: number): void {
+  const checked = positive(where(world, eid, 'Player'), 'speed', speed);
+  ensure(world, eid, world.components.Player, () => {});
+  world.components.Player.speed[eid] = checked;
+}
+
+export function setGhost(world: GhostlightWorld, eid: number): void {
+  if (!hasComponent(world, eid, world.components.Light)) {
+    throw new GhostlightInputError(`Ghost of ${describeEntity(eid, world.components.Name[eid])}: needs a Light for the GhostSystem to switch`);
+  }
+  ensure(world, eid, world.components.Ghost, () => {});
+}
+
+export interface CameraValues {
+  /** Vertical field of view in degrees, between 1 and 179; default 60. */
+  fovY?: number;
+  near?: number;
+  far?: number;
+}
+
+export function setCamera(world: GhostlightWorld, eid: number, values: CameraValues): void {
+  const at = where(world, eid, 'Camera');
+  const fovY = checkGpuNumber(at, 'fovY', values.fovY ?? 60);
+  if (!(fovY >= 1 && fovY <= 179)) throw new GhostlightInputError(`${at}: fovY is ${fovY}; expected degrees from 1 to 179`);
+  const near = positive(at, 'near', values.near ?? 0.05);
+  const far = positive(at, 'far', values.far ?? 200);
+  if (!(far > near)) throw new GhostlightInputError(`${at}: far is ${far}; expected more than near (${near})`);
+  const camera = world.components.Camera;
+  ensure(world, eid, camera, () => {});
+  camera.fovY[eid] = (fovY * Math.PI) / 180;
+  camera.near[eid] = near;
+  camera.far[eid] = far;
+}

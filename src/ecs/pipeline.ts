@@ -1,0 +1,58 @@
+// The frame, in one place: every system in the seed's order. Data flows one way, from input
+// through the simulation to the LightSetup, the matrices and the draw.
+
+import { buildTransformationMatrixSystem } from './systems/buildTransformationMatrix';
+import { cameraSystem } from './systems/cameras';
+import { collisionSystem } from './systems/collision';
+import { gameControlSystem } from './systems/gameControl';
+import { ghostSystem } from './systems/ghostSystem';
+import { movementSystem } from './systems/movement';
+import { renderSystem } from './systems/render';
+import { start3DDrawSystem } from './systems/start3DDraw';
+import { stop3DDrawSystem } from './systems/stop3DDraw';
+import { updateLightSetupSystem } from './systems/updateLightSetup';
+import { velocitySystem } from './systems/velocity';
+import type { GhostlightWorld } from './world';
+
+export interface PipelineStep {
+  readonly name: string;
+  readonly run: (world: GhostlightWorld) => void;
+}
+
+/** Everything up to the draw: what a frame computes. */
+export const SIMULATION: readonly PipelineStep[] = [
+  { name: 'GameControl', run: gameControlSystem },
+  { name: 'GhostSystem', run: ghostSystem },
+  { name: 'Velocity', run: velocitySystem },
+  { name: 'Collision', run: collisionSystem },
+  { name: 'Movement', run: movementSystem },
+  { name: 'Cameras', run: cameraSystem },
+  { name: 'UpdateLightSetup', run: updateLightSetupSystem },
+  { name: 'BuildTransformationMatrix', run: buildTransformationMatrixSystem },
+];
+
+/** The draw: a no-op for a world without a renderer. */
+export const DRAW: readonly PipelineStep[] = [
+  { name: 'Start3DDraw', run: start3DDrawSystem },
+  { name: 'Render', run: renderSystem },
+  { name: 'Stop3DDraw', run: stop3DDrawSystem },
+];
+
+export const PIPELINE: readonly PipelineStep[] = [...SIMULATION, ...DRAW];
+
+/** Runs one frame that advances time by `delta` seconds. */
+export function runFrame(world: GhostlightWorld, delta: number, steps: readonly PipelineStep[] = PIPELINE): void {
+  if (!(delta >= 0) || !Number.isFinite(delta)) {
+    throw new RangeError(`frame time step is ${delta}; expected a finite number of seconds >= 0`);
+  }
+  world.time.delta = delta;
+  for (const step of steps) step.run(world);
+  world.time.elapsed += delta;
+  world.time.frame++;
+  world.input.pressed.clear();
+}
+
+/** Draws the current state again without advancing it (into whatever target the renderer has). */
+export function redraw(world: GhostlightWorld): void {
+  for (const step of DRAW) step.run(world);
+}

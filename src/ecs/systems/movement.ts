@@ -1,0 +1,13 @@
+// Physics, step 3: positions follow velocities over the frame's time step.
+
+import { vec3 } from 'gl-matrix';
+import type { GhostlightWorld } from '../world';
+
+export function movementSystem(world: GhostlightWorld): void {
+  const { Transformation, Velocity } = world.components;
+  const delta = world.time.delta;
+  for (const eid of world.queries.moving()) {
+    const position = Transformation.position[eid]!;
+    vec3.scaleAndAdd(position, position, Velocity.linear[eid]!, delta);
+  }
+}

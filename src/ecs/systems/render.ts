@@ -1,0 +1,29 @@
+// Render: every lit object with its model matrix and ObjectMaterial, then every emitter unlit.
+
+import { drawMesh } from '../../render/gpuMesh';
+import { uploadObjectMaterial, uploadObjectTransform } from '../../render/drawUniforms';
+import type { GhostlightWorld } from '../world';
+
+export function renderSystem(world: GhostlightWorld): void {
+  const renderer = world.renderer;
+  if (!renderer) return;
+  const { gl, programs, meshes } = renderer;
+  const { MeshRef, Emissive } = world.components;
+
+  const lit = programs.lit;
+  for (const eid of world.queries.litDrawables()) {
+    uploadObjectTransform(gl, lit, world, eid);
+    uploadObjectMaterial(gl, lit, world, eid);
+    drawMesh(gl, meshes[MeshRef.mesh[eid]!]!);
+  }
+
+  const emitters = world.queries.emissiveDrawables();
+  if (emitters.length === 0) return;
+  const emissive = programs.emissive;
+  gl.useProgram(emissive.program);
+  for (const eid of emitters) {
+    gl.uniformMatrix4fv(emissive.uniforms.model, false, world.components.TransformationMatrix.model[eid]!);
+    gl.uniform3fv(emissive.uniforms.emission, Emissive.color[eid]!);
+    drawMesh(gl, meshes[MeshRef.mesh[eid]!]!);
+  }
+}

@@ -1,0 +1,22 @@
+// The seed's Stop3DDraw: release the frame's GL bindings, and in checked mode make any GL error of
+// the frame an exception instead of a silently wrong picture.
+
+import { drainGlErrors } from '../../render/context';
+import type { GhostlightWorld } from '../world';
+
+export class GlFrameError extends Error {
+  override name = 'GlFrameError';
+}
+
+export function stop3DDrawSystem(world: GhostlightWorld): void {
+  const renderer = world.renderer;
+  if (!renderer) return;
+  const { gl } = renderer;
+  gl.bindVertexArray(null);
+  gl.useProgram(null);
+  if (!renderer.checkErrors) return;
+  const errors = drainGlErrors(gl);
+  if (errors.length > 0) {
+    throw new GlFrameError(`frame ${world.time.frame}: WebGL reported ${errors.join(', ')} while drawing`);
+  }
+}

@@ -1,0 +1,102 @@
+// The world: bitecs entities, this world's component stores, and the resources systems share
+// (LightSetup, time, input, the seeded random generator, the view, the renderer).
+
+import { createWorld, type World } from 'bitecs';
+import { mat4, vec3 } from 'gl-matrix';
+import { createLightSetup, type LightSetup } from '../lighting/lightSetup';
+import { createRandom, type RandomGenerator } from '../random';
+import type { Renderer } from '../render/renderer';
+import { createMeshLibrary, type MeshLibrary } from '../render/geometry';
+import { createComponents, type Components } from './components';
+import { createInput, type Input } from './input';
+import { createQueries, type Queries } from './queries';
+
+export interface Time {
+  /** Seconds this frame advances the simulation by. */
+  delta: number;
+  /** Seconds simulated so far. */
+  elapsed: number;
+  /** Frames run so far. */
+  frame: number;
+}
+
+/** What the active camera sees this frame, written by the camera system. */
+export interface View {
+  readonly view: mat4;
+  readonly projection: mat4;
+  readonly viewProjection: mat4;
+  /** The seed's camera_position. */
+  readonly cameraPosition: vec3;
+  /** Width / height of the drawing surface. */
+  aspect: number;
+}
+
+/** The GhostSystem's settings and clock. */
+export interface GhostFlicker {
+  /** How many ghost lights shine at once, at most. */
+  budget: number;
+  /** Seconds between redistributions, drawn uniformly from [minInterval, maxInterval). */
+  minInterval: number;
+  maxInterval: number;
+  /** Seconds until the next redistribution. */
+  countdown: number;
+}
+
+export interface CameraRig {
+  /** The entity whose camera draws the frame. */
+  active: number;
+  follow: number;
+  free: number;
+}
+
+export interface Resources {
+  components: Components;
+  queries: Queries;
+  lightSetup: LightSetup;
+  time: Time;
+  input: Input;
+  random: RandomGenerator;
+  view: View;
+  /** The seed's global_ambient (I_gaf). */
+  globalAmbient: vec3;
+  /** The colour the frame is cleared to where nothing is drawn. */
+  clearColor: vec3;
+  ghostFlicker: GhostFlicker;
+  cameras: CameraRig;
+  meshes: MeshLibrary;
+  /** Null for a world simulated without drawing (unit tests, servers). */
+  renderer: Renderer | null;
+}
+
+export type GhostlightWorld = World<Resources>;
+
+export interface WorldOptions {
+  seed: number;
+}
+
+export function createGhostlightWorld(options: WorldOptions): GhostlightWorld {
+  const components = createComponents();
+  const world = createWorld<Resources>({
+    components,
+    queries: undefined as unknown as Queries,
+    lightSetup: createLightSetup(),
+    time: { delta: 0, elapsed: 0, frame: 0 },
+    input: createInput(),
+    random: createRandom(options.seed),
+    view: {
+      view: mat4.create(),
+      projection: mat4.create(),
+      viewProjection: mat4.create(),
+      cameraPosition: vec3.create(),
+      aspect: 4 / 3,
+    },
+    globalAmbient: vec3.fromValues(0.05, 0.05, 0.06),
+    clearColor: vec3.fromValues(0, 0, 0),
+    ghostFlicker: { budget: 2, minInterval: 0.08, maxInterval: 0.45, countdown: 0 },
+    cameras: { active: -1, follow: -1, free: -1 },
+    meshes: createMeshLibrary(),
+    renderer: null,
+  });
+  world.queries = createQueries(world, components);
+  return world;
+}

@@ -1,0 +1,130 @@
+// Geometry on the CPU side (positions, normals, triangle indices) and the world's library of it.
+// The renderer uploads each geometry once; entities refer to it by its index (MeshRef.mesh).
+
+import { GhostlightInputError } from '../lighting/validate';
+
+export interface Geometry {
+  readonly name: string;
+  /** x, y, z per vertex. */
+  readonly positions: Float32Array;
+  /** One normal per vertex; may be zero-length (the surface then has no direction to light). */
+  readonly normals: Float32Array;
+  /** Counter-clockwise triangles, seen from the side the normals point to. */
+  readonly indices: Uint16Array;
+}
+
+export interface MeshLibrary {
+  readonly geometries: Geometry[];
+  readonly byName: Map<string, number>;
+}
+
+export function createMeshLibrary(): MeshLibrary {
+  return { geometries: [], byName: new Map() };
+}
+
+/** Adds a geometry (checked) and returns its id; a name already present returns the existing id. */
+export function addGeometry(library: MeshLibrary, geometry: Geometry): number {
+  const existing = library.byName.get(geometry.name);
+  if (existing !== undefined) return existing;
+  checkGeometry(geometry);
+  library.geometries.push(geometry);
+  library.byName.set(geometry.name, library.geometries.length - 1);
+  return library.geometries.length - 1;
+}
+
+function checkGeometry(geometry: Geometry): void {
+  const where = `geometry "${geometry.name}"`;
+  const vertexCount = geometry.positions.length / 3;
+  if (!Number.isInteger(vertexCount) || geometry.normals.length !== geometry.positions.length) {
+    throw new GhostlightInputError(
+      `${where}: positions (${geometry.positions.length} numbers) and normals (${geometry.normals.length}) ` +
+        'must both hold three numbers per vertex',
+    );
+  }
+  for (const [field, values] of [['positions', geometry.positions], ['normals', geometry.normals]] as const) {
+    const bad = values.findIndex((value) => !Number.isFinite(value));
+    if (bad >= 0) {
+      throw new GhostlightInputError(
+        `${where}: ${field}[${bad}] (vertex ${Math.floor(bad / 3)}) is ${values[bad]}; expected a finite number`,
+      );
+    }
+  }
+  if (geometry.indices.length % 3 !== 0) {
+    throw new GhostlightInputError(`${where}: ${geometry.indices.length} indices; expected whole triangles (a multiple of 3)`);
+  }
+  const outOfRange = geometry.indices.findIndex((index) => index >= vertexCount);
+  if (outOfRange >= 0) {
+    throw new GhostlightInputError(
+      `${where}: indices[${outOfRange}] is ${geometry.indices[outOfRange]}; expected a vertex below ${vertexCount}`,
+    );
+  }
+}
+
+/** A unit cube centred on the origin (side 1), flat-shaded: four vertices and one normal per face. */
+export function boxGeometry(): Geometry {
+  const positions: number[] = [];
+  const normals: number[] = [];
+  const indices: number[] = [];
+  // Each face: its normal axis and sign, and two in-plane axes ordered so (u × v) = normal.
+  const faces: Array<[axis: number, sign: number, u: number, v: number]> = [
+    [0, 1, 1, 2], [0, -1, 2, 1], [1, 1, 2, 0], [1, -1, 0, 2], [2, 1, 0, 1], [2, -1, 1, 0],
+  ];
+  for (const [axis, sign, u, v] of faces) {
+    const base = positions.length / 3;
+    for (const [a, b] of [[-1, -1], [1, -1], [1, 1], [-1, 1]] as const) {
+      const p = [0, 0, 0];
+      p[axis] = 0.5 * sign;
+      p[u] = 0.5 * a;
+      p[v] = 0.5 * b;
+      const n = [0, 0, 0];
+      n[axis] = sign;
+      positions.push(...p);
+      normals.push(...n);
+    }
+    indices.push(base, base + 1, base + 2, base, base + 2, base + 3);
+  }
+  return {
+    name: 'box',
+    positions: new Float32Array(positions),
+    normals: new Float32Array(normals),
+    indices: new Uint16Array(indices),
+  };
+}
+
+/** A unit sphere (radius 1) with smooth normals, `rings` × `segments` quads. */
+export function sphereGeometry(rings = 16, segments = 24): Geometry {
+  const positions: number[] = [];
+  const indices: number[] = [];
+  for (let ring = 0; ring <= rings; ring++) {
+    const theta = (ring / rings) * Math.PI;
+    for (let segment = 0; segment <= segments; segment++) {
+      const phi = (segment / segments) * 2 * Math.PI;
+      positions.push(Math.sin(theta) * Math.cos(phi), Math.cos(theta), -Math.sin(theta) * Math.sin(phi));
+    }
+  }
+  const stride = segments + 1;
+  for (let ring = 0; ring < rings; ring++) {
+    for (let segment = 0; segment < segments; segment++) {
+      const a = ring * stride + segment;
+      const b = a + stride;
+      if (ring > 0) indices.push(a, b, a + 1);
+      if (ring < rings - 1) indices.push(a + 1, b, b + 1);
+    }
+  }
+  return {
+    name: `sphere-${rings}x${segments}`,
+    positions: new Float32Array(positions),
+    normals: new Float32Array(positions),
+    indices: new Uint16Array(indices),
+  };
+}
+
+/** A unit square in the xz plane (side 1, centred), facing +y. */
+export function planeGeometry(): Geometry {
+  return {
+    name: 'plane',
+    positions: new Float32Array([-0.5, 0, 0.5, 0.5, 0, 0.5, 0.5, 0, -0.5, -0.5, 0, -0.5]),
+    normals: new Float32Array([0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0]),
+    indices: new Uint16Array([0, 1, 2, 0, 2, 3]),
+  };
+}

@@ -1,0 +1,166 @@
+// Builds a world's entities from a SceneDescription, checking every value on the way. Spawn into a
+// fresh world: if anything is refused, throw it away, and the running world is untouched.
+
+import { vec3 } from 'gl-matrix';
+import {
+  createNamedEntity, setCamera, setCollider, setEmissive, setGhost, setLight, setMaterial, setMesh,
+  setPlayer, setStaticCollider, setSteering, setTransformation, setVelocity,
+} from '../ecs/entities';
+import { addComponent } from 'bitecs';
+import type { GhostlightWorld } from '../ecs/world';
+import { checkColor, checkGpuNumber, checkVec3, GhostlightInputError } from '../lighting/validate';
+import { addGeometry, boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../render/geometry';
+import type { BuiltInMesh, CameraDescription, EntityDescription, SceneDescription } from './description';
+
+const BUILT_IN_MESHES: Record<BuiltInMesh, () => Geometry> = {
+  box: boxGeometry,
+  sphere: () => sphereGeometry(),
+  plane: planeGeometry,
+};
+
+export function spawnScene(world: GhostlightWorld, scene: SceneDescription): Map<string, number> {
+  if (!scene || typeof scene !== 'object' || !Array.isArray(scene.entities)) {
+    throw new GhostlightInputError('scene: expected an object with an "entities" array and a "camera"');
+  }
+  if (scene.globalAmbient !== undefined) vec3.set(world.globalAmbient, ...checkColor('scene', 'globalAmbient', scene.globalAmbient));
+  if (scene.clearColor !== undefined) vec3.set(world.clearColor, ...checkColor('scene', 'clearColor', scene.clearColor));
+  applyGhostFlicker(world, scene.ghostFlicker);
+
+  const byName = new Map<string, number>();
+  scene.entities.forEach((description, index) => {
+    const name = description?.name;
+    if (typeof name !== 'string' || name === '') {
+      throw new GhostlightInputError(`scene.entities[${index}]: name is ${JSON.stringify(name)}; expected a non-empty string`);
+    }
+    if (byName.has(name)) throw new GhostlightInputError(`scene.entities[${index}]: name "${name}" is used twice; names must be unique`);
+    byName.set(name, spawnEntity(world, description));
+  });
+  spawnCameras(world, scene.camera, byName);
+  return byName;
+}
+
+function spawnEntity(world: GhostlightWorld, description: EntityDescription): number {
+  const eid = createNamedEntity(world, description.name);
+  setTransformation(world, eid, description);
+  if (description.mesh !== undefined) {
+    setMesh(world, eid, addGeometry(world.meshes, geometryOf(description)));
+    if (description.material === undefined && description.emissive === undefined) {
+      throw new GhostlightInputError(`entity "${description.name}": has a mesh but neither material nor emissive; nothing would draw it`);
+    }
+  }
+  if (description.material) setMaterial(world, eid, description.material);
+  if (description.emissive) setEmissive(world, eid, description.emissive);
+  if (description.light) setLight(world, eid, description.light);
+  if (description.velocity || description.collider || description.player) setVelocity(world, eid, description.velocity ?? [0, 0, 0]);
+  if (description.collider) setCollider(world, eid, description.collider.radius, description.collider.bounce ?? false);
+  if (description.solid) setStaticCollider(world, eid, solidHalfExtents(world, eid, description));
+  if (description.player) {
+    setPlayer(world, eid, description.player.speed);
+    setSteering(world, eid, description.player.responsiveness ?? 10);
+  }
+  if (description.ghost) setGhost(world, eid);
+  return eid;
+}
+
+function geometryOf(description: EntityDescription): Geometry {
+  const mesh = description.mesh;
+  if (typeof mesh === 'string') {
+    if (Object.hasOwn(BUILT_IN_MESHES, mesh)) return BUILT_IN_MESHES[mesh as BuiltInMesh]();
+  } else if (mesh && typeof mesh === 'object') {
+    const at = `entity "${description.name}": mesh`;
+    for (const field of ['positions', 'normals', 'indices'] as const) {
+      if (!Array.isArray(mesh[field])) throw new GhostlightInputError(`${at}.${field} is not an array; expected numbers`);
+    }
+    if (typeof mesh.name !== 'string' || mesh.name === '') throw new GhostlightInputError(`${at}.name must be a non-empty string`);
+    const badIndex = mesh.indices.findIndex((index) => !Number.isInteger(index) || index < 0 || index > 0xffff);
+    if (badIndex >= 0) {
+      throw new GhostlightInputError(`${at}.indices[${badIndex}] is ${mesh.indices[badIndex]}; expected a whole number from 0 to 65535`);
+    }
+    return {
+      name: `custom:${mesh.name}`,
+      positions: new Float32Array(mesh.positions),
+      normals: new Float32Array(mesh.normals),
+      indices: new Uint16Array(mesh.indices),
+    };
+  }
+  throw new GhostlightInputError(
+    `entity "${description.name}": mesh is ${JSON.stringify(mesh)}; expected one of ${Object.keys(BUILT_IN_MESHES).join(', ')} or { name, positions, normals, indices }`,
+  );
+}
+
+/** The axis-aligned box around the entity's scaled and rotated mesh, centred on its position. */
+function solidHalfExtents(world: GhostlightWorld, eid: number, description: EntityDescription): [number, number, number] {
+  if (description.mesh === undefined) {
+    throw new GhostlightInputError(`entity "${description.name}": solid needs a mesh to take its size from`);
+  }
+  const geometry = world.meshes.geometries[world.components.MeshRef.mesh[eid]!]!;
+  const { scale, rotation } = world.components.Transformation;
+  const corner = vec3.create();
+  const half: [number, number, number] = [0, 0, 0];
+  for (let i = 0; i < geometry.positions.length; i += 3) {
+    vec3.set(corner, geometry.positions[i]!, geometry.positions[i + 1]!, geometry.positions[i + 2]!);
+    vec3.transformQuat(corner, vec3.multiply(corner, corner, scale[eid]!), rotation[eid]!);
+    for (let k = 0; k < 3; k++) half[k] = Math.max(half[k]!, Math.abs(corner[k]!));
+  }
+  return half;
+}
+
+function applyGhostFlicker(world: GhostlightWorld, settings: SceneDescription['ghostFlicker']): void {
+  if (!settings) return;
+  const flicker = world.ghostFlicker;
+  const budget = checkGpuNumber('scene.ghostFlicker', 'budget', settings.budget ?? flicker.budget);
+  const minInterval = checkGpuNumber('scene.ghostFlicker', 'minInterval', settings.minInterval ?? flicker.minInterval);
+  const maxInterval = checkGpuNumber('scene.ghostFlicker', 'maxInterval', settings.maxInterval ?? flicker.maxInterval);
+  if (!Number.isInteger(budget) || budget < 0) {
+    throw new GhostlightInputError(`scene.ghostFlicker: budget is ${budget}; expected a whole number >= 0`);
+  }
+  if (!(minInterval > 0 && maxInterval >= minInterval)) {
+    throw new GhostlightInputError(
+      `scene.ghostFlicker: intervals are ${minInterval}..${maxInterval} s; expected 0 < minInterval <= maxInterval`,
+    );
+  }
+  Object.assign(flicker, { budget, minInterval, maxInterval });
+}
+
+function spawnCameras(world: GhostlightWorld, description: CameraDescription, byName: Map<string, number>): void {
+  if (!description || typeof description !== 'object') {
+    throw new GhostlightInputError('scene.camera: missing; expected { position, lookAt, ... }');
+  }
+  const position = checkVec3('scene.camera', 'position', description.position);
+  const lookAt = checkVec3('scene.camera', 'lookAt', description.lookAt);
+  const direction = vec3.subtract(vec3.create(), lookAt, position);
+  const length = vec3.length(direction);
+  if (!(length > 0)) throw new GhostlightInputError('scene.camera: lookAt equals position; expected a point to look toward');
+  const c = world.components;
+
+  const free = createNamedEntity(world, 'camera.free');
+  setTransformation(world, free, { position });
+  setCamera(world, free, description);
+  addComponent(world, free, c.FreeCamera);
+  c.FreeCamera.yaw[free] = Math.atan2(-direction[0]!, -direction[2]!);
+  c.FreeCamera.pitch[free] = Math.asin(direction[1]! / length);
+  c.FreeCamera.speed[free] = 4;
+  c.FreeCamera.turnSpeed[free] = 1.8;
+  world.cameras.free = free;
+  world.cameras.active = free;
+
+  const follow = description.follow;
+  if (!follow) return;
+  const target = byName.get(follow.target);
+  if (target === undefined) {
+    throw new GhostlightInputError(`scene.camera.follow: target "${follow.target}" is not an entity of this scene`);
+  }
+  const eid = createNamedEntity(world, 'camera.follow');
+  setTransformation(world, eid, { position });
+  setCamera(world, eid, description);
+  addComponent(world, eid, c.FollowCamera);
+  c.FollowCamera.target[eid] = target;
+  c.FollowCamera.distance[eid] = checkGpuNumber('scene.camera.follow', 'distance', follow.distance);
+  c.FollowCamera.height[eid] = checkGpuNumber('scene.camera.follow', 'height', follow.height);
+  c.FollowCamera.yaw[eid] = (checkGpuNumber('scene.camera.follow', 'yaw', follow.yaw ?? 0) * Math.PI) / 180;
+  const stiffness = checkGpuNumber('scene.camera.follow', 'stiffness', follow.stiffness ?? 4);
+  if (!(stiffness > 0)) throw new GhostlightInputError(`scene.camera.follow: stiffness is ${stiffness}; expected a number > 0 (per second)`);
+  c.FollowCamera.stiffness[eid] = stiffness;
+  world.cameras.follow = eid;
+  world.cameras.active = eid;
+}
