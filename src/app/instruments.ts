@@ -1,0 +1,217 @@
+// The instruments of deterministic mode: read back the frame, the float frame the shader really
+// wrote, and the exact per-pixel inputs it shaded (surface probe), so tests can hold the GPU to the
+// float64 reference. Pixel arrays are plain number arrays (they cross into Playwright), bottom row
+// first as GL reads them.
+
+import { redraw } from '../ecs/pipeline';
+import type { GhostlightWorld } from '../ecs/world';
+import { MAX_LIGHT_COUNT } from '../lighting/limits';
+import type { ReferenceLight, ReferenceMaterial, Vec3 } from '../lighting/model';
+import { drainGlErrors } from '../render/context';
+import { uploadObjectTransform, uploadSceneUniforms } from '../render/drawUniforms';
+import { drawMesh } from '../render/gpuMesh';
+import { buildProgram, type LinkedProgram } from '../render/program';
+import { REQUIRED_UNIFORMS, targetHeight, targetWidth, type Renderer } from '../render/renderer';
+import { createFloatTarget, deleteTarget, readFloatAttachment, type RenderTarget } from '../render/renderTarget';
+import { PROGRAM_SOURCES } from '../render/shaderSources';
+
+/** Entity value the probe writes for background pixels and for emitters (drawn unlit). */
+export const PROBE_BACKGROUND = -1;
+export const PROBE_EMITTER = -2;
+
+export interface PixelReadback {
+  width: number;
+  height: number;
+  /** Four numbers per pixel, bottom row first. */
+  rgba: number[];
+}
+
+export interface SurfaceProbeReadback {
+  width: number;
+  height: number;
+  /** Per pixel: the interpolated to_camera (x, y, z) and the entity drawn there (or PROBE_*). */
+  toCameraAndEntity: number[];
+  /** Per pixel: the interpolated normal (x, y, z), not renormalised, and 1. */
+  normal: number[];
+  /** Per uploaded light slot, per pixel: the interpolated to_light (x, y, z) and 1. */
+  toLight: number[][];
+}
+
+/** What the lit program was given this frame, as float32 values, for the reference to shade. */
+export interface ShadingInputsReadback {
+  camera: Vec3;
+  globalAmbient: Vec3;
+  lights: ReferenceLight[];
+  materials: Record<number, ReferenceMaterial>;
+  names: Record<number, string>;
+  droppedLights: number;
+}
+
+export interface Instruments {
+  readFrame(): PixelReadback;
+  readFloatFrame(): PixelReadback;
+  probeSurface(): SurfaceProbeReadback;
+  shadingInputs(): ShadingInputsReadback;
+  /**
+   * Fills every LightSetup slot past light_count with a blinding light (or, with `nan`, NaN
+   * values) until the next frame, to show the shaders never read them.
+   */
+  poisonUnusedLightSlots(nan?: boolean): number;
+  /** GL errors queued since the last call. */
+  glErrors(): string[];
+}
+
+const probePrograms = new WeakMap<Renderer, LinkedProgram>();
+
+function requireRenderer(world: GhostlightWorld): Renderer {
+  if (!world.renderer) throw new Error('instruments need a world with a renderer');
+  return world.renderer;
+}
+
+function vec3Of(values: ArrayLike<number>, offset = 0): Vec3 {
+  return [values[offset]!, values[offset + 1]!, values[offset + 2]!];
+}
+
+function withTarget<T>(renderer: Renderer, colorCount: number, use: (target: RenderTarget) => T): T {
+  const { gl } = renderer;
+  const target = createFloatTarget(gl, targetWidth(renderer), targetHeight(renderer), colorCount);
+  const previous = renderer.target;
+  renderer.target = target;
+  try {
+    return use(target);
+  } finally {
+    renderer.target = previous;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    deleteTarget(gl, target);
+  }
+}
+
+function drawProbePass(world: GhostlightWorld, renderer: Renderer, probe: LinkedProgram, target: RenderTarget, slot: number): void {
+  const { gl } = renderer;
+  gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
+  gl.viewport(0, 0, target.width, target.height);
+  gl.clearBufferfv(gl.COLOR, 0, [0, 0, 0, PROBE_BACKGROUND]);
+  gl.clearBufferfv(gl.COLOR, 1, [0, 0, 0, 0]);
+  gl.clearBufferfv(gl.COLOR, 2, [0, 0, 0, 0]);
+  gl.clearBufferfi(gl.DEPTH_STENCIL, 0, 1, 0);
+  gl.useProgram(probe.program);
+  uploadSceneUniforms(gl, probe, world);
+  gl.uniform1i(probe.uniforms.probe_slot, slot);
+  const { MeshRef } = world.components;
+  // Emitters are drawn too, so they hide what they hide in the real frame.
+  for (const [entities, label] of [
+    [world.queries.litDrawables(), null],
+    [world.queries.emissiveDrawables(), PROBE_EMITTER],
+  ] as const) {
+    for (const eid of entities) {
+      uploadObjectTransform(gl, probe, world, eid);
+      gl.uniform1f(probe.uniforms.probe_entity, label ?? eid);
+      drawMesh(gl, renderer.meshes[MeshRef.mesh[eid]!]!);
+    }
+  }
+  gl.bindVertexArray(null);
+  const errors = drainGlErrors(gl);
+  if (errors.length > 0) throw new Error(`surface probe: WebGL reported ${errors.join(', ')}`);
+}
+
+export function createInstruments(currentWorld: () => GhostlightWorld): Instruments {
+  return {
+    readFrame() {
+      const world = currentWorld();
+      const renderer = requireRenderer(world);
+      const { gl } = renderer;
+      redraw(world);
+      const width = gl.drawingBufferWidth;
+      const height = gl.drawingBufferHeight;
+      const pixels = new Uint8Array(width * height * 4);
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+      return { width, height, rgba: Array.from(pixels) };
+    },
+
+    readFloatFrame() {
+      const world = currentWorld();
+      const renderer = requireRenderer(world);
+      return withTarget(renderer, 1, (target) => {
+        redraw(world);
+        return { width: target.width, height: target.height, rgba: Array.from(readFloatAttachment(renderer.gl, target, 0)) };
+      });
+    },
+
+    probeSurface() {
+      const world = currentWorld();
+      const renderer = requireRenderer(world);
+      const { gl } = renderer;
+      let program = probePrograms.get(renderer);
+      if (!program) {
+        // Built on first use: only tests ever probe.
+        program = buildProgram(gl, PROGRAM_SOURCES.surfaceProbe, REQUIRED_UNIFORMS.surfaceProbe);
+        probePrograms.set(renderer, program);
+      }
+      const probe = program;
+      const slots = world.lightSetup.count;
+      return withTarget(renderer, 3, (target) => {
+        const result: SurfaceProbeReadback = { width: target.width, height: target.height, toCameraAndEntity: [], normal: [], toLight: [] };
+        // One pass per light slot (one pass even with none): a pass reads back one to_light.
+        for (let slot = 0; slot < Math.max(slots, 1); slot++) {
+          drawProbePass(world, renderer, probe, target, slot < slots ? slot : -1);
+          if (slot === 0) {
+            result.toCameraAndEntity = Array.from(readFloatAttachment(gl, target, 0));
+            result.normal = Array.from(readFloatAttachment(gl, target, 1));
+          }
+          if (slot < slots) result.toLight.push(Array.from(readFloatAttachment(gl, target, 2)));
+        }
+        return result;
+      });
+    },
+
+    shadingInputs() {
+      const world = currentWorld();
+      const setup = world.lightSetup;
+      const { ObjectMaterial, Name } = world.components;
+      const lights: ReferenceLight[] = [];
+      for (let i = 0; i < setup.count; i++) {
+        lights.push({
+          position: vec3Of(setup.position, i * 3),
+          color: vec3Of(setup.color, i * 3),
+          attenuation: vec3Of(setup.attenuation, i * 3),
+        });
+      }
+      const materials: Record<number, ReferenceMaterial> = {};
+      const names: Record<number, string> = {};
+      for (const eid of world.queries.litDrawables()) {
+        materials[eid] = {
+          diffuse: vec3Of(ObjectMaterial.diffuse[eid]!),
+          specular: vec3Of(ObjectMaterial.specular[eid]!),
+          ambient: vec3Of(ObjectMaterial.ambient[eid]!),
+          shininess: ObjectMaterial.shininess[eid]!,
+        };
+        names[eid] = Name[eid] ?? '';
+      }
+      return {
+        camera: vec3Of(world.view.cameraPosition),
+        globalAmbient: vec3Of(world.globalAmbient),
+        lights,
+        materials,
+        names,
+        droppedLights: setup.dropped,
+      };
+    },
+
+    poisonUnusedLightSlots(nan = false) {
+      const setup = currentWorld().lightSetup;
+      const camera = currentWorld().view.cameraPosition;
+      for (let slot = setup.count; slot < MAX_LIGHT_COUNT; slot++) {
+        for (let k = 0; k < 3; k++) {
+          setup.position[slot * 3 + k] = nan ? Number.NaN : camera[k]!;
+          setup.color[slot * 3 + k] = nan ? Number.NaN : 1000;
+          setup.attenuation[slot * 3 + k] = nan ? Number.NaN : k === 2 ? 1 : 0;
+        }
+      }
+      return MAX_LIGHT_COUNT - setup.count;
+    },
+
+    glErrors() {
+      return drainGlErrors(requireRenderer(currentWorld()).gl);
+    },
+  };
+}

@@ -1,0 +1,185 @@
+// Mounting the game into any element of any page: the one entry point the page, embedders and the
+// tests share. Deterministic mode replaces the real clock with a fixed step that advances only on
+// request, turns on GL error checks, and exposes the instruments.
+
+import { attachKeyboard } from './keyboard';
+import { applyCanvasSize, watchContainerSize } from './canvasSize';
+import { showErrorPanel } from './errorPanel';
+import { startFrameLoop } from './frameLoop';
+import { createInstruments, type Instruments } from './instruments';
+import { runFrame } from '../ecs/pipeline';
+import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
+import { GhostlightInputError } from '../lighting/validate';
+import { createRenderer, destroyRenderer, type Renderer } from '../render/renderer';
+import type { SceneDescription } from '../scene/description';
+import { roomScene } from '../scene/room';
+import { spawnScene } from '../scene/spawn';
+
+export interface GhostlightOptions {
+  /** What to show; the room by default. */
+  scene?: SceneDescription;
+  /** Seed of the world's random generator (ghost flicker); random unless deterministic (then 1). */
+  seed?: number;
+  /** Fixed time step, frames only on step(), GL error checks on, instruments available. */
+  deterministic?: boolean;
+  /** Seconds per frame in deterministic mode; default 1/60. */
+  fixedStep?: number;
+  /** A fixed drawing-buffer size in pixels instead of following the container. */
+  size?: { width: number; height: number };
+  /** Cap on the device pixel ratio used for the drawing buffer; default 2. */
+  maxPixelRatio?: number;
+  /** Multisampling; default on for play, off in deterministic mode (one sample per pixel). */
+  antialias?: boolean;
+  /** Where keys are listened for; default the canvas itself (focus it to play). */
+  keyboardTarget?: EventTarget;
+  /** Called when a frame fails in play mode (the loop stops and the panel says why). */
+  onError?: (error: unknown) => void;
+}
+
+export interface GhostlightInstance {
+  readonly canvas: HTMLCanvasElement;
+  /** The current world (replaced by loadScene). */
+  readonly world: GhostlightWorld;
+  readonly deterministic: boolean;
+  /** Advances `frames` fixed steps and draws each (deterministic mode, or while stopped). */
+  step(frames?: number): void;
+  /** Starts the real-time loop (play mode). */
+  start(): void;
+  stop(): void;
+  /** Replaces the scene; a scene that fails its checks throws and leaves the current one running. */
+  loadScene(scene: SceneDescription): void;
+  /** Deterministic mode only: frame readback and the surface probe. */
+  readonly instruments: Instruments | null;
+  destroy(): void;
+}
+
+function checkOptions(options: GhostlightOptions): void {
+  const fail = (field: string, message: string): never => {
+    throw new GhostlightInputError(`mountGhostlight options: ${field} ${message}`);
+  };
+  if (options.seed !== undefined && !(Number.isInteger(options.seed) && options.seed >= 0 && options.seed <= 0xffffffff)) {
+    fail('seed', `is ${options.seed}; expected a whole number from 0 to 4294967295`);
+  }
+  if (options.fixedStep !== undefined && !(options.fixedStep > 0 && options.fixedStep <= 1)) {
+    fail('fixedStep', `is ${options.fixedStep}; expected seconds in (0, 1]`);
+  }
+  if (options.size) {
+    for (const side of ['width', 'height'] as const) {
+      const value = options.size[side];
+      if (!(Number.isInteger(value) && value >= 1 && value <= 8192)) fail(`size.${side}`, `is ${value}; expected whole pixels from 1 to 8192`);
+    }
+  }
+  if (options.maxPixelRatio !== undefined && !(options.maxPixelRatio >= 0.25 && options.maxPixelRatio <= 8)) {
+    fail('maxPixelRatio', `is ${options.maxPixelRatio}; expected a number from 0.25 to 8`);
+  }
+}
+
+export function mountGhostlight(container: HTMLElement, options: GhostlightOptions = {}): GhostlightInstance {
+  if (!(container instanceof HTMLElement)) {
+    throw new GhostlightInputError(`mountGhostlight: container is ${String(container)}; expected an HTML element to draw into`);
+  }
+  checkOptions(options);
+  const deterministic = options.deterministic ?? false;
+  const seed = options.seed ?? (deterministic ? 1 : Math.floor(Math.random() * 0xffffffff));
+  const fixedStep = options.fixedStep ?? 1 / 60;
+  const sizing = { ...(options.size ? { fixed: options.size } : {}), maxPixelRatio: options.maxPixelRatio ?? 2 };
+
+  if (getComputedStyle(container).position === 'static') container.style.position = 'relative';
+  const canvas = document.createElement('canvas');
+  canvas.className = 'ghostlight-canvas';
+  canvas.tabIndex = 0;
+  Object.assign(canvas.style, { display: 'block', outline: 'none', width: '100%', height: '100%' });
+  container.append(canvas);
+
+  const fail = (error: unknown): never => {
+    showErrorPanel(container, error);
+    throw error;
+  };
+
+  let renderer: Renderer;
+  try {
+    renderer = createRenderer(canvas, { antialias: options.antialias ?? !deterministic, checkErrors: deterministic });
+  } catch (error) {
+    canvas.remove();
+    return fail(error);
+  }
+
+  const buildWorld = (scene: SceneDescription): GhostlightWorld => {
+    const next = createGhostlightWorld({ seed });
+    spawnScene(next, scene);
+    next.renderer = renderer;
+    return next;
+  };
+
+  let world: GhostlightWorld;
+  try {
+    world = buildWorld(options.scene ?? roomScene());
+  } catch (error) {
+    destroyRenderer(renderer);
+    canvas.remove();
+    return fail(error);
+  }
+
+  const resize = (): void => {
+    applyCanvasSize(canvas, container, sizing);
+    world.view.aspect = canvas.width / canvas.height;
+  };
+  resize();
+  const unwatchSize = sizing.fixed ? () => {} : watchContainerSize(container, resize);
+  const detachKeyboard = attachKeyboard(options.keyboardTarget ?? canvas, world.input);
+  let detachInput = detachKeyboard;
+
+  let stopLoop: (() => void) | null = null;
+  const onFrameError = (error: unknown): void => {
+    stopLoop = null;
+    console.error(error);
+    showErrorPanel(container, error);
+    options.onError?.(error);
+  };
+  const onContextLost = (event: Event): void => {
+    event.preventDefault();
+    stopLoop?.();
+    stopLoop = null;
+    onFrameError(new Error('The WebGL context was lost (GPU reset or too many contexts); reload the page to play again.'));
+  };
+  canvas.addEventListener('webglcontextlost', onContextLost);
+
+  const instance: GhostlightInstance = {
+    canvas,
+    get world() {
+      return world;
+    },
+    deterministic,
+    step(frames = 1) {
+      if (!(Number.isInteger(frames) && frames >= 0)) {
+        throw new GhostlightInputError(`step: frames is ${frames}; expected a whole number >= 0`);
+      }
+      for (let i = 0; i < frames; i++) runFrame(world, fixedStep);
+    },
+    start() {
+      if (deterministic) throw new Error('start: deterministic mode advances only by step(n)');
+      if (!stopLoop) stopLoop = startFrameLoop((delta) => runFrame(world, delta), onFrameError);
+    },
+    stop() {
+      stopLoop?.();
+      stopLoop = null;
+    },
+    loadScene(scene) {
+      const next = buildWorld(scene);
+      detachInput();
+      detachInput = attachKeyboard(options.keyboardTarget ?? canvas, next.input);
+      world = next;
+      resize();
+    },
+    instruments: deterministic ? createInstruments(() => world) : null,
+    destroy() {
+      instance.stop();
+      detachInput();
+      unwatchSize();
+      canvas.removeEventListener('webglcontextlost', onContextLost);
+      destroyRenderer(renderer);
+      canvas.remove();
+    },
+  };
+  return instance;
+}

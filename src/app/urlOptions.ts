@@ -1,0 +1,46 @@
+// Reads the page's URL flags into mount options, for tests and for sharing a reproducible run:
+//   ?deterministic        fixed time step, frames only on ghostlight.step(n), instruments on
+//   &seed=42              the random seed (ghost flicker)
+//   &step=0.016666        seconds per deterministic frame
+//   &size=160x120         a fixed drawing-buffer size in pixels
+// A flag that does not parse is an error naming the flag and the expected form.
+
+import { GhostlightInputError } from '../lighting/validate';
+import type { GhostlightOptions } from './mount';
+
+const KNOWN_FLAGS = ['deterministic', 'seed', 'step', 'size'];
+
+function flagError(flag: string, value: string, expected: string): GhostlightInputError {
+  return new GhostlightInputError(`URL flag "${flag}" is "${value}"; expected ${expected}`);
+}
+
+export function optionsFromUrl(search: string): GhostlightOptions {
+  const params = new URLSearchParams(search);
+  const options: GhostlightOptions = {};
+  for (const flag of params.keys()) {
+    if (!KNOWN_FLAGS.includes(flag)) throw flagError(flag, params.get(flag) ?? '', `one of the flags ${KNOWN_FLAGS.join(', ')}`);
+  }
+  const deterministic = params.get('deterministic');
+  if (deterministic !== null) {
+    if (!['', '1', 'true'].includes(deterministic)) throw flagError('deterministic', deterministic, 'no value, 1 or true');
+    options.deterministic = true;
+  }
+  const seed = params.get('seed');
+  if (seed !== null) {
+    if (!/^\d+$/.test(seed) || Number(seed) > 0xffffffff) throw flagError('seed', seed, 'a whole number from 0 to 4294967295');
+    options.seed = Number(seed);
+  }
+  const step = params.get('step');
+  if (step !== null) {
+    const value = Number(step);
+    if (step.trim() === '' || !(value > 0 && value <= 1)) throw flagError('step', step, 'seconds per frame in (0, 1], like 0.016666');
+    options.fixedStep = value;
+  }
+  const size = params.get('size');
+  if (size !== null) {
+    const match = /^(\d{1,4})x(\d{1,4})$/.exec(size);
+    if (!match || Number(match[1]) < 1 || Number(match[2]) < 1) throw flagError('size', size, 'WIDTHxHEIGHT in pixels, like 160x120');
+    options.size = { width: Number(match[1]), height: Number(match[2]) };
+  }
+  return options;
+}
