@@ -1,0 +1,29 @@
+// The page's URL flags: what parses into which option, and the message for each that does not.
+
+import { describe, expect, it } from 'vitest';
+import { optionsFromUrl } from '../src/app/urlOptions';
+
+describe('optionsFromUrl', () => {
+  it('reads the deterministic flags', () => {
+    expect(optionsFromUrl('?deterministic&seed=42&step=0.02&size=160x120')).toEqual({
+      deterministic: true,
+      seed: 42,
+      fixedStep: 0.02,
+      size: { width: 160, height: 120 },
+    });
+    expect(optionsFromUrl('')).toEqual({});
+    expect(optionsFromUrl('?deterministic=1')).toEqual({ deterministic: true });
+  });
+
+  it.each([
+    ['?seed=-1', 'URL flag "seed" is "-1"; expected a whole number from 0 to 4294967295'],
+    ['?seed=4294967296', 'URL flag "seed" is "4294967296"; expected a whole number from 0 to 4294967295'],
+    ['?step=0', 'URL flag "step" is "0"; expected seconds per frame in (0, 1], like 0.016666'],
+    ['?step=', 'URL flag "step" is ""; expected seconds per frame in (0, 1], like 0.016666'],
+    ['?size=0x10', 'URL flag "size" is "0x10"; expected WIDTHxHEIGHT in pixels, like 160x120'],
+    ['?deterministic=no', 'URL flag "deterministic" is "no"; expected no value, 1 or true'],
+    ['?sede=3', 'URL flag "sede" is "3"; expected one of the flags deterministic, seed, step, size'],
+  ])('%s is refused', (search, message) => {
+    expect(() => optionsFromUrl(search)).toThrow(message);
+  });
+});
