@@ -1,12 +1,15 @@
 // Browser tests: headless Chromium with WebGL2 on SwiftShader, against the Vite dev server.
 //
-// Screenshot tolerance (toHaveScreenshot): threshold 0.01 with maxDiffPixels 0.
-// The frames are deterministic (fixed time step, fixed seed, no multisampling), so the one source
-// of difference is floating-point rounding in another SwiftShader or Chromium build. The pixel test
-// already allows the GPU 2/255 per channel against the float64 reference; in pixelmatch's YIQ
-// metric (which Playwright uses) a change of 2/255 in every channel at once measures 2.02 against
-// a budget of 35215 · threshold², so 0.01 (budget 3.52) accepts every such change and nothing
-// visibly larger. No pixel may exceed it.
+// Screenshot tolerance (toHaveScreenshot): threshold 0.01, maxDiffPixels 0.
+// The frames are deterministic (fixed time step, fixed seed, no multisampling), so the one expected
+// source of difference is floating-point rounding in another SwiftShader or Chromium build. The
+// pixel tests already allow the GPU 2/255 per channel against the float64 reference. In
+// pixelmatch's YIQ metric (which Playwright uses) a change of up to 2/255 per channel measures at
+// most 2.17 (at (-2, +2, +2)) against a budget of 35215 · threshold², so 0.01 (budget 3.52)
+// accepts every such change and flags anything visibly larger, on any pixel pixelmatch compares.
+// Playwright's pixelmatch skips pixels it classifies as anti-aliased edges (includeAA: false);
+// those are covered instead by the check each golden frame passes first in screenshots.spec.ts,
+// which holds every pixel of it (lit, emitter and background) to an independent expectation.
 
 import { defineConfig } from '@playwright/test';
 import { CHROMIUM_ARGS, findChromium } from './e2e/support/chromium';

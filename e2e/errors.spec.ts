@@ -45,5 +45,5 @@ test('a shader compile error names the .glsl file and line', async ({ page }) =>
 
 test('a bad URL flag says which and what it expects', async ({ page }) => {
   await page.goto('/?deterministic&size=big');
-  expect(await panelText(page)).toContain('URL flag "size" is "big"; expected WIDTHxHEIGHT in pixels, like 160x120');
+  expect(await panelText(page)).toContain('URL flag "size" is "big"; expected WIDTHxHEIGHT in pixels (1 to 8192 each), like 160x120');
 });

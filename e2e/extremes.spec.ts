@@ -5,6 +5,7 @@
 import { expect, test } from '@playwright/test';
 import type { Vec3 } from '../src/lighting/model';
 import type { EntityDescription, GeometryDescription, SceneDescription } from '../src/scene/description';
+import { PROBE_KIND } from '../src/app/probeLabels';
 import { openGhostlight, type GhostlightPage } from './support/ghostlightPage';
 import { compareToReference, describeComparison, isolatedOutliers, nonFiniteValues } from './support/referenceComparison';
 
@@ -68,6 +69,7 @@ async function renderAndCheck(ghostlight: GhostlightPage, label: string, descrip
   console.log(describeComparison(label, comparison));
   expect(comparison.compared, `${label}: pixels covered by the surface`).toBeGreaterThan(1000);
   expect(comparison.worst, describeComparison(label, comparison)).toBeLessThanOrEqual(WORST_ALLOWED);
+  expect(comparison.unlitWorst, `${label}: background pixels against the clear colour`).toBeLessThanOrEqual(WORST_ALLOWED);
   expect(comparison.vertexStageError, `${label}: interpolated to_light against light − P, relative`).toBeLessThan(VERTEX_STAGE_BOUND);
   const outliers = isolatedOutliers(frame, comparison.referenceBytes, OUTLIER_MARGIN);
   expect(outliers, `${label}: fireflies or black holes`).toEqual([]);
@@ -178,7 +180,7 @@ test.describe('numerical extremes on the GPU', () => {
     // positive on many pixels, though n·S < 0 on all of them.
     let seedLeaks = 0;
     for (let pixel = 0; pixel < WIDTH * HEIGHT; pixel++) {
-      if (probe.toCameraAndEntity[pixel * 4 + 3]! < 0) continue;
+      if (probe.normal[pixel * 4 + 3] !== PROBE_KIND.lit) continue;
       const toCamera = [0, 1, 2].map((k) => probe.toCameraAndEntity[pixel * 4 + k]!);
       const point = [0, 1, 2].map((k) => inputs.camera[k]! - toCamera[k]!);
       const s = [0, 1, 2].map((k) => behind.position[k]! - point[k]!);
@@ -213,6 +215,21 @@ test.describe('numerical extremes on the GPU', () => {
     const { inputs } = await renderAndCheck(ghostlight, 'a hundred lights at one spot', scene({}, Array.from({ length: 100 }, () => spot)));
     expect(inputs.lights.length).toBe(8);
     expect(inputs.droppedLights).toBe(92);
+  });
+
+  test("the seed's over-saturation example: diffuse (0.9, 0.1, 0.1) under ten lights' worth shows white", async () => {
+    // Perfectly placed infinite lights: far straight above, so lambert = 1 to within 1e-11 here.
+    const above = (color: Vec3) => ({ position: [0, 1e6, 0] as Vec3, color });
+    const red = { material: { diffuse: [0.9, 0.1, 0.1] as Vec3, specular: [0, 0, 0] as Vec3, shininess: 1 } };
+    // The shader sums at most MAX_LIGHT_COUNT = 8: ten full lights' energy is 8 lights of 1.25.
+    // I = 8 · 1.25 · (0.9, 0.1, 0.1) + ambient = (9, 1, 1) + ambient: every channel clamps to 255.
+    const { frame, comparison } = await renderAndCheck(ghostlight, 'ten lights of energy on red', scene(red, Array.from({ length: 8 }, () => above([1.25, 1.25, 1.25]))));
+    expectUniform(frame, comparison.referenceBytes, [255, 255, 255], 0, 'over-saturated red');
+    // Ten separate full lights: only eight are uploaded, so (7.2, 0.8, 0.8) + ambient shows as
+    // (255, round(0.805 · 255) = 205, 205): pink, not white. The seed's example needs ten.
+    const ten = await renderAndCheck(ghostlight, 'ten separate full lights on red', scene(red, Array.from({ length: 10 }, () => above([1, 1, 1]))));
+    expect(ten.inputs.droppedLights).toBe(2);
+    expectUniform(ten.frame, ten.comparison.referenceBytes, [255, 205, 205], 1, 'eight of ten lights on red');
   });
 
   test('light_count 0 shows ambient only; MAX_LIGHT_COUNT sums all eight', async () => {

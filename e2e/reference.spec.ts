@@ -4,6 +4,8 @@
 import { expect, test } from '@playwright/test';
 import { openGhostlight } from './support/ghostlightPage';
 import { compareToReference, describeComparison } from './support/referenceComparison';
+import { checkSurfaceGeometry } from './support/surfaceGeometry';
+import { roomScene } from '../src/scene/room';
 
 /** The issue's bound: the GPU may differ from the reference by at most 2/255 per channel. */
 const WORST_ALLOWED = 2;
@@ -25,7 +27,20 @@ test('the lit room matches the float64 reference within 2/255 on every covered p
     expect(inputs.lights.length).toBeGreaterThanOrEqual(2);
     expect(result.compared).toBeGreaterThan(10_000);
     expect(result.worst, describeComparison('room', result)).toBeLessThanOrEqual(WORST_ALLOWED);
+    // The rest of the frame: emitters show their own colour, the background the clear colour.
+    expect(result.unlitCompared + result.compared).toBe(frame.width * frame.height);
+    expect(result.unlitWorst, 'emitter and background pixels').toBeLessThanOrEqual(WORST_ALLOWED);
     expect(result.vertexStageError, 'interpolated to_light against light − P, relative').toBeLessThan(VERTEX_STAGE_BOUND);
+    // The vertex stage against the scene description: the right surfaces, facing the right way.
+    const geometry = checkSurfaceGeometry(probe, inputs, roomScene());
+    console.log(
+      `  surfaces: ${geometry.checked} pixels on the described boxes, spheres and floor; worst ${geometry.worstOffSurface.toExponential(1)} ` +
+        `off the surface in the entity's size (${geometry.worstOffSurfaceAt}), normal within ${geometry.worstNormalAngle.toFixed(2)}° (${geometry.worstNormalAngleAt})`,
+    );
+    expect(geometry.checked).toBeGreaterThan(10_000);
+    // Float32 interpolation is good to ~1e-5 of the room's size; a wrong matrix is off by far more.
+    expect(geometry.worstOffSurface, geometry.worstOffSurfaceAt).toBeLessThan(1e-3);
+    expect(geometry.worstNormalAngle, geometry.worstNormalAngleAt).toBeLessThan(0.5);
     total += result.compared;
     worst = Math.max(worst, result.worst);
   }

@@ -1,6 +1,7 @@
 // Golden screenshots of deterministic frames (fixed step, seed 7, 160×120, no multisampling).
-// A golden image is only as good as the frame it froze, so each frame is first held to the float64
-// reference (every covered pixel within 2/255) before it is compared with, or written as, a golden.
+// A golden image is only as good as the frame it froze, so each frame is first checked whole:
+// every lit pixel within 2/255 of the float64 reference, every emitter pixel its emission colour,
+// every background pixel the clear colour; only then is it compared with, or written as, a golden.
 // The tolerance is in playwright.config.ts, with its justification.
 
 import { expect, test, type Page } from '@playwright/test';
@@ -15,6 +16,9 @@ async function expectFrameMatchesReference(ghostlight: GhostlightPage, label: st
   console.log(describeComparison(label, result));
   expect(result.compared).toBeGreaterThan(10_000);
   expect(result.worst, describeComparison(label, result)).toBeLessThanOrEqual(2);
+  // Every other pixel too (emitters and background), so the golden freezes a frame checked whole.
+  expect(result.compared + result.unlitCompared).toBe(frame.width * frame.height);
+  expect(result.unlitWorst, describeComparison(label, result)).toBeLessThanOrEqual(2);
 }
 
 const canvas = (page: Page) => page.locator('canvas.ghostlight-canvas');

@@ -4,6 +4,7 @@
 // bytes an RGBA8 canvas stores. The vertex stage (to_light = light − P) is checked on its own.
 
 import { safeLength, shadeFragment, toDisplayByte, type Vec3 } from '../../src/lighting/model';
+import { PROBE_KIND } from '../../src/app/probeLabels';
 import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/app/instruments';
 
 export interface PixelComparison {
@@ -21,15 +22,21 @@ export interface PixelComparison {
   referenceBytes: Int16Array;
   /** worstVertexStageError of the probe. */
   vertexStageError: number;
+  /** Emitter and background pixels, held to their own colour and the clear colour. */
+  unlitCompared: number;
+  unlitWorst: number;
 }
 
 function vectorAt(values: readonly number[], pixel: number): Vec3 {
   return [values[pixel * 4]!, values[pixel * 4 + 1]!, values[pixel * 4 + 2]!];
 }
 
+const kindAt = (probe: SurfaceProbeReadback, pixel: number): number => probe.normal[pixel * 4 + 3]!;
+
+/** The reference's unclamped intensity where a lit object was drawn; null elsewhere. */
 export function referenceAt(probe: SurfaceProbeReadback, inputs: ShadingInputsReadback, pixel: number): Vec3 | null {
+  if (kindAt(probe, pixel) !== PROBE_KIND.lit) return null;
   const entity = probe.toCameraAndEntity[pixel * 4 + 3]!;
-  if (entity < 0) return null;
   const material = inputs.materials[entity];
   if (!material) throw new Error(`probe names entity ${entity}, which has no material in the shading inputs`);
   if (probe.toLight.length !== inputs.lights.length) {
@@ -52,7 +59,7 @@ export function referenceAt(probe: SurfaceProbeReadback, inputs: ShadingInputsRe
 export function worstVertexStageError(probe: SurfaceProbeReadback, inputs: ShadingInputsReadback): number {
   let worst = 0;
   for (let pixel = 0; pixel < probe.width * probe.height; pixel++) {
-    if (probe.toCameraAndEntity[pixel * 4 + 3]! < 0) continue;
+    if (kindAt(probe, pixel) !== PROBE_KIND.lit) continue;
     const toCamera = vectorAt(probe.toCameraAndEntity, pixel);
     const point: Vec3 = [inputs.camera[0] - toCamera[0], inputs.camera[1] - toCamera[1], inputs.camera[2] - toCamera[2]];
     inputs.lights.forEach((light, slot) => {
@@ -77,9 +84,21 @@ export function compareToReference(frame: PixelReadback, probe: SurfaceProbeRead
   let compared = 0;
   let worst = 0;
   let worstAt: PixelComparison['worstAt'] = null;
+  let unlitCompared = 0;
+  let unlitWorst = 0;
   for (let pixel = 0; pixel < pixels; pixel++) {
     const intensity = referenceAt(probe, inputs, pixel);
-    if (!intensity) continue;
+    if (!intensity) {
+      const kind = kindAt(probe, pixel);
+      const entity = probe.toCameraAndEntity[pixel * 4 + 3]!;
+      const expected = kind === PROBE_KIND.emitter ? inputs.emissive[entity] : inputs.clearColor;
+      if (!expected) throw new Error(`probe marks pixel ${pixel} as drawn by emitter ${entity}, which the shading inputs do not know`);
+      unlitCompared++;
+      for (let channel = 0; channel < 3; channel++) {
+        unlitWorst = Math.max(unlitWorst, Math.abs(frame.rgba[pixel * 4 + channel]! - toDisplayByte(expected[channel]!)));
+      }
+      continue;
+    }
     compared++;
     for (let channel = 0; channel < 3; channel++) {
       const reference = toDisplayByte(intensity[channel]!);
@@ -95,7 +114,10 @@ export function compareToReference(frame: PixelReadback, probe: SurfaceProbeRead
       }
     }
   }
-  return { compared, worst, worstAt, histogram, referenceIntensity, referenceBytes, vertexStageError: worstVertexStageError(probe, inputs) };
+  return {
+    compared, worst, worstAt, histogram, referenceIntensity, referenceBytes,
+    vertexStageError: worstVertexStageError(probe, inputs), unlitCompared, unlitWorst,
+  };
 }
 
 /** Values of a float frame that are NaN or ±Infinity, with the first few pixel positions. */
@@ -153,5 +175,5 @@ export function describeComparison(label: string, result: PixelComparison): stri
   const at = result.worstAt;
   const where = at ? ` at (${at.x}, ${at.y}) channel ${'RGB'[at.channel]} on "${at.entity}": GPU ${at.gpu}, reference ${at.reference}` : '';
   const [exact, one, two, more] = result.histogram;
-  return `${label}: ${result.compared} pixels compared, worst error ${result.worst}/255${where}; channel errors 0: ${exact}, 1: ${one}, 2: ${two}, >2: ${more}; vertex stage within ${result.vertexStageError.toExponential(1)}`;
+  return `${label}: ${result.compared} pixels compared, worst error ${result.worst}/255${where}; channel errors 0: ${exact}, 1: ${one}, 2: ${two}, >2: ${more}; vertex stage within ${result.vertexStageError.toExponential(1)}; ${result.unlitCompared} emitter/background pixels, worst ${result.unlitWorst}/255`;
 }

@@ -14,10 +14,9 @@ import { buildProgram, type LinkedProgram } from '../render/program';
 import { REQUIRED_UNIFORMS, targetHeight, targetWidth, type Renderer } from '../render/renderer';
 import { createFloatTarget, deleteTarget, readFloatAttachment, type RenderTarget } from '../render/renderTarget';
 import { PROGRAM_SOURCES } from '../render/shaderSources';
+import { PROBE_BACKGROUND, PROBE_KIND } from './probeLabels';
 
-/** Entity value the probe writes for background pixels and for emitters (drawn unlit). */
-export const PROBE_BACKGROUND = -1;
-export const PROBE_EMITTER = -2;
+export { PROBE_BACKGROUND, PROBE_KIND };
 
 export interface PixelReadback {
   width: number;
@@ -29,9 +28,9 @@ export interface PixelReadback {
 export interface SurfaceProbeReadback {
   width: number;
   height: number;
-  /** Per pixel: the interpolated to_camera (x, y, z) and the entity drawn there (or PROBE_*). */
+  /** Per pixel: the interpolated to_camera (x, y, z) and the entity drawn there (or PROBE_BACKGROUND). */
   toCameraAndEntity: number[];
-  /** Per pixel: the interpolated normal (x, y, z), not renormalised, and 1. */
+  /** Per pixel: the interpolated normal (x, y, z), not renormalised, and the PROBE_KIND. */
   normal: number[];
   /** Per uploaded light slot, per pixel: the interpolated to_light (x, y, z) and 1. */
   toLight: number[][];
@@ -44,6 +43,12 @@ export interface ShadingInputsReadback {
   lights: ReferenceLight[];
   materials: Record<number, ReferenceMaterial>;
   names: Record<number, string>;
+  /** Each emitter's colour (drawn unlit). */
+  emissive: Record<number, Vec3>;
+  /** The colour of pixels nothing is drawn on. */
+  clearColor: Vec3;
+  /** Each lit entity's Transformation: position, rotation (quaternion x, y, z, w) and scale. */
+  transformations: Record<number, { position: Vec3; rotation: [number, number, number, number]; scale: Vec3 }>;
   droppedLights: number;
 }
 
@@ -61,6 +66,7 @@ export interface Instruments {
   glErrors(): string[];
 }
 
+// Keyed weakly by renderer: a destroyed renderer's context is lost, and the program goes with it.
 const probePrograms = new WeakMap<Renderer, LinkedProgram>();
 
 function requireRenderer(world: GhostlightWorld): Renderer {
@@ -99,13 +105,14 @@ function drawProbePass(world: GhostlightWorld, renderer: Renderer, probe: Linked
   gl.uniform1i(probe.uniforms.probe_slot, slot);
   const { MeshRef } = world.components;
   // Emitters are drawn too, so they hide what they hide in the real frame.
-  for (const [entities, label] of [
-    [world.queries.litDrawables(), null],
-    [world.queries.emissiveDrawables(), PROBE_EMITTER],
+  for (const [entities, kind] of [
+    [world.queries.litDrawables(), PROBE_KIND.lit],
+    [world.queries.emissiveDrawables(), PROBE_KIND.emitter],
   ] as const) {
+    gl.uniform1f(probe.uniforms.probe_kind, kind);
     for (const eid of entities) {
       uploadObjectTransform(gl, probe, world, eid);
-      gl.uniform1f(probe.uniforms.probe_entity, label ?? eid);
+      gl.uniform1f(probe.uniforms.probe_entity, eid);
       drawMesh(gl, renderer.meshes[MeshRef.mesh[eid]!]!);
     }
   }
@@ -167,7 +174,7 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
     shadingInputs() {
       const world = currentWorld();
       const setup = world.lightSetup;
-      const { ObjectMaterial, Name } = world.components;
+      const { ObjectMaterial, Name, Transformation, Emissive } = world.components;
       const lights: ReferenceLight[] = [];
       for (let i = 0; i < setup.count; i++) {
         lights.push({
@@ -178,7 +185,14 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
       }
       const materials: Record<number, ReferenceMaterial> = {};
       const names: Record<number, string> = {};
+      const transformations: ShadingInputsReadback['transformations'] = {};
       for (const eid of world.queries.litDrawables()) {
+        const rotation = Transformation.rotation[eid]!;
+        transformations[eid] = {
+          position: vec3Of(Transformation.position[eid]!),
+          rotation: [rotation[0]!, rotation[1]!, rotation[2]!, rotation[3]!],
+          scale: vec3Of(Transformation.scale[eid]!),
+        };
         materials[eid] = {
           diffuse: vec3Of(ObjectMaterial.diffuse[eid]!),
           specular: vec3Of(ObjectMaterial.specular[eid]!),
@@ -187,12 +201,20 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
         };
         names[eid] = Name[eid] ?? '';
       }
+      const emissive: Record<number, Vec3> = {};
+      for (const eid of world.queries.emissiveDrawables()) {
+        emissive[eid] = vec3Of(Emissive.color[eid]!);
+        names[eid] = Name[eid] ?? '';
+      }
       return {
         camera: vec3Of(world.view.cameraPosition),
+        emissive,
+        clearColor: vec3Of(world.clearColor),
         globalAmbient: vec3Of(world.globalAmbient),
         lights,
         materials,
         names,
+        transformations,
         droppedLights: setup.dropped,
       };
     },

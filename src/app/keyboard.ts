@@ -9,14 +9,17 @@ export const KEY_BINDINGS: Readonly<Record<string, Action>> = {
   ArrowLeft: 'left', KeyA: 'left',
   ArrowRight: 'right', KeyD: 'right',
   KeyE: 'up', Space: 'up',
-  KeyQ: 'down', ShiftLeft: 'down',
+  KeyQ: 'down', ShiftLeft: 'down', ShiftRight: 'down',
   KeyC: 'toggleCamera',
 };
 
 /** Listens on `target` until the returned function is called. */
 export function attachKeyboard(target: EventTarget, input: Input): () => void {
   const onDown = (event: Event): void => {
-    const action = KEY_BINDINGS[(event as KeyboardEvent).code];
+    const key = event as KeyboardEvent;
+    // Ctrl/Cmd/Alt combinations belong to the browser and the page (Ctrl+S, Ctrl+D, ...).
+    if (key.ctrlKey || key.metaKey || key.altKey) return;
+    const action = KEY_BINDINGS[key.code];
     if (!action) return;
     event.preventDefault();
     pressAction(input, action);

@@ -72,6 +72,14 @@ function checkOptions(options: GhostlightOptions): void {
   if (options.maxPixelRatio !== undefined && !(options.maxPixelRatio >= 0.25 && options.maxPixelRatio <= 8)) {
     fail('maxPixelRatio', `is ${options.maxPixelRatio}; expected a number from 0.25 to 8`);
   }
+  for (const flag of ['deterministic', 'antialias'] as const) {
+    if (options[flag] !== undefined && typeof options[flag] !== 'boolean') fail(flag, `is ${JSON.stringify(options[flag])}; expected true or false`);
+  }
+  if (options.onError !== undefined && typeof options.onError !== 'function') fail('onError', 'is not a function');
+  const target = options.keyboardTarget;
+  if (target !== undefined && typeof (target as EventTarget | null)?.addEventListener !== 'function') {
+    fail('keyboardTarget', `is ${String(target)}; expected an EventTarget such as window or an element`);
+  }
 }
 
 export function mountGhostlight(container: HTMLElement, options: GhostlightOptions = {}): GhostlightInstance {
@@ -84,6 +92,8 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   const fixedStep = options.fixedStep ?? 1 / 60;
   const sizing = { ...(options.size ? { fixed: options.size } : {}), maxPixelRatio: options.maxPixelRatio ?? 2 };
 
+  // The error panel covers the container, which needs a positioned box for that; put back on destroy.
+  const originalPosition = container.style.position;
   if (getComputedStyle(container).position === 'static') container.style.position = 'relative';
   const canvas = document.createElement('canvas');
   canvas.className = 'ghostlight-canvas';
@@ -95,6 +105,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     showErrorPanel(container, error);
     throw error;
   };
+  const clearErrorPanel = (): void => container.querySelector('.ghostlight-error')?.remove();
 
   let renderer: Renderer;
   try {
@@ -144,6 +155,11 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   };
   canvas.addEventListener('webglcontextlost', onContextLost);
 
+  let destroyed = false;
+  const refuseIfDestroyed = (call: string): void => {
+    if (destroyed) throw new Error(`${call}: this Ghostlight instance was destroyed; mount a new one`);
+  };
+
   const instance: GhostlightInstance = {
     canvas,
     get world() {
@@ -151,12 +167,14 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     },
     deterministic,
     step(frames = 1) {
+      refuseIfDestroyed('step');
       if (!(Number.isInteger(frames) && frames >= 0)) {
         throw new GhostlightInputError(`step: frames is ${frames}; expected a whole number >= 0`);
       }
       for (let i = 0; i < frames; i++) runFrame(world, fixedStep);
     },
     start() {
+      refuseIfDestroyed('start');
       if (deterministic) throw new Error('start: deterministic mode advances only by step(n)');
       if (!stopLoop) stopLoop = startFrameLoop((delta) => runFrame(world, delta), onFrameError);
     },
@@ -165,20 +183,29 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       stopLoop = null;
     },
     loadScene(scene) {
+      refuseIfDestroyed('loadScene');
       const next = buildWorld(scene);
       detachInput();
       detachInput = attachKeyboard(options.keyboardTarget ?? canvas, next.input);
       world = next;
       resize();
+      // A scene that loaded runs again: whatever stopped the last one no longer stands.
+      clearErrorPanel();
     },
     instruments: deterministic ? createInstruments(() => world) : null,
     destroy() {
+      if (destroyed) return;
+      destroyed = true;
       instance.stop();
       detachInput();
       unwatchSize();
       canvas.removeEventListener('webglcontextlost', onContextLost);
       destroyRenderer(renderer);
+      // Browsers keep only a few contexts alive; give this one back now rather than at GC.
+      renderer.gl.getExtension('WEBGL_lose_context')?.loseContext();
       canvas.remove();
+      clearErrorPanel();
+      container.style.position = originalPosition;
     },
   };
   return instance;

@@ -39,7 +39,8 @@ export function optionsFromUrl(search: string): GhostlightOptions {
   const size = params.get('size');
   if (size !== null) {
     const match = /^(\d{1,4})x(\d{1,4})$/.exec(size);
-    if (!match || Number(match[1]) < 1 || Number(match[2]) < 1) throw flagError('size', size, 'WIDTHxHEIGHT in pixels, like 160x120');
+    const valid = (side: string | undefined): boolean => Number(side) >= 1 && Number(side) <= 8192;
+    if (!match || !valid(match[1]) || !valid(match[2])) throw flagError('size', size, 'WIDTHxHEIGHT in pixels (1 to 8192 each), like 160x120');
     options.size = { width: Number(match[1]), height: Number(match[2]) };
   }
   return options;

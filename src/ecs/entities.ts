@@ -4,7 +4,8 @@
 
 import { addComponent, addEntity, hasComponent } from 'bitecs';
 import { mat3, mat4, quat, vec3 } from 'gl-matrix';
-import { checkAttenuation, checkColor, checkGpuNumber, checkShininess, checkVec3, describeEntity, GhostlightInputError } from '../lighting/validate';
+import { checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkShininess, checkVec3, describeEntity, GhostlightInputError } from '../lighting/validate';
+import { MAX_SCALE, MIN_SCALE } from '../lighting/limits';
 import type { Vec3 } from '../lighting/model';
 import type { GhostlightWorld } from './world';
 
@@ -40,20 +41,21 @@ export interface TransformationValues {
 
 export function setTransformation(world: GhostlightWorld, eid: number, values: TransformationValues): void {
   const at = where(world, eid, 'Transformation');
-  const position = checkVec3(at, 'position', values.position);
+  const position = checkPosition(at, 'position', values.position);
   const rotation = checkVec3(at, 'rotation', values.rotation ?? [0, 0, 0]);
   const scaleValue = values.scale ?? 1;
   const scale: Vec3 = typeof scaleValue === 'number' ? [scaleValue, scaleValue, scaleValue] : checkVec3(at, 'scale', scaleValue);
-  scale.forEach((s, k) => positive(at, `scale[${k}]`, s));
+  scale.forEach((s, k) => {
+    // Its inverse is the normal matrix: both must stay well inside float32.
+    if (!(s >= MIN_SCALE && s <= MAX_SCALE)) {
+      throw new GhostlightInputError(`${at}: scale[${k}] is ${s}; expected a number from ${MIN_SCALE} to ${MAX_SCALE}`);
+    }
+  });
   const c = world.components;
   ensure(world, eid, c.Transformation, () => {
     c.Transformation.position[eid] = vec3.create();
     c.Transformation.rotation[eid] = quat.create();
     c.Transformation.scale[eid] = vec3.create();
-  });
-  ensure(world, eid, c.TransformationMatrix, () => {
-    c.TransformationMatrix.model[eid] = mat4.create();
-    c.TransformationMatrix.normal[eid] = mat3.create();
   });
   vec3.set(c.Transformation.position[eid]!, ...position);
   quat.fromEuler(c.Transformation.rotation[eid]!, ...rotation);
@@ -117,18 +119,24 @@ export function setEmissive(world: GhostlightWorld, eid: number, color: Vec3): v
   vec3.set(emissive.color[eid]!, ...checked);
 }
 
+/** Something drawn: a mesh, and the matrices BuildTransformationMatrix keeps for it. */
 export function setMesh(world: GhostlightWorld, eid: number, mesh: number): void {
+  const at = where(world, eid, 'MeshRef');
   if (!Number.isInteger(mesh) || mesh < 0 || mesh >= world.meshes.geometries.length) {
-    throw new GhostlightInputError(
-      `${where(world, eid, 'MeshRef')}: mesh is ${mesh}; expected an index below ${world.meshes.geometries.length} into the mesh library`,
-    );
+    throw new GhostlightInputError(`${at}: mesh is ${mesh}; expected an index below ${world.meshes.geometries.length} into the mesh library`);
   }
-  ensure(world, eid, world.components.MeshRef, () => {});
-  world.components.MeshRef.mesh[eid] = mesh;
+  const c = world.components;
+  if (!hasComponent(world, eid, c.Transformation)) throw new GhostlightInputError(`${at}: needs a Transformation first, to be drawn somewhere`);
+  ensure(world, eid, c.TransformationMatrix, () => {
+    c.TransformationMatrix.model[eid] = mat4.create();
+    c.TransformationMatrix.normal[eid] = mat3.create();
+  });
+  ensure(world, eid, c.MeshRef, () => {});
+  c.MeshRef.mesh[eid] = mesh;
 }
 
 export function setVelocity(world: GhostlightWorld, eid: number, velocity: Vec3): void {
-  const checked = checkVec3(where(world, eid, 'Velocity'), 'linear', velocity);
+  const checked = checkPosition(where(world, eid, 'Velocity'), 'linear', velocity);
   const v = world.components.Velocity;
   ensure(world, eid, v, () => (v.linear[eid] = vec3.create()));
   vec3.set(v.linear[eid]!, ...checked);

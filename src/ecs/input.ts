@@ -3,8 +3,6 @@
 
 export type Action = 'forward' | 'back' | 'left' | 'right' | 'up' | 'down' | 'toggleCamera';
 
-export const ACTIONS: readonly Action[] = ['forward', 'back', 'left', 'right', 'up', 'down', 'toggleCamera'];
-
 export interface Input {
   /** Actions held down now. */
   readonly held: Set<Action>;

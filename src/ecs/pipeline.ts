@@ -40,19 +40,36 @@ export const DRAW: readonly PipelineStep[] = [
 
 export const PIPELINE: readonly PipelineStep[] = [...SIMULATION, ...DRAW];
 
-/** Runs one frame that advances time by `delta` seconds. */
+function refuseIfStopped(world: GhostlightWorld): void {
+  if (world.failure) {
+    throw new Error(`this world stopped at frame ${world.time.frame} (${world.failure.message}); load a new scene to go on`);
+  }
+}
+
+/**
+ * Runs one frame that advances time by `delta` seconds. A step that throws leaves the frame half
+ * done, so the world is marked stopped rather than run on from a state no frame ever finished.
+ */
 export function runFrame(world: GhostlightWorld, delta: number, steps: readonly PipelineStep[] = PIPELINE): void {
   if (!(delta >= 0) || !Number.isFinite(delta)) {
     throw new RangeError(`frame time step is ${delta}; expected a finite number of seconds >= 0`);
   }
+  refuseIfStopped(world);
   world.time.delta = delta;
-  for (const step of steps) step.run(world);
+  try {
+    for (const step of steps) step.run(world);
+  } catch (error) {
+    world.failure = error instanceof Error ? error : new Error(String(error));
+    throw error;
+  } finally {
+    world.input.pressed.clear();
+  }
   world.time.elapsed += delta;
   world.time.frame++;
-  world.input.pressed.clear();
 }
 
 /** Draws the current state again without advancing it (into whatever target the renderer has). */
 export function redraw(world: GhostlightWorld): void {
+  refuseIfStopped(world);
   for (const step of DRAW) step.run(world);
 }

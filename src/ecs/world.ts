@@ -66,6 +66,8 @@ export interface Resources {
   meshes: MeshLibrary;
   /** Null for a world simulated without drawing (unit tests, servers). */
   renderer: Renderer | null;
+  /** The error that stopped a frame part-way; such a world runs no further frames. */
+  failure: Error | null;
 }
 
 export type GhostlightWorld = World<Resources>;
@@ -96,6 +98,7 @@ export function createGhostlightWorld(options: WorldOptions): GhostlightWorld {
     cameras: { active: -1, follow: -1, free: -1 },
     meshes: createMeshLibrary(),
     renderer: null,
+    failure: null,
   });
   world.queries = createQueries(world, components);
   return world;

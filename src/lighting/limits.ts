@@ -1,4 +1,5 @@
-// The fixed sizes the shaders are compiled with; the one place they are written down.
+// The fixed sizes the shaders are compiled with, and the ranges inputs are held to so that no
+// product in the shaders can overflow float32; the one place they are written down.
 
 /** The seed's MAX_LIGHT_COUNT: the static loop end of both shader stages (emitted as a #define). */
 export const MAX_LIGHT_COUNT = 8;
@@ -19,3 +20,21 @@ export const UINT32_MAX = 0xffffffff;
  * colour jump when rounding moves a grazing light across the surface's plane.
  */
 export const SPECULAR_FADE_SLOPE = 8;
+
+/**
+ * The largest colour channel (light colours, material diffuse/specular/ambient, emission). With
+ * attFactor >= MIN_ATT_FACTOR, one light adds at most MAX_COLOR² / MIN_ATT_FACTOR = 1e18 per
+ * channel, and eight of them stay far inside float32, so no product becomes Infinity (and no
+ * Infinity · 0 becomes NaN).
+ */
+export const MAX_COLOR = 1e6;
+
+/** The smallest attFactor any attenuation may reach for d >= 0 (a light at most 1e6× its colour). */
+export const MIN_ATT_FACTOR = 1e-6;
+
+/** Largest |coordinate| of a position: just above the 1e19 distances the lighting is tested over. */
+export const MAX_COORDINATE = 1e20;
+
+/** Scale per axis, so that the normal matrix (the inverse scale) stays well inside float32. */
+export const MIN_SCALE = 1e-6;
+export const MAX_SCALE = 1e6;

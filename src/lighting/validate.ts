@@ -1,7 +1,7 @@
 // Checks lighting values at the API boundary, before they can reach a component or the GPU.
 // Every error says which entity and field, what was wrong, and what would be right.
 
-import { FLOAT32_MAX, FLOAT32_MIN_NORMAL, UINT32_MAX } from './limits';
+import { FLOAT32_MAX, FLOAT32_MIN_NORMAL, MAX_COLOR, MAX_COORDINATE, MIN_ATT_FACTOR, UINT32_MAX } from './limits';
 import type { Vec3 } from './model';
 
 export class GhostlightInputError extends Error {
@@ -45,13 +45,28 @@ function isVec3Like(value: unknown): value is ArrayLike<unknown> {
   );
 }
 
-/** A colour: three finite, non-negative numbers (over 1 is allowed: it over-saturates, as the seed says). */
+/**
+ * A colour: three numbers from 0 to MAX_COLOR (over 1 is allowed: it over-saturates, as the seed
+ * says; the cap keeps every product in the shader finite).
+ */
 export function checkColor(where: string, field: string, value: unknown): Vec3 {
   const color = checkVec3(where, field, value);
   color.forEach((channel, index) => {
     if (channel < 0) fail(where, `${field}[${index}]`, `is ${channel}; a colour must be >= 0`);
+    if (channel > MAX_COLOR) fail(where, `${field}[${index}]`, `is ${channel}; a colour channel must be <= ${MAX_COLOR}`);
   });
   return color;
+}
+
+/** A position: three numbers of magnitude up to MAX_COORDINATE (1e20). */
+export function checkPosition(where: string, field: string, value: unknown): Vec3 {
+  const position = checkVec3(where, field, value);
+  position.forEach((coordinate, index) => {
+    if (Math.abs(coordinate) > MAX_COORDINATE) {
+      fail(where, `${field}[${index}]`, `is ${coordinate}; expected a coordinate from -${MAX_COORDINATE} to ${MAX_COORDINATE}`);
+    }
+  });
+  return position;
 }
 
 /** The seed's shininess: a GLSL uint, so a whole number from 0 to 2^32 - 1. */
@@ -82,31 +97,61 @@ export function attFactorMinimum(attenuation: Vec3): { minimum: number; at: numb
  */
 export const ATT_FACTOR_RELATIVE_MARGIN = 1e-5;
 
+/** The attenuation as the GPU holds it: rounded to float32, subnormals flushed to zero. */
+export function attenuationOnGpu(attenuation: ArrayLike<number>): Vec3 {
+  return [flushToGpu(attenuation[0]!), flushToGpu(attenuation[1]!), flushToGpu(attenuation[2]!)];
+}
+
+/** MIN_ATT_FACTOR as float32 holds it, so that 1e-6 itself (9.99999997e-7 in float32) is allowed. */
+const MIN_ATT_FACTOR_ON_GPU = Math.fround(MIN_ATT_FACTOR);
+
+function flushToGpu(value: number): number {
+  const rounded = Math.fround(value);
+  return Math.abs(rounded) < FLOAT32_MIN_NORMAL ? 0 : rounded;
+}
+
+/**
+ * Whether attFactor stays >= MIN_ATT_FACTOR for every d >= 0, with the float32 margin, as the GPU
+ * evaluates it (the same cases as attFactorMinimum). Numbers only, no allocation: cheap enough to
+ * recheck every light every frame. False for NaN.
+ */
+export function isAttenuationSafe(attenuation: ArrayLike<number>): boolean {
+  const x = flushToGpu(attenuation[0]!);
+  const y = flushToGpu(attenuation[1]!);
+  const z = flushToGpu(attenuation[2]!);
+  if (!(x >= 0) || !(Math.abs(y) <= FLOAT32_MAX) || !(Math.abs(z) <= FLOAT32_MAX)) return false;
+  if (y >= 0) return z >= MIN_ATT_FACTOR_ON_GPU;
+  if (x === 0) return false;
+  const minimum = z - (y * y) / (4 * x);
+  return minimum >= MIN_ATT_FACTOR_ON_GPU && minimum >= ATT_FACTOR_RELATIVE_MARGIN * ((3 * y * y) / (4 * x) + Math.abs(z));
+}
+
 /**
  * Attenuation (x, y, z): attFactor = x·d² + y·d + z divides the light, so it must stay positive for
- * every distance d >= 0, with a margin that float32 cannot round away.
+ * every distance d >= 0, as the GPU computes it (float32, with a margin rounding cannot take away),
+ * and at least MIN_ATT_FACTOR so no light is more than a million times its colour.
  */
 export function checkAttenuation(where: string, value: unknown): Vec3 {
   const attenuation = checkVec3(where, 'attenuation', value);
+  if (isAttenuationSafe(attenuation)) return attenuation;
   const [x, y, z] = attenuation;
   const expected =
     'expected attFactor = x·d² + y·d + z > 0 for every d >= 0: z > 0, x >= 0, and y >= 0 or y² < 4·x·z ' +
     '(the seed uses (0, 0, 1), (1, 0, 1), (3, 5, 1))';
-  const { minimum, at, termSize } = attFactorMinimum(attenuation);
   const formula = `attFactor = ${x}·d² + ${y}·d + ${z}`;
-  if (!Number.isFinite(minimum)) {
-    fail(where, 'attenuation', `is (${x}, ${y}, ${z}): ${formula} falls below 0 for large d; ${expected}`);
+  const exact = attFactorMinimum(attenuation);
+  const onGpu = attFactorMinimum(attenuationOnGpu(attenuation));
+  const prefix = `is (${x}, ${y}, ${z}): ${formula}`;
+  if (!Number.isFinite(exact.minimum)) fail(where, 'attenuation', `${prefix} falls below 0 for large d; ${expected}`);
+  if (exact.minimum <= 0) fail(where, 'attenuation', `${prefix} reaches ${exact.minimum} at d = ${exact.at}; ${expected}`);
+  if (!Number.isFinite(onGpu.minimum) || onGpu.minimum <= 0) {
+    const [gx, gy, gz] = attenuationOnGpu(attenuation);
+    fail(where, 'attenuation', `${prefix} becomes (${gx}, ${gy}, ${gz}) in float32 on the GPU, which reaches 0 or below; ${expected}`);
   }
-  if (minimum <= 0) {
-    fail(where, 'attenuation', `is (${x}, ${y}, ${z}): ${formula} reaches ${minimum} at d = ${at}; ${expected}`);
-  }
-  if (minimum < FLOAT32_MIN_NORMAL || minimum < ATT_FACTOR_RELATIVE_MARGIN * termSize) {
-    fail(
-      where,
-      'attenuation',
-      `is (${x}, ${y}, ${z}): ${formula} comes within ${minimum} of 0 at d = ${at}, too close for float32 ` +
-        `(keep its minimum above ${ATT_FACTOR_RELATIVE_MARGIN} of its terms' size and above ${FLOAT32_MIN_NORMAL}); ${expected}`,
-    );
-  }
-  return attenuation;
+  fail(
+    where,
+    'attenuation',
+    `${prefix} comes within ${onGpu.minimum} of 0 at d = ${onGpu.at}; keep its minimum at least ${MIN_ATT_FACTOR} ` +
+      `and above ${ATT_FACTOR_RELATIVE_MARGIN} of its terms' size there, so float32 cannot round it to 0; ${expected}`,
+  );
 }

@@ -22,10 +22,21 @@ export function createMeshLibrary(): MeshLibrary {
   return { geometries: [], byName: new Map() };
 }
 
-/** Adds a geometry (checked) and returns its id; a name already present returns the existing id. */
+/**
+ * Adds a geometry (checked) and returns its id. A name already present returns the existing id,
+ * provided the data is the same: one name never stands for two shapes.
+ */
 export function addGeometry(library: MeshLibrary, geometry: Geometry): number {
   const existing = library.byName.get(geometry.name);
-  if (existing !== undefined) return existing;
+  if (existing !== undefined) {
+    const known = library.geometries[existing]!;
+    const same = (a: ArrayLike<number>, b: ArrayLike<number>): boolean =>
+      a.length === b.length && Array.prototype.every.call(a, (value: number, index: number) => Object.is(value, b[index]));
+    if (!same(known.positions, geometry.positions) || !same(known.normals, geometry.normals) || !same(known.indices, geometry.indices)) {
+      throw new GhostlightInputError(`geometry "${geometry.name}": a different geometry already has this name; give each shape its own name`);
+    }
+    return existing;
+  }
   checkGeometry(geometry);
   library.geometries.push(geometry);
   library.byName.set(geometry.name, library.geometries.length - 1);

@@ -11,7 +11,7 @@ export interface GpuMesh {
 
 function uploadAttribute(gl: WebGL2RenderingContext, location: number, data: Float32Array): WebGLBuffer {
   const buffer = gl.createBuffer();
-  if (!buffer) throw new Error('the GL context could not create a buffer (context lost?)');
+  if (!buffer) throw new Error('could not create a vertex buffer');
   gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
   gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
   gl.enableVertexAttribArray(location);
@@ -21,19 +21,26 @@ function uploadAttribute(gl: WebGL2RenderingContext, location: number, data: Flo
 
 export function uploadGeometry(gl: WebGL2RenderingContext, geometry: Geometry): GpuMesh {
   const vertexArray = gl.createVertexArray();
-  const indexBuffer = gl.createBuffer();
-  if (!vertexArray || !indexBuffer) throw new Error(`geometry "${geometry.name}": the GL context could not create buffers (context lost?)`);
-  gl.bindVertexArray(vertexArray);
-  const buffers = [
-    uploadAttribute(gl, ATTRIBUTE_LOCATIONS.vertex_position, geometry.positions),
-    uploadAttribute(gl, ATTRIBUTE_LOCATIONS.vertex_normal, geometry.normals),
-    indexBuffer,
-  ];
-  gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indexBuffer);
-  gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, geometry.indices, gl.STATIC_DRAW);
-  gl.bindVertexArray(null);
-  gl.bindBuffer(gl.ARRAY_BUFFER, null);
-  return { vertexArray, indexCount: geometry.indices.length, buffers };
+  const buffers: WebGLBuffer[] = [];
+  try {
+    if (!vertexArray) throw new Error('could not create a vertex array');
+    gl.bindVertexArray(vertexArray);
+    buffers.push(uploadAttribute(gl, ATTRIBUTE_LOCATIONS.vertex_position, geometry.positions));
+    buffers.push(uploadAttribute(gl, ATTRIBUTE_LOCATIONS.vertex_normal, geometry.normals));
+    const indexBuffer = gl.createBuffer();
+    if (!indexBuffer) throw new Error('could not create an index buffer');
+    buffers.push(indexBuffer);
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indexBuffer);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, geometry.indices, gl.STATIC_DRAW);
+    return { vertexArray, indexCount: geometry.indices.length, buffers };
+  } catch (error) {
+    if (vertexArray) gl.deleteVertexArray(vertexArray);
+    for (const buffer of buffers) gl.deleteBuffer(buffer);
+    throw new Error(`geometry "${geometry.name}": upload failed (${error instanceof Error ? error.message : String(error)}; context lost?)`);
+  } finally {
+    gl.bindVertexArray(null);
+    gl.bindBuffer(gl.ARRAY_BUFFER, null);
+  }
 }
 
 export function drawMesh(gl: WebGL2RenderingContext, mesh: GpuMesh): void {

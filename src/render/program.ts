@@ -11,23 +11,14 @@ export class ShaderBuildError extends Error {
 /** Attribute slots shared by every program, so one vertex array object serves them all. */
 export const ATTRIBUTE_LOCATIONS = { vertex_position: 0, vertex_normal: 1 } as const;
 
-export type UniformName =
-  | 'model'
-  | 'normal_matrix'
-  | 'view_projection'
-  | 'light_position'
-  | 'light_count'
-  | 'camera_position'
-  | 'diffuse'
-  | 'specular'
-  | 'ambient'
-  | 'shininess'
-  | 'light_color'
-  | 'light_attenuation'
-  | 'global_ambient'
-  | 'emission'
-  | 'probe_entity'
-  | 'probe_slot';
+/** Every uniform name the renderer sets, in any program. */
+const ALL_UNIFORMS = [
+  'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'camera_position',
+  'diffuse', 'specular', 'ambient', 'shininess', 'light_color', 'light_attenuation', 'global_ambient',
+  'emission', 'probe_entity', 'probe_kind', 'probe_slot',
+] as const;
+
+export type UniformName = (typeof ALL_UNIFORMS)[number];
 
 export interface LinkedProgram {
   readonly name: string;
@@ -36,11 +27,6 @@ export interface LinkedProgram {
   readonly uniforms: Readonly<Record<UniformName, WebGLUniformLocation | null>>;
 }
 
-const ALL_UNIFORMS: readonly UniformName[] = [
-  'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'camera_position',
-  'diffuse', 'specular', 'ambient', 'shininess', 'light_color', 'light_attenuation', 'global_ambient',
-  'emission', 'probe_entity', 'probe_slot',
-];
 
 function compileStage(gl: WebGL2RenderingContext, programName: string, shader: ComposedShader): WebGLShader {
   const handle = gl.createShader(shader.stage === 'vertex' ? gl.VERTEX_SHADER : gl.FRAGMENT_SHADER);
@@ -61,9 +47,19 @@ export function buildProgram(
   requiredUniforms: readonly UniformName[],
 ): LinkedProgram {
   const vertex = compileStage(gl, source.name, source.vertex);
-  const fragment = compileStage(gl, source.name, source.fragment);
+  let fragment: WebGLShader;
+  try {
+    fragment = compileStage(gl, source.name, source.fragment);
+  } catch (error) {
+    gl.deleteShader(vertex);
+    throw error;
+  }
   const program = gl.createProgram();
-  if (!program) throw new ShaderBuildError(`${source.name} program: the GL context could not create a program (context lost?)`);
+  if (!program) {
+    gl.deleteShader(vertex);
+    gl.deleteShader(fragment);
+    throw new ShaderBuildError(`${source.name} program: the GL context could not create a program (context lost?)`);
+  }
   gl.attachShader(program, vertex);
   gl.attachShader(program, fragment);
   for (const [attribute, location] of Object.entries(ATTRIBUTE_LOCATIONS)) gl.bindAttribLocation(program, location, attribute);

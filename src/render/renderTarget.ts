@@ -15,32 +15,40 @@ export function createFloatTarget(gl: WebGL2RenderingContext, width: number, hei
   }
   const framebuffer = gl.createFramebuffer();
   const depth = gl.createRenderbuffer();
-  if (!framebuffer || !depth) throw new Error('the GL context could not create a framebuffer (context lost?)');
-  gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
   const colors: WebGLTexture[] = [];
-  const drawBuffers: number[] = [];
-  for (let i = 0; i < colorCount; i++) {
-    const texture = gl.createTexture();
-    if (!texture) throw new Error('the GL context could not create a texture (context lost?)');
-    gl.bindTexture(gl.TEXTURE_2D, texture);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, texture, 0);
-    colors.push(texture);
-    drawBuffers.push(gl.COLOR_ATTACHMENT0 + i);
+  const target = { framebuffer: framebuffer!, width, height, colors, depth: depth! };
+  try {
+    if (!framebuffer || !depth) throw new Error('the GL context could not create a framebuffer (context lost?)');
+    gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+    const drawBuffers: number[] = [];
+    for (let i = 0; i < colorCount; i++) {
+      const texture = gl.createTexture();
+      if (!texture) throw new Error('the GL context could not create a texture (context lost?)');
+      colors.push(texture);
+      gl.bindTexture(gl.TEXTURE_2D, texture);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D, texture, 0);
+      drawBuffers.push(gl.COLOR_ATTACHMENT0 + i);
+    }
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    gl.drawBuffers(drawBuffers);
+    const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+    if (status !== gl.FRAMEBUFFER_COMPLETE) {
+      throw new Error(`float framebuffer ${width}×${height} with ${colorCount} colour attachments is incomplete (status 0x${status.toString(16)})`);
+    }
+    return target;
+  } catch (error) {
+    deleteTarget(gl, target);
+    throw error;
+  } finally {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, null);
   }
-  gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-  gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
-  gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-  gl.drawBuffers(drawBuffers);
-  const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
-  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-  gl.bindTexture(gl.TEXTURE_2D, null);
-  if (status !== gl.FRAMEBUFFER_COMPLETE) {
-    throw new Error(`float framebuffer ${width}×${height} with ${colorCount} colour attachments is incomplete (status 0x${status.toString(16)})`);
-  }
-  return { framebuffer, width, height, colors, depth };
 }
 
 /** The RGBA floats of one colour attachment, bottom row first (GL's order). */

@@ -37,16 +37,21 @@ export const REQUIRED_UNIFORMS = {
     'diffuse', 'specular', 'ambient', 'shininess', 'light_color', 'light_attenuation', 'global_ambient',
   ],
   emissive: ['model', 'view_projection', 'emission'],
-  surfaceProbe: ['model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'camera_position', 'probe_entity', 'probe_slot'],
+  surfaceProbe: ['model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'camera_position', 'probe_entity', 'probe_kind', 'probe_slot'],
 } as const satisfies Record<keyof typeof PROGRAM_SOURCES, readonly UniformName[]>;
 
 export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptions): Renderer {
   const gl = createContext(canvas, { antialias: options.antialias });
   // Both programs are built now, never while playing.
-  const programs = {
-    lit: buildProgram(gl, PROGRAM_SOURCES.lit, REQUIRED_UNIFORMS.lit),
-    emissive: buildProgram(gl, PROGRAM_SOURCES.emissive, REQUIRED_UNIFORMS.emissive),
-  };
+  const lit = buildProgram(gl, PROGRAM_SOURCES.lit, REQUIRED_UNIFORMS.lit);
+  let emissive: LinkedProgram;
+  try {
+    emissive = buildProgram(gl, PROGRAM_SOURCES.emissive, REQUIRED_UNIFORMS.emissive);
+  } catch (error) {
+    gl.deleteProgram(lit.program);
+    throw error;
+  }
+  const programs = { lit, emissive };
   gl.enable(gl.DEPTH_TEST);
   gl.depthFunc(gl.LESS);
   gl.enable(gl.CULL_FACE);

@@ -35,12 +35,17 @@ export type ProgramName = 'lit' | 'emissive' | 'surfaceProbe';
 
 const PRELUDE_FILE = '(prelude)';
 
+/** A GLSL float literal with every digit of the value (8 becomes 8.0, 7.25 stays 7.25). */
+function glslFloat(value: number): string {
+  return Number.isInteger(value) ? value.toFixed(1) : String(value);
+}
+
 function prelude(): string {
   return [
     'precision highp float;',
     'precision highp int;',
     `#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}`,
-    `#define SPECULAR_FADE_SLOPE ${SPECULAR_FADE_SLOPE.toFixed(1)}`,
+    `#define SPECULAR_FADE_SLOPE ${glslFloat(SPECULAR_FADE_SLOPE)}`,
     '',
   ].join('\n');
 }

@@ -8,9 +8,34 @@ import {
 } from '../ecs/entities';
 import { addComponent } from 'bitecs';
 import type { GhostlightWorld } from '../ecs/world';
-import { checkColor, checkGpuNumber, checkVec3, GhostlightInputError } from '../lighting/validate';
+import { MAX_SCALE } from '../lighting/limits';
+import { checkColor, checkGpuNumber, checkPosition, GhostlightInputError } from '../lighting/validate';
 import { addGeometry, boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../render/geometry';
 import type { BuiltInMesh, CameraDescription, EntityDescription, SceneDescription } from './description';
+
+/** Refuses any field a description level does not know: a typo must not be dropped silently. */
+function checkFields(where: string, value: unknown, allowed: readonly string[]): void {
+  if (!value || typeof value !== 'object' || Array.isArray(value)) {
+    throw new GhostlightInputError(`${where}: is ${JSON.stringify(value)}; expected an object`);
+  }
+  for (const key of Object.keys(value)) {
+    if (!allowed.includes(key)) {
+      throw new GhostlightInputError(`${where}: unknown field "${key}"; expected one of ${allowed.join(', ')}`);
+    }
+  }
+}
+
+function checkFlag(where: string, field: string, value: unknown): boolean {
+  if (value === undefined) return false;
+  if (typeof value !== 'boolean') throw new GhostlightInputError(`${where}: ${field} is ${JSON.stringify(value)}; expected true or false`);
+  return value;
+}
+
+const SCENE_FIELDS = ['globalAmbient', 'clearColor', 'camera', 'ghostFlicker', 'entities'] as const;
+const ENTITY_FIELDS = [
+  'name', 'position', 'rotation', 'scale', 'mesh', 'material', 'emissive', 'light', 'velocity', 'collider', 'solid', 'player', 'ghost',
+] as const;
+const CAMERA_FIELDS = ['position', 'lookAt', 'fovY', 'near', 'far', 'follow'] as const;
 
 const BUILT_IN_MESHES: Record<BuiltInMesh, () => Geometry> = {
   box: boxGeometry,
@@ -22,6 +47,7 @@ export function spawnScene(world: GhostlightWorld, scene: SceneDescription): Map
   if (!scene || typeof scene !== 'object' || !Array.isArray(scene.entities)) {
     throw new GhostlightInputError('scene: expected an object with an "entities" array and a "camera"');
   }
+  checkFields('scene', scene, SCENE_FIELDS);
   if (scene.globalAmbient !== undefined) vec3.set(world.globalAmbient, ...checkColor('scene', 'globalAmbient', scene.globalAmbient));
   if (scene.clearColor !== undefined) vec3.set(world.clearColor, ...checkColor('scene', 'clearColor', scene.clearColor));
   applyGhostFlicker(world, scene.ghostFlicker);
@@ -33,33 +59,65 @@ export function spawnScene(world: GhostlightWorld, scene: SceneDescription): Map
       throw new GhostlightInputError(`scene.entities[${index}]: name is ${JSON.stringify(name)}; expected a non-empty string`);
     }
     if (byName.has(name)) throw new GhostlightInputError(`scene.entities[${index}]: name "${name}" is used twice; names must be unique`);
+    checkEntityFields(description);
     byName.set(name, spawnEntity(world, description));
   });
   spawnCameras(world, scene.camera, byName);
   return byName;
 }
 
+/** The shape of one entity description: known fields only, and combinations that can be drawn. */
+function checkEntityFields(description: EntityDescription): void {
+  const at = `entity "${description.name}"`;
+  checkFields(at, description, ENTITY_FIELDS);
+  const nested: Array<[keyof EntityDescription, readonly string[]]> = [
+    ['material', ['diffuse', 'specular', 'ambient', 'shininess']],
+    ['light', ['color', 'attenuation', 'enabled']],
+    ['collider', ['radius', 'bounce']],
+    ['player', ['speed', 'responsiveness']],
+  ];
+  for (const [field, allowed] of nested) {
+    if (description[field] !== undefined) checkFields(`${at}: ${field}`, description[field], allowed);
+  }
+  checkFlag(at, 'solid', description.solid);
+  checkFlag(at, 'ghost', description.ghost);
+  const looks = (description.material !== undefined ? 1 : 0) + (description.emissive !== undefined ? 1 : 0);
+  if (description.mesh !== undefined && looks !== 1) {
+    throw new GhostlightInputError(
+      `${at}: has a mesh and ${looks === 0 ? 'neither material nor emissive; nothing would draw it' : 'both material and emissive; give it one'}`,
+    );
+  }
+  if (description.mesh === undefined && looks > 0) {
+    throw new GhostlightInputError(`${at}: has ${description.material !== undefined ? 'a material' : 'an emissive colour'} but no mesh to show it on`);
+  }
+}
+
 function spawnEntity(world: GhostlightWorld, description: EntityDescription): number {
   const eid = createNamedEntity(world, description.name);
   setTransformation(world, eid, description);
-  if (description.mesh !== undefined) {
-    setMesh(world, eid, addGeometry(world.meshes, geometryOf(description)));
-    if (description.material === undefined && description.emissive === undefined) {
-      throw new GhostlightInputError(`entity "${description.name}": has a mesh but neither material nor emissive; nothing would draw it`);
-    }
-  }
+  if (description.mesh !== undefined) setMesh(world, eid, addGeometryOf(world, description));
   if (description.material) setMaterial(world, eid, description.material);
   if (description.emissive) setEmissive(world, eid, description.emissive);
   if (description.light) setLight(world, eid, description.light);
   if (description.velocity || description.collider || description.player) setVelocity(world, eid, description.velocity ?? [0, 0, 0]);
   if (description.collider) setCollider(world, eid, description.collider.radius, description.collider.bounce ?? false);
-  if (description.solid) setStaticCollider(world, eid, solidHalfExtents(world, eid, description));
+  if (description.solid === true) setStaticCollider(world, eid, solidHalfExtents(world, eid, description));
   if (description.player) {
     setPlayer(world, eid, description.player.speed);
     setSteering(world, eid, description.player.responsiveness ?? 10);
   }
-  if (description.ghost) setGhost(world, eid);
+  if (description.ghost === true) setGhost(world, eid);
   return eid;
+}
+
+function addGeometryOf(world: GhostlightWorld, description: EntityDescription): number {
+  const geometry = geometryOf(description);
+  try {
+    return addGeometry(world.meshes, geometry);
+  } catch (error) {
+    if (error instanceof GhostlightInputError) throw new GhostlightInputError(`entity "${description.name}": ${error.message}`);
+    throw error;
+  }
 }
 
 function geometryOf(description: EntityDescription): Geometry {
@@ -72,10 +130,19 @@ function geometryOf(description: EntityDescription): Geometry {
       if (!Array.isArray(mesh[field])) throw new GhostlightInputError(`${at}.${field} is not an array; expected numbers`);
     }
     if (typeof mesh.name !== 'string' || mesh.name === '') throw new GhostlightInputError(`${at}.name must be a non-empty string`);
+    checkFields(at, mesh, ['name', 'positions', 'normals', 'indices']);
     const badIndex = mesh.indices.findIndex((index) => !Number.isInteger(index) || index < 0 || index > 0xffff);
     if (badIndex >= 0) {
       throw new GhostlightInputError(`${at}.indices[${badIndex}] is ${mesh.indices[badIndex]}; expected a whole number from 0 to 65535`);
     }
+    // Checked before they become float32, so the message shows the value given.
+    mesh.positions.forEach((value, index) => {
+      const number = checkGpuNumber(at, `positions[${index}]`, value);
+      if (Math.abs(number) > MAX_SCALE) {
+        throw new GhostlightInputError(`${at}.positions[${index}] is ${number}; expected a coordinate from -${MAX_SCALE} to ${MAX_SCALE} (scale the entity instead)`);
+      }
+    });
+    mesh.normals.forEach((value, index) => checkGpuNumber(at, `normals[${index}]`, value));
     return {
       name: `custom:${mesh.name}`,
       positions: new Float32Array(mesh.positions),
@@ -107,6 +174,7 @@ function solidHalfExtents(world: GhostlightWorld, eid: number, description: Enti
 
 function applyGhostFlicker(world: GhostlightWorld, settings: SceneDescription['ghostFlicker']): void {
   if (!settings) return;
+  checkFields('scene.ghostFlicker', settings, ['budget', 'minInterval', 'maxInterval']);
   const flicker = world.ghostFlicker;
   const budget = checkGpuNumber('scene.ghostFlicker', 'budget', settings.budget ?? flicker.budget);
   const minInterval = checkGpuNumber('scene.ghostFlicker', 'minInterval', settings.minInterval ?? flicker.minInterval);
@@ -126,8 +194,9 @@ function spawnCameras(world: GhostlightWorld, description: CameraDescription, by
   if (!description || typeof description !== 'object') {
     throw new GhostlightInputError('scene.camera: missing; expected { position, lookAt, ... }');
   }
-  const position = checkVec3('scene.camera', 'position', description.position);
-  const lookAt = checkVec3('scene.camera', 'lookAt', description.lookAt);
+  checkFields('scene.camera', description, CAMERA_FIELDS);
+  const position = checkPosition('scene.camera', 'position', description.position);
+  const lookAt = checkPosition('scene.camera', 'lookAt', description.lookAt);
   const direction = vec3.subtract(vec3.create(), lookAt, position);
   const length = vec3.length(direction);
   if (!(length > 0)) throw new GhostlightInputError('scene.camera: lookAt equals position; expected a point to look toward');
@@ -146,6 +215,7 @@ function spawnCameras(world: GhostlightWorld, description: CameraDescription, by
 
   const follow = description.follow;
   if (!follow) return;
+  checkFields('scene.camera.follow', follow, ['target', 'distance', 'height', 'yaw', 'stiffness']);
   const target = byName.get(follow.target);
   if (target === undefined) {
     throw new GhostlightInputError(`scene.camera.follow: target "${follow.target}" is not an entity of this scene`);
@@ -155,7 +225,10 @@ function spawnCameras(world: GhostlightWorld, description: CameraDescription, by
   setCamera(world, eid, description);
   addComponent(world, eid, c.FollowCamera);
   c.FollowCamera.target[eid] = target;
-  c.FollowCamera.distance[eid] = checkGpuNumber('scene.camera.follow', 'distance', follow.distance);
+  const distance = checkGpuNumber('scene.camera.follow', 'distance', follow.distance);
+  // At distance 0 the camera sits on its target (or straight above it), with no view direction.
+  if (!(distance > 0)) throw new GhostlightInputError(`scene.camera.follow: distance is ${distance}; expected a number > 0`);
+  c.FollowCamera.distance[eid] = distance;
   c.FollowCamera.height[eid] = checkGpuNumber('scene.camera.follow', 'height', follow.height);
   c.FollowCamera.yaw[eid] = (checkGpuNumber('scene.camera.follow', 'yaw', follow.yaw ?? 0) * Math.PI) / 180;
   const stiffness = checkGpuNumber('scene.camera.follow', 'stiffness', follow.stiffness ?? 4);

@@ -1,9 +1,12 @@
 // Test instrument, paired with the lit vertex stage: writes, per pixel, exactly the interpolated
 // varyings the lit fragment stage receives (to_camera, the normal, and the to_light of slot
-// probe_slot) and which entity drew it, so the float64 reference can shade the very same inputs.
+// probe_slot), which entity drew it and whether lit or emissive, so the float64 reference can
+// shade the very same inputs.
 // Run once per uploaded light slot; needs float colour attachments.
 
 uniform float probe_entity;
+// What drew the pixel: 1 a lit object, 2 an emitter (unlit); the cleared background keeps 0.
+uniform float probe_kind;
 uniform int probe_slot;
 
 in vec3 to_light[MAX_LIGHT_COUNT];
@@ -16,7 +19,7 @@ layout(location = 2) out vec4 probe_to_light;
 
 void main() {
   probe_to_camera = vec4(to_camera, probe_entity);
-  probe_normal = vec4(normal, 1.0);
+  probe_normal = vec4(normal, probe_kind);
   // Picked with constant indices: the slot a uniform names, among the ones this frame wrote.
   vec3 selected = vec3(0.0);
   for (int i = 0; i < MAX_LIGHT_COUNT; ++i) {

@@ -94,8 +94,10 @@ describe('defaults', () => {
 
   it('setTransformation takes a uniform scale and Euler degrees applied x, then y, then z', () => {
     const world = createGhostlightWorld({ seed: 1 });
+    const box = addGeometry(world.meshes, boxGeometry());
     const eid = createNamedEntity(world, 'turned');
     setTransformation(world, eid, { position: [1, 2, 3], rotation: [90, 90, 0], scale: 2 });
+    setMesh(world, eid, box);
     expect(toArray(world.components.Transformation.scale[eid]!)).toEqual([2, 2, 2]);
     buildTransformationMatrixSystem(world);
     const model = world.components.TransformationMatrix.model[eid]!;
@@ -107,6 +109,7 @@ describe('defaults', () => {
     // With no rotation or scale given: identity rotation, scale 1.
     const plain = createNamedEntity(world, 'plain');
     setTransformation(world, plain, { position: [0, 0, 0] });
+    setMesh(world, plain, box);
     buildTransformationMatrixSystem(world);
     expect(toArray(world.components.TransformationMatrix.model[plain]!)).toEqual(toArray(mat4.create()));
   });
@@ -115,6 +118,7 @@ describe('defaults', () => {
     const world = createGhostlightWorld({ seed: 1 });
     const eid = createNamedEntity(world, 'squashed');
     setTransformation(world, eid, { position: [0, 0, 0], rotation: [0, 0, 45], scale: [4, 1, 1] });
+    setMesh(world, eid, addGeometry(world.meshes, boxGeometry()));
     buildTransformationMatrixSystem(world);
     const model = world.components.TransformationMatrix.model[eid]!;
     const normal = world.components.TransformationMatrix.normal[eid]!;
@@ -125,6 +129,39 @@ describe('defaults', () => {
     const n = vec3.transformMat3(vec3.create(), [1, 1, 0], normal);
     expect(Math.abs(vec3.dot(tangent, n))).toBeLessThan(1e-5);
     expect(vec3.length(n)).toBeGreaterThan(0);
+  });
+});
+
+describe('entity ranges that keep the shader finite', () => {
+  it('refuses scales outside [1e-6, 1e6], whose inverse (the normal matrix) would leave float32', () => {
+    const world = createGhostlightWorld({ seed: 1 });
+    const eid = createNamedEntity(world, 'speck');
+    for (const scale of [1e-39, 1e-7, 1e7]) {
+      expect(() => setTransformation(world, eid, { position: [0, 0, 0], scale })).toThrow(
+        `Transformation of entity ${eid} ("speck"): scale[0] is ${scale}; expected a number from 0.000001 to 1000000`,
+      );
+    }
+    expect(() => setTransformation(world, eid, { position: [0, 0, 0], scale: [1, 1e-6, 1e6] })).not.toThrow();
+  });
+
+  it('refuses positions beyond 1e20 and a mesh on an entity with no Transformation', () => {
+    const world = createGhostlightWorld({ seed: 1 });
+    const eid = createNamedEntity(world, 'far');
+    expect(() => setTransformation(world, eid, { position: [0, 2e20, 0] })).toThrow(
+      'position[1] is 200000000000000000000; expected a coordinate from -100000000000000000000 to 100000000000000000000',
+    );
+    expect(() => setMesh(world, eid, addGeometry(world.meshes, boxGeometry()))).toThrow(
+      `MeshRef of entity ${eid} ("far"): needs a Transformation first`,
+    );
+  });
+
+  it('BuildTransformationMatrix names the entity whose scale was written to 0 directly', () => {
+    const world = createGhostlightWorld({ seed: 1 });
+    const eid = createNamedEntity(world, 'flattened');
+    setTransformation(world, eid, { position: [0, 0, 0] });
+    setMesh(world, eid, addGeometry(world.meshes, boxGeometry()));
+    world.components.Transformation.scale[eid]![1] = 0;
+    expect(() => buildTransformationMatrixSystem(world)).toThrow(`Transformation of entity ${eid} ("flattened"): its matrix has no inverse`);
   });
 });
 

@@ -260,3 +260,25 @@ describe('UpdateLightSetup: values written directly into a Light', () => {
     expect(world.time.frame).toBe(0);
   });
 });
+
+describe('a frame stopped by a bad light', () => {
+  it('leaves the last good LightSetup whole and stops the world instead of running on half a frame', () => {
+    const world = createGhostlightWorld({ seed: 1 });
+    lamp(world, 'fine', [0, 1, 0], [1, 1, 1]);
+    const bad = lamp(world, 'lamp-2', [2, 1, 0], [0.5, 0.5, 0.5]);
+    runFrame(world, DT);
+    const before = { count: world.lightSetup.count, color: Array.from(world.lightSetup.color) };
+    expect(before.count).toBe(2);
+
+    world.components.Light.color[bad]![1] = Number.NaN;
+    world.input.pressed.add('toggleCamera');
+    expect(() => runFrame(world, DT)).toThrow(`Light of entity ${bad} ("lamp-2"): color[1] is NaN`);
+    expect({ count: world.lightSetup.count, color: Array.from(world.lightSetup.color) }).toEqual(before);
+    expect(world.input.pressed.size, 'a press is not seen again by the next frame').toBe(0);
+    expect(world.time.frame).toBe(1);
+
+    // Repairing the value does not revive a world that stopped part-way through a frame.
+    world.components.Light.color[bad]![1] = 0.5;
+    expect(() => runFrame(world, DT)).toThrow('this world stopped at frame 1');
+  });
+});

@@ -133,7 +133,11 @@ describe('checkColor', () => {
     expect(checkColor(WHERE, 'color', [0, 0, 0])).toEqual([0, 0, 0]);
     expect(checkColor(WHERE, 'color', [0.6, 0.3, 1.2])).toEqual([0.6, 0.3, 1.2]); // the player's light
     expect(checkColor(WHERE, 'color', [9, 1, 1])).toEqual([9, 1, 1]);
-    expect(checkColor(WHERE, 'color', [1e38, 2, 3])).toEqual([1e38, 2, 3]);
+    expect(checkColor(WHERE, 'color', [1e6, 2, 3])).toEqual([1e6, 2, 3]);
+  });
+
+  it('refuses channels above MAX_COLOR (1e6), where products in the shader could overflow', () => {
+    expect(errorOf(() => checkColor(WHERE, 'color', [1e38, 2, 3]))).toContain('color[0] is 1e+38; a colour channel must be <= 1000000');
   });
 
   it('still refuses non-finite channels', () => {
@@ -210,12 +214,31 @@ describe('checkAttenuation', () => {
     expect(handMinimum).toBeLessThan(ATT_FACTOR_RELATIVE_MARGIN * 4);
     const message = errorOf(() => checkAttenuation(WHERE, [1, y, 1]));
     expect(message).toContain(`${WHERE}: attenuation is (1, ${y}, 1)`);
-    expect(message).toContain('too close for float32');
-    expect(message).toContain('at d = 0.999999995');
+    // Math.fround(-1.99999999) is -2: on the GPU the curve touches 0 at d = 1.
+    expect(Math.fround(y)).toBe(-2);
+    expect(message).toContain('becomes (1, -2, 1) in float32 on the GPU, which reaches 0 or below');
+  });
+
+  it('refuses a minimum that float32 keeps but whose margin is too thin', () => {
+    // y = -1.999: exact minimum 1 - 1.999²/4 = 0.00099975, terms ~3·1.999²/4 + 1 = 3.997; the
+    // margin 1e-5 · 3.997 = 4e-5 is met. y = -1.99999: minimum 1e-5, below 4e-5.
+    expect(() => checkAttenuation(WHERE, [1, -1.999, 1])).not.toThrow();
+    expect(errorOf(() => checkAttenuation(WHERE, [1, -1.99999, 1]))).toContain('comes within');
+  });
+
+  it('refuses an attFactor below MIN_ATT_FACTOR (1e-6) at its minimum', () => {
+    expect(() => checkAttenuation(WHERE, [0, 0, 1e-6])).not.toThrow();
+    expect(errorOf(() => checkAttenuation(WHERE, [0, 0, 1e-7]))).toContain('keep its minimum at least 0.000001');
+  });
+
+  it('judges attenuation as float32 holds it: a subnormal x is 0 on the GPU', () => {
+    // (1e-46, -1e-24, 1): in float64 the minimum is hugely positive, but x rounds to 0 in float32
+    // and attFactor = 1 - 1e-24·d then falls below 0 past d = 1e24.
+    expect(errorOf(() => checkAttenuation(WHERE, [1e-46, -1e-24, 1]))).toMatch(/becomes \(0, -1\.0+\d*e-24, 1\) in float32 on the GPU/);
   });
 
   it('refuses a tiny positive minimum below the smallest normal float32', () => {
-    expect(errorOf(() => checkAttenuation(WHERE, [0, 0, 1e-39]))).toContain('too close for float32');
+    expect(errorOf(() => checkAttenuation(WHERE, [0, 0, 1e-39]))).toContain('becomes (0, 0, 0) in float32 on the GPU');
   });
 
   it('refuses non-vectors and non-finite components through checkVec3', () => {

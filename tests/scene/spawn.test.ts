@@ -301,6 +301,53 @@ describe('spawnScene refuses', () => {
     );
   });
 
+  it('a misspelt field at any level, instead of dropping it silently', () => {
+    expectRefused(
+      withEntities({ name: 'lamp', position: [0, 0, 0], lihgt: { color: [1, 1, 1] } } as unknown as EntityDescription),
+      'entity "lamp": unknown field "lihgt"; expected one of name, position,',
+    );
+    expectRefused(
+      withEntities({ name: 'lamp', position: [0, 0, 0], light: { colour: [1, 1, 1] } } as unknown as EntityDescription),
+      'entity "lamp": light: unknown field "colour"; expected one of color, attenuation, enabled',
+    );
+    expectRefused({ camera: { ...PLAIN_CAMERA, fov: 50 }, entities: [] } as unknown as SceneDescription, 'scene.camera: unknown field "fov"');
+    expectRefused({ camera: PLAIN_CAMERA, entities: [], ambient: [1, 1, 1] } as unknown as SceneDescription, 'scene: unknown field "ambient"');
+  });
+
+  it('flags that are not booleans, which would otherwise count as true', () => {
+    expectRefused(withEntities({ name: 'crate', position: [0, 0, 0], mesh: 'box', material: GREY, solid: 'false' as unknown as boolean }), 'entity "crate": solid is "false"; expected true or false');
+    expectRefused(
+      withEntities({ name: 'orb', position: [0, 0, 0], collider: { radius: 1, bounce: 'no' as unknown as boolean } }),
+      'bounce is "no"; expected true or false',
+    );
+  });
+
+  it('a mesh with both a material and an emissive colour, or either without a mesh', () => {
+    expectRefused(withEntities({ name: 'both', position: [0, 0, 0], mesh: 'box', material: GREY, emissive: [1, 1, 1] }), 'entity "both": has a mesh and both material and emissive');
+    expectRefused(withEntities({ name: 'paint', position: [0, 0, 0], material: GREY }), 'entity "paint": has a material but no mesh');
+    expectRefused(withEntities({ name: 'glow', position: [0, 0, 0], emissive: [1, 0, 0] }), 'entity "glow": has an emissive colour but no mesh');
+  });
+
+  it('custom geometry values as given, and one name used for two shapes', () => {
+    const quad = { name: 'q', positions: [0, 0, 0, 1, 0, 0, 1, 0, 1], normals: [0, 1, 0, 0, 1, 0, 0, 1, 0], indices: [0, 2, 1] };
+    expectRefused(withEntities({ name: 'bad', position: [0, 0, 0], material: GREY, mesh: { ...quad, positions: ['a', 0, 0, 1, 0, 0, 1, 0, 1] as unknown as number[] } }), 'entity "bad": mesh: positions[0] is a; expected a finite number');
+    expectRefused(withEntities({ name: 'huge', position: [0, 0, 0], material: GREY, mesh: { ...quad, positions: [1e39, 0, 0, 1, 0, 0, 1, 0, 1] } }), 'entity "huge": mesh: positions[0] is 1e+39');
+    expectRefused(
+      withEntities(
+        { name: 'first', position: [0, 0, 0], material: GREY, mesh: quad },
+        { name: 'second', position: [0, 0, 0], material: GREY, mesh: { ...quad, positions: [0, 0, 0, 2, 0, 0, 2, 0, 2] } },
+      ),
+      'entity "second": geometry "custom:q": a different geometry already has this name',
+    );
+  });
+
+  it('a follow camera at distance 0, which would have no direction to look in', () => {
+    expectRefused(
+      { camera: { ...PLAIN_CAMERA, follow: { target: 'player', distance: 0, height: 3 } }, entities: [{ name: 'player', position: [0, 0, 0] }] },
+      'scene.camera.follow: distance is 0; expected a number > 0',
+    );
+  });
+
   it('something that is not a scene', () => {
     expectRefused(null as unknown as SceneDescription, 'scene');
     expectRefused({ camera: PLAIN_CAMERA } as unknown as SceneDescription, 'entities');

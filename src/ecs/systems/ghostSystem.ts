@@ -15,7 +15,8 @@ export function ghostSystem(world: GhostlightWorld): void {
   const ghosts = world.queries.ghosts();
   const enabled = world.components.Light.enabled;
   for (const eid of ghosts) enabled[eid] = false;
-  // A partial Fisher-Yates shuffle, done in place on a count of candidates instead of a copy.
+  // Each pick takes a uniformly random ghost among those still dark, found by walking to it, so
+  // no list of candidates is copied or shuffled.
   let remaining = ghosts.length;
   const picks = Math.min(flicker.budget, remaining);
   for (let pick = 0; pick < picks; pick++) {

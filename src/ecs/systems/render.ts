@@ -21,6 +21,7 @@ export function renderSystem(world: GhostlightWorld): void {
   if (emitters.length === 0) return;
   const emissive = programs.emissive;
   gl.useProgram(emissive.program);
+  gl.uniformMatrix4fv(emissive.uniforms.view_projection, false, world.view.viewProjection);
   for (const eid of emitters) {
     gl.uniformMatrix4fv(emissive.uniforms.model, false, world.components.TransformationMatrix.model[eid]!);
     gl.uniform3fv(emissive.uniforms.emission, Emissive.color[eid]!);

@@ -16,9 +16,8 @@ export function start3DDrawSystem(world: GhostlightWorld): void {
   gl.clearColor(clear[0]!, clear[1]!, clear[2]!, 1);
   gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
 
-  gl.useProgram(programs.emissive.program);
-  gl.uniformMatrix4fv(programs.emissive.uniforms.view_projection, false, world.view.viewProjection);
-  // The lit program is left in use: the render system draws lit objects first.
+  // The lit program is left in use: the render system draws lit objects first. The emissive
+  // program's view_projection is set by the render system, only when there are emitters.
   gl.useProgram(programs.lit.program);
   uploadSceneUniforms(gl, programs.lit, world);
 }

@@ -1,4 +1,4 @@
-// The seed's Stop3DDraw: release the frame's GL bindings, and in checked mode make any GL error of
+// The seed's Stop3DDraw: release the frame's vertex array, and in checked mode make any GL error of
 // the frame an exception instead of a silently wrong picture.
 
 import { drainGlErrors } from '../../render/context';
@@ -12,8 +12,8 @@ export function stop3DDrawSystem(world: GhostlightWorld): void {
   const renderer = world.renderer;
   if (!renderer) return;
   const { gl } = renderer;
+  // Unbound, so that later buffer work (uploads, the instruments) cannot change a mesh's VAO.
   gl.bindVertexArray(null);
-  gl.useProgram(null);
   if (!renderer.checkErrors) return;
   const errors = drainGlErrors(gl);
   if (errors.length > 0) {
