@@ -1,6 +1,6 @@
 // The components: data only, one array slot per entity id (bitecs' structure of arrays).
 // Vectors are small Float32Arrays created when the component is added, so gl-matrix can write
-// into them in place and the frame allocates nothing. Created per world, so that two games
+// into them in place instead of systems creating vectors per frame. Created per world, so that two games
 // embedded in one page never share an entity's storage.
 
 import type { mat3, mat4, quat, vec3 } from 'gl-matrix';

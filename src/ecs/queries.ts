@@ -1,6 +1,6 @@
 // Every query the systems run, registered once per world. bitecs' query() builds a hash string and
-// filters its terms on each call; a registered query's dense list is read directly, so the frame
-// allocates nothing.
+// filters its terms on each call; a registered query's dense list is read directly, so running a
+// query builds no strings or arrays.
 
 import { commitRemovals, registerQuery, type World } from 'bitecs';
 import type { Components } from './components';
