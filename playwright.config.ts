@@ -14,7 +14,8 @@
 import { defineConfig } from '@playwright/test';
 import { CHROMIUM_ARGS, findChromium } from './e2e/support/chromium';
 
-const PORT = 5199;
+// GHOSTLIGHT_TEST_PORT lets two test runs share a machine without fighting over the port.
+const PORT = Number(process.env.GHOSTLIGHT_TEST_PORT ?? 5199);
 
 export default defineConfig({
   testDir: 'e2e',

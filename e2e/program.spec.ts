@@ -35,3 +35,29 @@ test("the lit program exposes the seed's nine uniforms with their types", async 
   });
   await ghostlight.expectClean();
 });
+
+test('the per-vertex lit program is built at start-up with every one of the lit program\'s uniforms active', async ({ page }) => {
+  const ghostlight = await openGhostlight(page);
+  const { lit, litPerVertex, distinct } = await page.evaluate(() => {
+    const renderer = window.ghostlight!.world.renderer!;
+    const gl = renderer.gl;
+    const activeUniforms = (program: WebGLProgram): Record<string, string> => {
+      const active: Record<string, string> = {};
+      for (let i = 0; i < gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS); i++) {
+        const info = gl.getActiveUniform(program, i)!;
+        active[info.name.replace('[0]', '')] = `0x${info.type.toString(16)}[${info.size}]`;
+      }
+      return active;
+    };
+    return {
+      lit: activeUniforms(renderer.programs.lit.program),
+      litPerVertex: activeUniforms(renderer.programs.litPerVertex.program),
+      distinct: renderer.programs.lit.program !== renderer.programs.litPerVertex.program,
+    };
+  });
+  expect(distinct).toBe(true);
+  expect(Object.keys(lit)).toHaveLength(13);
+  // None optimised away: a term missing from the per-vertex sum would drop its uniform here.
+  expect(litPerVertex).toEqual(lit);
+  await ghostlight.expectClean();
+});

@@ -112,3 +112,25 @@ describe("the lit program and the seed's table of nine uniforms", () => {
     expect(MAX_LIGHT_COUNT).toBe(8);
   });
 });
+
+describe('the per-vertex (Gouraud) lit program', () => {
+  const vertexUniforms = declaredUniforms(PROGRAM_SOURCES.litPerVertex.vertex);
+  const fragmentUniforms = declaredUniforms(PROGRAM_SOURCES.litPerVertex.fragment);
+  const litUniforms = new Map([...declaredUniforms(PROGRAM_SOURCES.lit.vertex), ...declaredUniforms(PROGRAM_SOURCES.lit.fragment)]);
+
+  it("declares every one of the lit program's uniforms, with the same types, in the vertex stage", () => {
+    expect(litUniforms.size).toBe(13);
+    expect(Object.fromEntries(vertexUniforms)).toEqual(Object.fromEntries(litUniforms));
+    // The fragment stage only writes the interpolated colour.
+    expect(fragmentUniforms.size).toBe(0);
+  });
+
+  it("evaluates lighting.glsl's light_reflection in the vertex stage, looped to light_count, plus the global ambient", () => {
+    const vertex = PROGRAM_SOURCES.litPerVertex.vertex;
+    expect(vertex.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/lighting.glsl', 'src/shaders/litPerVertex.vert.glsl']);
+    expect(vertex.source).toContain(`#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}\n`);
+    expect(vertex.source).toMatch(/for \(int i = 0; i < MAX_LIGHT_COUNT; \+\+i\) \{\s*(\/\/[^\n]*\s*)?if \(uint\(i\) >= light_count\) break;\s*intensity \+= light_color\[i\] \*\s*light_reflection\(/);
+    expect(vertex.source).toMatch(/global_ambient \* ambient/);
+    expect(PROGRAM_SOURCES.litPerVertex.fragment.source).not.toContain('light_reflection');
+  });
+});

@@ -3,13 +3,15 @@
 // request, turns on GL error checks, and exposes the instruments.
 
 import { attachKeyboard } from './keyboard';
-import { applyCanvasSize, watchContainerSize } from './canvasSize';
+import { applyCanvasSize, watchContainerSize, type CanvasSizing } from './canvasSize';
 import { showErrorPanel } from './errorPanel';
 import { startFrameLoop } from './frameLoop';
 import { createInstruments, type Instruments } from './instruments';
+import { checkRenderQuality, QUALITY_PRESETS, type RenderQuality } from './quality';
 import { runFrame } from '../ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
 import { GhostlightInputError } from '../lighting/validate';
+import { setLightCapacity } from '../lighting/lightSetup';
 import { createRenderer, destroyRenderer, type Renderer } from '../render/renderer';
 import type { SceneDescription } from '../scene/description';
 import { roomScene } from '../scene/room';
@@ -28,13 +30,23 @@ export interface GhostlightOptions {
   size?: { width: number; height: number };
   /** Cap on the device pixel ratio used for the drawing buffer; default 2. */
   maxPixelRatio?: number;
+  /**
+   * Resolution scale, lighting mode and light budget; default QUALITY_PRESETS.high (full resolution,
+   * per-fragment lighting, all MAX_LIGHT_COUNT lights). Change it later with setQuality.
+   */
+  quality?: RenderQuality;
   /** Multisampling; default on for play, off in deterministic mode (one sample per pixel). */
   antialias?: boolean;
   /** Where keys are listened for; default the canvas itself (focus it to play). */
   keyboardTarget?: EventTarget;
+  /** Runs on each new world after its scene is spawned (game state, extra components); may refuse by throwing. */
+  setupWorld?: WorldSetup;
   /** Called when a frame fails in play mode (the loop stops and the panel says why). */
   onError?: (error: unknown) => void;
 }
+
+/** Adds to a freshly spawned world; `names` maps each scene entity's name to its entity id. */
+export type WorldSetup = (world: GhostlightWorld, names: ReadonlyMap<string, number>) => void;
 
 export interface GhostlightInstance {
   readonly canvas: HTMLCanvasElement;
@@ -46,10 +58,22 @@ export interface GhostlightInstance {
   /** Starts the real-time loop (play mode). */
   start(): void;
   stop(): void;
-  /** Replaces the scene; a scene that fails its checks throws and leaves the current one running. */
-  loadScene(scene: SceneDescription): void;
+  /**
+   * Replaces the scene; a scene that fails its checks (or its setup) throws and leaves the current
+   * one running. `setup` defaults to the mount option `setupWorld`.
+   */
+  loadScene(scene: SceneDescription, setup?: WorldSetup): void;
   /** Deterministic mode only: frame readback and the surface probe. */
   readonly instruments: Instruments | null;
+  /** The render quality in force (a frozen copy). */
+  readonly quality: Readonly<RenderQuality>;
+  /**
+   * Applies a render quality at once, compiling nothing: the lighting mode to the renderer, the
+   * light budget to this world and every world loadScene builds, the resolution scale to the
+   * drawing buffer (which resizes it, so a deterministic page shows the new size from the next
+   * step). A bad quality throws and changes nothing.
+   */
+  setQuality(quality: RenderQuality): void;
   destroy(): void;
 }
 
@@ -75,7 +99,10 @@ function checkOptions(options: GhostlightOptions): void {
   for (const flag of ['deterministic', 'antialias'] as const) {
     if (options[flag] !== undefined && typeof options[flag] !== 'boolean') fail(flag, `is ${JSON.stringify(options[flag])}; expected true or false`);
   }
-  if (options.onError !== undefined && typeof options.onError !== 'function') fail('onError', 'is not a function');
+  for (const hook of ['onError', 'setupWorld'] as const) {
+    if (options[hook] !== undefined && typeof options[hook] !== 'function') fail(hook, 'is not a function');
+  }
+  if (options.quality !== undefined) checkRenderQuality('mountGhostlight options', options.quality);
   const target = options.keyboardTarget;
   if (target !== undefined && typeof (target as EventTarget | null)?.addEventListener !== 'function') {
     fail('keyboardTarget', `is ${String(target)}; expected an EventTarget such as window or an element`);
@@ -90,7 +117,12 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   const deterministic = options.deterministic ?? false;
   const seed = options.seed ?? (deterministic ? 1 : Math.floor(Math.random() * 0xffffffff));
   const fixedStep = options.fixedStep ?? 1 / 60;
-  const sizing = { ...(options.size ? { fixed: options.size } : {}), maxPixelRatio: options.maxPixelRatio ?? 2 };
+  let quality = checkRenderQuality('mountGhostlight options', options.quality ?? QUALITY_PRESETS.high);
+  const sizing: CanvasSizing = {
+    ...(options.size ? { fixed: options.size } : {}),
+    maxPixelRatio: options.maxPixelRatio ?? 2,
+    resolutionScale: quality.resolutionScale,
+  };
 
   // The error panel covers the container, which needs a positioned box for that; put back on destroy.
   const originalPosition = container.style.position;
@@ -109,15 +141,17 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
 
   let renderer: Renderer;
   try {
-    renderer = createRenderer(canvas, { antialias: options.antialias ?? !deterministic, checkErrors: deterministic });
+    renderer = createRenderer(canvas, { antialias: options.antialias ?? !deterministic, checkErrors: deterministic, lighting: quality.lighting });
   } catch (error) {
     canvas.remove();
     return fail(error);
   }
 
-  const buildWorld = (scene: SceneDescription): GhostlightWorld => {
+  const buildWorld = (scene: SceneDescription, setup = options.setupWorld): GhostlightWorld => {
     const next = createGhostlightWorld({ seed });
-    spawnScene(next, scene);
+    setLightCapacity(next.lightSetup, quality.lightBudget);
+    const names = spawnScene(next, scene);
+    setup?.(next, names);
     next.renderer = renderer;
     return next;
   };
@@ -182,9 +216,9 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       stopLoop?.();
       stopLoop = null;
     },
-    loadScene(scene) {
+    loadScene(scene, setup) {
       refuseIfDestroyed('loadScene');
-      const next = buildWorld(scene);
+      const next = buildWorld(scene, setup);
       detachInput();
       detachInput = attachKeyboard(options.keyboardTarget ?? canvas, next.input);
       world = next;
@@ -193,6 +227,20 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       clearErrorPanel();
     },
     instruments: deterministic ? createInstruments(() => world) : null,
+    get quality() {
+      return quality;
+    },
+    setQuality(next) {
+      refuseIfDestroyed('setQuality');
+      const checked = checkRenderQuality('setQuality', next);
+      quality = checked;
+      renderer.lighting = checked.lighting;
+      setLightCapacity(world.lightSetup, checked.lightBudget);
+      if (sizing.resolutionScale !== checked.resolutionScale) {
+        sizing.resolutionScale = checked.resolutionScale;
+        resize();
+      }
+    },
     destroy() {
       if (destroyed) return;
       destroyed = true;

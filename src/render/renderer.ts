@@ -7,11 +7,14 @@ import { PROGRAM_SOURCES } from './shaderSources';
 import { deleteMesh, uploadGeometry, type GpuMesh } from './gpuMesh';
 import type { MeshLibrary } from './geometry';
 import type { RenderTarget } from './renderTarget';
+import type { LightingMode } from '../app/quality';
 
 export interface Renderer {
   readonly gl: WebGL2RenderingContext;
   readonly canvas: HTMLCanvasElement;
-  readonly programs: { readonly lit: LinkedProgram; readonly emissive: LinkedProgram };
+  readonly programs: { readonly lit: LinkedProgram; readonly litPerVertex: LinkedProgram; readonly emissive: LinkedProgram };
+  /** Which lit program the draw systems use: per fragment (`lit`, the seed's) or per vertex (`litPerVertex`). */
+  lighting: LightingMode;
   /** Uploaded geometry, by index into `meshLibrary`. */
   readonly meshes: GpuMesh[];
   /** The library `meshes` was uploaded from (a new scene brings a new one). */
@@ -28,11 +31,17 @@ export interface Renderer {
 export interface RendererOptions {
   antialias: boolean;
   checkErrors: boolean;
+  /** Default 'fragment', the seed's split. */
+  lighting?: LightingMode;
 }
 
 /** The uniforms each program must expose: all of them are set every frame or every draw. */
 export const REQUIRED_UNIFORMS = {
   lit: [
+    'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'camera_position',
+    'diffuse', 'specular', 'ambient', 'shininess', 'light_color', 'light_attenuation', 'global_ambient',
+  ],
+  litPerVertex: [
     'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'camera_position',
     'diffuse', 'specular', 'ambient', 'shininess', 'light_color', 'light_attenuation', 'global_ambient',
   ],
@@ -42,21 +51,33 @@ export const REQUIRED_UNIFORMS = {
 
 export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptions): Renderer {
   const gl = createContext(canvas, { antialias: options.antialias });
-  // Both programs are built now, never while playing.
-  const lit = buildProgram(gl, PROGRAM_SOURCES.lit, REQUIRED_UNIFORMS.lit);
-  let emissive: LinkedProgram;
+  // Every program is built now, never while playing: switching the lighting mode compiles nothing.
+  const built: LinkedProgram[] = [];
+  const build = (name: 'lit' | 'litPerVertex' | 'emissive'): LinkedProgram => {
+    const program = buildProgram(gl, PROGRAM_SOURCES[name], REQUIRED_UNIFORMS[name]);
+    built.push(program);
+    return program;
+  };
+  let programs: Renderer['programs'];
   try {
-    emissive = buildProgram(gl, PROGRAM_SOURCES.emissive, REQUIRED_UNIFORMS.emissive);
+    programs = { lit: build('lit'), litPerVertex: build('litPerVertex'), emissive: build('emissive') };
   } catch (error) {
-    gl.deleteProgram(lit.program);
+    for (const program of built) gl.deleteProgram(program.program);
     throw error;
   }
-  const programs = { lit, emissive };
   gl.enable(gl.DEPTH_TEST);
   gl.depthFunc(gl.LESS);
   gl.enable(gl.CULL_FACE);
   gl.cullFace(gl.BACK);
-  return { gl, canvas, programs, meshes: [], meshLibrary: null, target: null, checkErrors: options.checkErrors };
+  return {
+    gl, canvas, programs, lighting: options.lighting ?? 'fragment',
+    meshes: [], meshLibrary: null, target: null, checkErrors: options.checkErrors,
+  };
+}
+
+/** The lit program for the renderer's lighting mode. */
+export function litProgram(renderer: Renderer): LinkedProgram {
+  return renderer.lighting === 'vertex' ? renderer.programs.litPerVertex : renderer.programs.lit;
 }
 
 /** Uploads geometry added to the library since the last call (normally only at scene start). */
@@ -88,5 +109,6 @@ export function destroyRenderer(renderer: Renderer): void {
   const { gl } = renderer;
   deleteMeshes(renderer);
   gl.deleteProgram(renderer.programs.lit.program);
+  gl.deleteProgram(renderer.programs.litPerVertex.program);
   gl.deleteProgram(renderer.programs.emissive.program);
 }

@@ -7,6 +7,8 @@ import { MAX_LIGHT_COUNT, SPECULAR_FADE_SLOPE } from '../lighting/limits';
 import lightingChunk from '../shaders/lighting.glsl?raw';
 import litVertex from '../shaders/lit.vert.glsl?raw';
 import litFragment from '../shaders/lit.frag.glsl?raw';
+import litPerVertexVertex from '../shaders/litPerVertex.vert.glsl?raw';
+import litPerVertexFragment from '../shaders/litPerVertex.frag.glsl?raw';
 import emissiveVertex from '../shaders/emissive.vert.glsl?raw';
 import emissiveFragment from '../shaders/emissive.frag.glsl?raw';
 import surfaceProbeFragment from '../shaders/surfaceProbe.frag.glsl?raw';
@@ -31,7 +33,7 @@ export interface ProgramSource {
   fragment: ComposedShader;
 }
 
-export type ProgramName = 'lit' | 'emissive' | 'surfaceProbe';
+export type ProgramName = 'lit' | 'litPerVertex' | 'emissive' | 'surfaceProbe';
 
 const PRELUDE_FILE = '(prelude)';
 
@@ -67,6 +69,12 @@ export const PROGRAM_SOURCES: Readonly<Record<ProgramName, ProgramSource>> = {
     name: 'lit',
     vertex: compose('vertex', [LIT_VERTEX]),
     fragment: compose('fragment', [LIGHTING, part('lit.frag.glsl', litFragment)]),
+  },
+  // Gouraud: the same formula, composed into the vertex stage instead (the 'vertex' lighting mode).
+  litPerVertex: {
+    name: 'litPerVertex',
+    vertex: compose('vertex', [LIGHTING, part('litPerVertex.vert.glsl', litPerVertexVertex)]),
+    fragment: compose('fragment', [part('litPerVertex.frag.glsl', litPerVertexFragment)]),
   },
   emissive: {
     name: 'emissive',

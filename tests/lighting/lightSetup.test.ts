@@ -2,7 +2,8 @@
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { clearLightSetup, createLightSetup, offerLight, type LightSetup } from '../../src/lighting/lightSetup';
+import { clearLightSetup, createLightSetup, offerLight, setLightCapacity, type LightSetup } from '../../src/lighting/lightSetup';
+import { GhostlightInputError } from '../../src/lighting/validate';
 import { MAX_LIGHT_COUNT } from '../../src/lighting/limits';
 
 /** A light whose vec3s are all derived from its id, exactly representable in float32. */
@@ -172,5 +173,101 @@ describe('clearLightSetup', () => {
     expect(setup.count).toBe(1);
     expect(setup.source[0]).toBe(3);
     expectSlotsMatchSources(setup);
+  });
+});
+
+describe('light budget (capacity)', () => {
+  it('defaults to MAX_LIGHT_COUNT and survives clearLightSetup', () => {
+    const setup = createLightSetup();
+    expect(setup.capacity).toBe(MAX_LIGHT_COUNT);
+    setLightCapacity(setup, 3);
+    clearLightSetup(setup);
+    expect(setup.capacity).toBe(3);
+  });
+
+  for (let capacity = 1; capacity <= MAX_LIGHT_COUNT; capacity++) {
+    it(`capacity ${capacity}: keeps exactly the ${capacity} strongest of 12, strongest first, and drops the rest`, () => {
+      const setup = createLightSetup();
+      setLightCapacity(setup, capacity);
+      // Influences in a scrambled order, all distinct: 7, 2, 11, 0, 5, 9, 1, 10, 4, 8, 3, 6.
+      const influences = [7, 2, 11, 0, 5, 9, 1, 10, 4, 8, 3, 6];
+      influences.forEach((influence, id) => offer(setup, id, influence));
+      const expected = influences
+        .map((influence, id) => ({ influence, id }))
+        .sort((a, b) => b.influence - a.influence)
+        .slice(0, capacity);
+      expect(setup.count).toBe(capacity);
+      expect(setup.dropped).toBe(influences.length - capacity);
+      expect(sources(setup).slice(0, capacity)).toEqual(expected.map((e) => e.id));
+      expect(Array.from(setup.influence.subarray(0, capacity))).toEqual(expected.map((e) => e.influence));
+      // Nothing is written past the budget: the shaders' loop stops at light_count = capacity.
+      expect(sources(setup).slice(capacity)).toEqual(new Array(MAX_LIGHT_COUNT - capacity).fill(-1));
+      expect(Array.from(setup.color.subarray(capacity * 3)).every((v) => v === 0)).toBe(true);
+      expectSlotsMatchSources(setup);
+    });
+  }
+
+  it('property: for any capacity, the kept lights are the strongest offered, ties in offering order', () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 1, max: MAX_LIGHT_COUNT }),
+        fc.array(fc.integer({ min: 0, max: 6 }), { maxLength: 20 }),
+        (capacity, influences) => {
+          const setup = createLightSetup();
+          setLightCapacity(setup, capacity);
+          influences.forEach((influence, id) => expect(offer(setup, id, influence)).toBe(
+            // Whether it fits now: fewer than `capacity` earlier lights are at least as strong.
+            influences.slice(0, id).filter((earlier) => earlier >= influence).length < capacity,
+          ));
+          const expected = influences
+            .map((influence, id) => ({ influence, id }))
+            .sort((a, b) => b.influence - a.influence || a.id - b.id)
+            .slice(0, capacity);
+          expect(setup.count).toBe(expected.length);
+          expect(setup.dropped).toBe(influences.length - expected.length);
+          expect(sources(setup).slice(0, setup.count)).toEqual(expected.map((e) => e.id));
+          expect(sources(setup).slice(setup.count)).toEqual(new Array(MAX_LIGHT_COUNT - setup.count).fill(-1));
+          expectSlotsMatchSources(setup);
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+
+  it('lowering the capacity of a full setup keeps its strongest and counts the others as dropped', () => {
+    const setup = createLightSetup();
+    for (let id = 1; id <= 10; id++) offer(setup, id, id); // keeps 10..3, drops 2
+    expect(setup.dropped).toBe(2);
+    setLightCapacity(setup, 3);
+    expect(setup.count).toBe(3);
+    expect(setup.dropped).toBe(7);
+    expect(sources(setup)).toEqual([10, 9, 8, -1, -1, -1, -1, -1]);
+    expect(Array.from(setup.position.subarray(9)).every((v) => v === 0)).toBe(true);
+    expectSlotsMatchSources(setup);
+    // Raising it again takes effect from the next offers (the next frame refills).
+    setLightCapacity(setup, MAX_LIGHT_COUNT);
+    expect(offer(setup, 11, 0.5)).toBe(true);
+    expect(sources(setup).slice(0, 4)).toEqual([10, 9, 8, 11]);
+  });
+
+  it.each([
+    [0, 'capacity is 0'],
+    [9, 'capacity is 9'],
+    [-1, 'capacity is -1'],
+    [2.5, 'capacity is 2.5'],
+    [Number.NaN, 'capacity is NaN'],
+    [Number.POSITIVE_INFINITY, 'capacity is Infinity'],
+    ['4', 'capacity is "4"'],
+    [undefined, 'capacity is undefined'],
+    [null, 'capacity is null'],
+  ])('refuses capacity %s with the value and the expected range, leaving the setup unchanged', (bad, shown) => {
+    const setup = createLightSetup();
+    setLightCapacity(setup, 5);
+    offer(setup, 1, 1);
+    const call = (): void => setLightCapacity(setup, bad);
+    expect(call).toThrow(GhostlightInputError);
+    expect(call).toThrow(`setLightCapacity: ${shown}; expected a whole number of lights from 1 to 8 (MAX_LIGHT_COUNT)`);
+    expect(setup.capacity).toBe(5);
+    expect(setup.count).toBe(1);
   });
 });

@@ -2,6 +2,7 @@
 
 import { drawMesh } from '../../render/gpuMesh';
 import { uploadObjectMaterial, uploadObjectTransform } from '../../render/drawUniforms';
+import { litProgram } from '../../render/renderer';
 import type { GhostlightWorld } from '../world';
 
 export function renderSystem(world: GhostlightWorld): void {
@@ -10,7 +11,8 @@ export function renderSystem(world: GhostlightWorld): void {
   const { gl, programs, meshes } = renderer;
   const { MeshRef, Emissive } = world.components;
 
-  const lit = programs.lit;
+  // The same program start3DDraw left in use with the scene's uniforms.
+  const lit = litProgram(renderer);
   for (const eid of world.queries.litDrawables()) {
     uploadObjectTransform(gl, lit, world, eid);
     uploadObjectMaterial(gl, lit, world, eid);

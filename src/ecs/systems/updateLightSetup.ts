@@ -1,6 +1,6 @@
 // The seed's UpdateLightSetup: every frame, collect every enabled Light that has a Transformation
-// into the LightSetup resource. Beyond MAX_LIGHT_COUNT the lights that reach the camera most
-// strongly are kept (see lighting/lightSetup.ts). Lights are rechecked here because game code may
+// into the LightSetup resource. Beyond its capacity (the light budget, at most MAX_LIGHT_COUNT) the
+// lights that reach the camera most strongly are kept (see lighting/lightSetup.ts). Lights are rechecked here because game code may
 // write their components directly: a bad value stops the frame with the entity named, instead of
 // reaching the GPU as NaN or Infinity.
 
