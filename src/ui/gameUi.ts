@@ -1,0 +1,153 @@
+// The game's HUD and menus as one DOM overlay over the canvas, with no game logic: the game tells it
+// what to show (setHud, show, setSettings) and it tells the game what the player asked for (the
+// actions). It lives inside the game's container, never assumes it is the whole page, and takes
+// away everything it added on destroy.
+//
+// DOM hooks for tests and embedders:
+//   .ghostlight-ui                       the overlay root (one per createGameUi)
+//   .ghostlight-hud                      the top bar; [data-hud="score"|"pellets"] hold digits only,
+//                                        [data-hud="lives"] hearts with aria-label "3 lives" and
+//                                        data-value="3", [data-hud="level"] "2 / 3 · Name"
+//   .ghostlight-menu[data-screen=kind]   the open menu (absent while playing)
+//   button[data-action=start|resume|restart|settings|back]
+//   [data-setting=volume|muted|quality]  the settings controls; [data-menu="score"] digits only
+
+import { checkSettings, type Settings } from '../app/settings';
+import { GhostlightInputError } from '../lighting/validate';
+import { createHud, type HudValues } from './hud';
+import { createMenu, type GameUiActions, type Menu, type MenuScreen } from './menus';
+import { injectStyles } from './styles';
+
+export type { HudValues } from './hud';
+export type { GameUiActions, MenuScreen } from './menus';
+export { describeQuality } from './menus';
+
+export interface GameUi {
+  /** Called every frame: touches the DOM only for values that changed. */
+  setHud(values: HudValues): void;
+  /** null hides every menu (playing); the HUD stays visible except on title and loading. */
+  show(screen: MenuScreen | null): void;
+  readonly screen: MenuScreen | null;
+  /** What the settings panel shows. */
+  setSettings(settings: Settings): void;
+  /** Removes every element and listener it added; later calls do nothing. */
+  destroy(): void;
+}
+
+const ACTION_NAMES: readonly (keyof GameUiActions)[] = ['start', 'resume', 'restart', 'openSettings', 'closeSettings', 'changeSettings'];
+
+function sameScreen(a: MenuScreen | null, b: MenuScreen | null): boolean {
+  if (a === b) return true;
+  if (a === null || b === null || a.kind !== b.kind) return false;
+  const fieldsA = a as unknown as Record<string, unknown>;
+  const fieldsB = b as unknown as Record<string, unknown>;
+  const keys = new Set([...Object.keys(fieldsA), ...Object.keys(fieldsB)]);
+  for (const key of keys) if (!Object.is(fieldsA[key], fieldsB[key])) return false;
+  return true;
+}
+
+function hidesHud(screen: MenuScreen | null): boolean {
+  return screen !== null && (screen.kind === 'title' || screen.kind === 'loading');
+}
+
+export function createGameUi(container: HTMLElement, actions: GameUiActions, settings: Settings): GameUi {
+  if (!(container instanceof HTMLElement)) {
+    throw new GhostlightInputError(`createGameUi: container is ${String(container)}; expected an HTML element to draw into`);
+  }
+  for (const name of ACTION_NAMES) {
+    if (typeof (actions as Partial<GameUiActions> | null)?.[name] !== 'function') {
+      throw new GhostlightInputError(`createGameUi: actions.${name} is not a function`);
+    }
+  }
+  let currentSettings = checkSettings('createGameUi', settings);
+
+  // The overlay covers the container, which needs a positioned box for that; put back on destroy.
+  const setPosition = getComputedStyle(container).position === 'static';
+  const originalPosition = container.style.position;
+  if (setPosition) container.style.position = 'relative';
+  const releaseStyles = injectStyles(container);
+
+  const root = document.createElement('div');
+  root.className = 'ghostlight-ui';
+  const hud = createHud();
+  hud.element.hidden = true; // until the first setHud: no empty labels for a frame
+  root.append(hud.element);
+  container.append(root);
+
+  let hudSet = false;
+  let screen: MenuScreen | null = null;
+  let menu: Menu | null = null;
+  // What had focus before the first menu opened (usually the canvas), given back when play resumes.
+  let focusBefore: Element | null = null;
+  let destroyed = false;
+
+  const updateHudVisibility = (): void => {
+    const hidden = !hudSet || hidesHud(screen);
+    if (hud.element.hidden !== hidden) hud.element.hidden = hidden;
+  };
+
+  const giveFocusBack = (): void => {
+    const doc = container.ownerDocument;
+    const active = doc.activeElement;
+    // Only when the menu held focus: a player who clicked elsewhere on the page keeps that.
+    if (active && active !== doc.body && active.isConnected && !root.contains(active)) return;
+    const canvas = container.querySelector('canvas');
+    const target = focusBefore instanceof HTMLElement && focusBefore.isConnected && !root.contains(focusBefore)
+      ? focusBefore
+      : canvas && canvas.tabIndex >= 0 ? canvas : null;
+    target?.focus({ preventScroll: true });
+  };
+
+  const ui: GameUi = {
+    setHud(values) {
+      if (destroyed) return;
+      hud.set(values);
+      if (!hudSet) {
+        hudSet = true;
+        updateHudVisibility();
+      }
+    },
+    show(next) {
+      if (destroyed) return;
+      if (sameScreen(screen, next)) {
+        screen = next;
+        return;
+      }
+      const wasOpen = menu !== null;
+      if (!wasOpen && next !== null) {
+        const active = container.ownerDocument.activeElement;
+        focusBefore = active && active !== container.ownerDocument.body ? active : null;
+      }
+      menu?.destroy();
+      menu = null;
+      screen = next;
+      updateHudVisibility();
+      if (next === null) {
+        giveFocusBack();
+        focusBefore = null;
+        return;
+      }
+      menu = createMenu(next, actions, currentSettings);
+      root.append(menu.element);
+      menu.focusFirst();
+    },
+    get screen() {
+      return screen;
+    },
+    setSettings(next) {
+      if (destroyed) return;
+      currentSettings = checkSettings('setSettings', next);
+      menu?.setSettings(currentSettings);
+    },
+    destroy() {
+      if (destroyed) return;
+      destroyed = true;
+      menu?.destroy();
+      menu = null;
+      root.remove();
+      releaseStyles();
+      if (setPosition && container.style.position === 'relative') container.style.position = originalPosition;
+    },
+  };
+  return ui;
+}
