@@ -49,6 +49,36 @@ export function createComponents() {
       /** How quickly it catches up, per second (larger is stiffer). */
       stiffness: [] as number[],
     },
+    /**
+     * Moves from tile centre to tile centre of the world's maze: heading for `column`, `row` in
+     * `direction` (grid/Direction), turning into `wanted` at the next centre where it is open.
+     * `previous` is the position before this frame's move (for contact along the path).
+     */
+    GridMover: {
+      column: [] as number[],
+      row: [] as number[],
+      direction: [] as number[],
+      wanted: [] as number[],
+      /** Tiles per second. */
+      speed: [] as number[],
+      previous: [] as vec3[],
+    },
+    /** A maze ghost's mind: see game/ghostBrain.ts for the personalities and modes. */
+    GhostBrain: {
+      personality: [] as number[],
+      mode: [] as number[],
+      /** Seconds into the level when it leaves the house. */
+      releaseAt: [] as number[],
+      /** The cell it starts on and returns to when eaten. */
+      homeColumn: [] as number[],
+      homeRow: [] as number[],
+      /** The cell index its last decision was made for; -1 forces a new one. */
+      decidedCell: [] as number[],
+      /** Its light's own colour (the light turns blue while it is vulnerable). */
+      color: [] as vec3[],
+    },
+    /** Something the player picks up in the maze: 0 a pellet, 1 a power orb. */
+    Pickup: { kind: [] as number[] },
     /** Free-look camera driven by the movement keys while it is the active camera. */
     FreeCamera: { yaw: [] as number[], pitch: [] as number[], speed: [] as number[], turnSpeed: [] as number[] },
   };

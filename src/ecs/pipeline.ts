@@ -5,7 +5,12 @@ import { buildTransformationMatrixSystem } from './systems/buildTransformationMa
 import { cameraSystem } from './systems/cameras';
 import { collisionSystem } from './systems/collision';
 import { gameControlSystem } from './systems/gameControl';
+import { ghostBrainSystem } from './systems/ghostBrain';
 import { ghostSystem } from './systems/ghostSystem';
+import { gridMovementSystem } from './systems/gridMovement';
+import { mazeControlSystem } from './systems/mazeControl';
+import { mazeLookSystem } from './systems/mazeLook';
+import { mazeRulesSystem } from './systems/mazeRules';
 import { movementSystem } from './systems/movement';
 import { renderSystem } from './systems/render';
 import { start3DDrawSystem } from './systems/start3DDraw';
@@ -19,13 +24,21 @@ export interface PipelineStep {
   readonly run: (world: GhostlightWorld) => void;
 }
 
-/** Everything up to the draw: what a frame computes. */
+/**
+ * Everything up to the draw: what a frame computes. The Maze steps play the maze game and do
+ * nothing in a world without one; the physics steps move what has a Velocity.
+ */
 export const SIMULATION: readonly PipelineStep[] = [
   { name: 'GameControl', run: gameControlSystem },
+  { name: 'MazeControl', run: mazeControlSystem },
+  { name: 'GhostBrain', run: ghostBrainSystem },
   { name: 'GhostSystem', run: ghostSystem },
+  { name: 'GridMovement', run: gridMovementSystem },
   { name: 'Velocity', run: velocitySystem },
   { name: 'Collision', run: collisionSystem },
   { name: 'Movement', run: movementSystem },
+  { name: 'MazeRules', run: mazeRulesSystem },
+  { name: 'MazeLook', run: mazeLookSystem },
   { name: 'Cameras', run: cameraSystem },
   { name: 'UpdateLightSetup', run: updateLightSetupSystem },
   { name: 'BuildTransformationMatrix', run: buildTransformationMatrixSystem },

@@ -27,6 +27,7 @@ export function createQueries(world: World, c: Components) {
     moving: cachedQuery(world, [c.Transformation, c.Velocity]),
     transformed: cachedQuery(world, [c.Transformation, c.TransformationMatrix]),
     litDrawables: cachedQuery(world, [c.MeshRef, c.TransformationMatrix, c.ObjectMaterial]),
+    gridMovers: cachedQuery(world, [c.GridMover, c.Transformation]),
     emissiveDrawables: cachedQuery(world, [c.MeshRef, c.TransformationMatrix, c.Emissive]),
   };
 }

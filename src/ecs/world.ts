@@ -10,6 +10,7 @@ import { createMeshLibrary, type MeshLibrary } from '../render/geometry';
 import { createComponents, type Components } from './components';
 import { createInput, type Input } from './input';
 import { createQueries, type Queries } from './queries';
+import type { Maze } from '../game/maze';
 
 export interface Time {
   /** Seconds this frame advances the simulation by. */
@@ -64,6 +65,8 @@ export interface Resources {
   ghostFlicker: GhostFlicker;
   cameras: CameraRig;
   meshes: MeshLibrary;
+  /** The maze game played in this world, or null for a plain scene (the room, the tests' scenes). */
+  maze: Maze | null;
   /** Null for a world simulated without drawing (unit tests, servers). */
   renderer: Renderer | null;
   /** The error that stopped a frame part-way; such a world runs no further frames. */
@@ -97,6 +100,7 @@ export function createGhostlightWorld(options: WorldOptions): GhostlightWorld {
     ghostFlicker: { budget: 2, minInterval: 0.08, maxInterval: 0.45, countdown: 0 },
     cameras: { active: -1, follow: -1, free: -1 },
     meshes: createMeshLibrary(),
+    maze: null,
     renderer: null,
     failure: null,
   });

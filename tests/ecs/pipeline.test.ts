@@ -22,6 +22,13 @@ const SEED_ORDER = [
   'Stop3DDraw',
 ];
 
+/** The maze game's steps, in their places among the seed's: input first, rules after movement. */
+const FULL_ORDER = [
+  'GameControl', 'MazeControl', 'GhostBrain', 'GhostSystem', 'GridMovement', 'Velocity', 'Collision', 'Movement',
+  'MazeRules', 'MazeLook', 'Cameras', 'UpdateLightSetup', 'BuildTransformationMatrix', 'Start3DDraw', 'Render', 'Stop3DDraw',
+];
+const MAZE_STEPS = ['MazeControl', 'GhostBrain', 'GridMovement', 'MazeRules', 'MazeLook'];
+
 function roomWorld(seed = 7): { world: GhostlightWorld; ids: Map<string, number> } {
   const world = createGhostlightWorld({ seed });
   const ids = spawnScene(world, roomScene());
@@ -54,12 +61,13 @@ function recording(steps: readonly PipelineStep[], calls: Call[]): PipelineStep[
 }
 
 describe('PIPELINE', () => {
-  it('names exactly the seed order of systems', () => {
-    expect(PIPELINE.map((step) => step.name)).toEqual(SEED_ORDER);
+  it('keeps the seed order of systems, with the maze steps in between', () => {
+    expect(PIPELINE.map((step) => step.name)).toEqual(FULL_ORDER);
+    expect(PIPELINE.map((step) => step.name).filter((name) => !MAZE_STEPS.includes(name))).toEqual(SEED_ORDER);
   });
 
   it('is the simulation followed by the draw', () => {
-    expect(SIMULATION.map((s) => s.name)).toEqual(SEED_ORDER.slice(0, 8));
+    expect(SIMULATION.map((s) => s.name)).toEqual(FULL_ORDER.slice(0, 13));
     expect(DRAW.map((s) => s.name)).toEqual(['Start3DDraw', 'Render', 'Stop3DDraw']);
     expect(PIPELINE.map((s) => s.run)).toEqual([...SIMULATION, ...DRAW].map((s) => s.run));
   });
@@ -75,10 +83,10 @@ describe('runFrame', () => {
     const calls: Call[] = [];
     const steps = recording(PIPELINE, calls);
     runFrame(world, DT, steps);
-    expect(calls.map((c) => c.name)).toEqual(SEED_ORDER);
+    expect(calls.map((c) => c.name)).toEqual(FULL_ORDER);
     runFrame(world, DT, steps);
     runFrame(world, DT, steps);
-    expect(calls.map((c) => c.name)).toEqual([...SEED_ORDER, ...SEED_ORDER, ...SEED_ORDER]);
+    expect(calls.map((c) => c.name)).toEqual([...FULL_ORDER, ...FULL_ORDER, ...FULL_ORDER]);
   });
 
   it('gives every step this frame’s delta, and advances elapsed and frame only after the steps', () => {
@@ -87,8 +95,8 @@ describe('runFrame', () => {
     const steps = recording(PIPELINE, calls);
     runFrame(world, 0.25, steps);
     runFrame(world, 0.125, steps);
-    const first = calls.slice(0, SEED_ORDER.length);
-    const second = calls.slice(SEED_ORDER.length);
+    const first = calls.slice(0, FULL_ORDER.length);
+    const second = calls.slice(FULL_ORDER.length);
     for (const call of first) expect(call).toMatchObject({ delta: 0.25, elapsed: 0, frame: 0 });
     for (const call of second) expect(call).toMatchObject({ delta: 0.125, elapsed: 0.25, frame: 1 });
     expect(world.time.elapsed).toBeCloseTo(0.375, 12);

@@ -1,0 +1,49 @@
+// Grid movement: every maze mover (the player, the ghosts) advances along the corridors at its
+// speed (game/gridMovement.ts). The cells whose centre the player reaches are kept for the rules,
+// so a fast frame cannot skip a pellet.
+
+import { vec3 } from 'gl-matrix';
+import { cellIndex, type Direction } from '../../game/grid';
+import { advanceMover, type MoverState } from '../../game/gridMovement';
+import type { Maze } from '../../game/maze';
+import type { GhostlightWorld } from '../world';
+
+// One scratch mover, filled from and written back to the components, so a frame allocates nothing.
+const mover: MoverState = { x: 0, z: 0, column: 0, row: 0, direction: 0, wanted: 0 };
+
+export function gridMovementSystem(world: GhostlightWorld): void {
+  const maze = world.maze;
+  if (!maze) return;
+  const { GridMover: m, Transformation } = world.components;
+  maze.visitedCount = 0;
+  const playing = maze.phase === 'playing';
+  for (const eid of world.queries.gridMovers()) {
+    const position = Transformation.position[eid]!;
+    vec3.copy(m.previous[eid]!, position);
+    if (!playing) continue;
+    mover.x = position[0]!;
+    mover.z = position[2]!;
+    mover.column = m.column[eid]!;
+    mover.row = m.row[eid]!;
+    mover.direction = m.direction[eid]! as Direction;
+    mover.wanted = m.wanted[eid]! as Direction;
+    visiting = maze;
+    // Only the player turns back between centres; a ghost's wanted way is for the cell ahead.
+    const isPlayer = eid === maze.player;
+    advanceMover(maze.grid, mover, m.speed[eid]! * world.time.delta, isPlayer ? recordVisit : undefined, isPlayer);
+    position[0] = mover.x;
+    position[2] = mover.z;
+    m.column[eid] = mover.column;
+    m.row[eid] = mover.row;
+    m.direction[eid] = mover.direction;
+    m.wanted[eid] = mover.wanted;
+  }
+}
+
+// The maze recordVisit writes to: a module-level slot instead of a closure made per frame.
+let visiting: Maze | null = null;
+
+function recordVisit(column: number, row: number): void {
+  const maze = visiting!;
+  if (maze.visitedCount < maze.visited.length) maze.visited[maze.visitedCount++] = cellIndex(maze.grid, column, row);
+}

@@ -1,0 +1,25 @@
+// Maze control: the player's direction keys become the buffered turn of the player's grid mover
+// (the last direction pressed wins and is kept until the maze lets the player take it). While
+// the free camera looks around, the keys fly the camera instead.
+
+import { Direction } from '../../game/grid';
+import type { Action } from '../input';
+import type { GhostlightWorld } from '../world';
+
+const ACTION_DIRECTIONS: Partial<Record<Action, Direction>> = {
+  forward: Direction.North,
+  right: Direction.East,
+  back: Direction.South,
+  left: Direction.West,
+};
+
+export function mazeControlSystem(world: GhostlightWorld): void {
+  const maze = world.maze;
+  if (!maze || maze.phase !== 'playing') return;
+  if (world.cameras.active === world.cameras.free) return;
+  const wanted = world.components.GridMover.wanted;
+  for (const action of world.input.pressed) {
+    const direction = ACTION_DIRECTIONS[action];
+    if (direction !== undefined) wanted[maze.player] = direction;
+  }
+}

@@ -1,0 +1,40 @@
+// How the maze's state shows: vulnerable ghosts turn deep blue (light and body), flashing white
+// in their last seconds; eaten ghosts shrink to a pair of eyes; the player's orb fades out while
+// it dies. Only components are written; the draw shows them like any other scene.
+
+import { vec3 } from 'gl-matrix';
+import { GhostMode } from '../../game/ghostBrain';
+import { DEATH_SECONDS, FRIGHTENED_WARNING_SECONDS } from '../../game/maze';
+import { GHOST_MATERIAL, GHOST_RADIUS, PLAYER_RADIUS } from '../../game/mazeScene';
+import type { GhostlightWorld } from '../world';
+
+const FRIGHTENED_BODY = vec3.fromValues(0.12, 0.16, 0.75);
+const FRIGHTENED_LIGHT = vec3.fromValues(0.15, 0.25, 1);
+const WARNING_BODY = vec3.fromValues(0.95, 0.95, 1);
+const EYES_RADIUS = 0.12;
+/** Flashes per second in the warning time. */
+const WARNING_FLASH_RATE = 4;
+
+export function mazeLookSystem(world: GhostlightWorld): void {
+  const maze = world.maze;
+  if (!maze) return;
+  const { GhostBrain: b, ObjectMaterial, Light, Transformation } = world.components;
+  const warning = maze.frightenedLeft > 0 && maze.frightenedLeft < FRIGHTENED_WARNING_SECONDS
+    && Math.floor(maze.frightenedLeft * WARNING_FLASH_RATE * 2) % 2 === 0;
+  for (const eid of maze.ghosts) {
+    const mode = b.mode[eid]!;
+    const diffuse = ObjectMaterial.diffuse[eid]!;
+    if (mode === GhostMode.Frightened) {
+      vec3.copy(diffuse, warning ? WARNING_BODY : FRIGHTENED_BODY);
+      vec3.copy(Light.color[eid]!, FRIGHTENED_LIGHT);
+    } else {
+      vec3.set(diffuse, ...GHOST_MATERIAL.diffuse);
+      vec3.copy(Light.color[eid]!, b.color[eid]!);
+    }
+    vec3.set(Transformation.scale[eid]!, 1, 1, 1);
+    vec3.scale(Transformation.scale[eid]!, Transformation.scale[eid]!, mode === GhostMode.Eaten ? EYES_RADIUS : GHOST_RADIUS);
+  }
+  const dying = maze.phase === 'dying' || maze.phase === 'over' ? Math.min(1, maze.phaseTime / DEATH_SECONDS) : 0;
+  const playerScale = PLAYER_RADIUS * (1 - 0.85 * (maze.phase === 'over' ? 1 : dying));
+  vec3.set(Transformation.scale[maze.player]!, playerScale, playerScale, playerScale);
+}
