@@ -49,7 +49,7 @@ async function measure(page: import('@playwright/test').Page, label: string, sce
 for (const [width, height] of [[160, 120], [640, 480]] as const) {
   test(`frame time at ${width}×${height}`, async ({ page }) => {
     await page.setViewportSize({ width: Math.max(width, 320), height: Math.max(height, 240) });
-    await page.goto(`/?deterministic&seed=7&size=${width}x${height}`);
+    await page.goto(`/?scene=room&deterministic&seed=7&size=${width}x${height}`);
     await page.waitForFunction(() => document.body.dataset.ghostlight === 'ready');
     await measure(page, `room ${width}×${height}`);
     for (const lights of [0, 1, 4, 8]) await measure(page, `plane ${width}×${height}, ${lights} lights`, planeUnder(lights));

@@ -1,34 +1,54 @@
-// The page entry: mounts the game into #app with the options the URL asks for, and exposes the
-// instance as window.ghostlight (tests drive it; players can poke at it from the console).
+// The page entry: mounts the maze game (or, with ?scene=room, the lit demo room the renderer's tests
+// use) into #app with the options the URL asks for. The game is exposed as window.ghostlightGame,
+// the room's bare instance as window.ghostlight (tests drive them; players can poke at them from
+// the console). Two names, so that nobody steps the game's world past its screens by mistake.
 
+import { mountGame, type GameHandle } from './app/game';
 import { mountGhostlight, type GhostlightInstance } from './app/mount';
-import { optionsFromUrl } from './app/urlOptions';
+import { optionsFromUrl, pageFlagsFromUrl } from './app/urlOptions';
 import { showErrorPanel } from './app/errorPanel';
+import { BUNDLED_LEVELS } from './game/bundledLevels';
 
 declare global {
   interface Window {
     ghostlight?: GhostlightInstance;
+    ghostlightGame?: GameHandle;
   }
 }
 
 const container = document.getElementById('app');
 if (!container) throw new Error('index.html has no #app element to mount Ghostlight into');
 
-try {
-  const options = optionsFromUrl(location.search);
-  const instance = mountGhostlight(container, { ...options, keyboardTarget: window });
-  window.ghostlight = instance;
-  if (instance.deterministic) {
-    // Tests step frames themselves; draw the first one so the page is never blank.
-    instance.step(1);
-  } else {
-    instance.start();
-    instance.canvas.focus();
+async function main(app: HTMLElement): Promise<void> {
+  const options = { ...optionsFromUrl(location.search), keyboardTarget: window };
+  const flags = pageFlagsFromUrl(location.search, BUNDLED_LEVELS.map((level) => level.file));
+  if (flags.scene === 'room') {
+    const instance = mountGhostlight(app, options);
+    window.ghostlight = instance;
+    if (instance.deterministic) {
+      // Tests step frames themselves; draw the first one so the page is never blank.
+      instance.step(1);
+    } else {
+      instance.start();
+      instance.canvas.focus();
+    }
+    return;
   }
-  document.body.dataset.ghostlight = 'ready';
-} catch (error) {
-  // mountGhostlight shows its own panel; errors before it (bad URL flags) need one too.
-  if (!container.querySelector('.ghostlight-error')) showErrorPanel(container, error);
-  document.body.dataset.ghostlight = 'error';
-  console.error(error);
+  const game = await mountGame(app, { ...options, levels: flags.levels, skipTitle: flags.skipTitle, baseUrl: new URL(import.meta.env.BASE_URL, location.href).href });
+  window.ghostlightGame = game;
+  // Deterministic tests step frames themselves; draw the first one so the page is never blank.
+  if (game.deterministic) game.step(1);
+  else game.instance.canvas.focus();
 }
+
+main(container).then(
+  () => {
+    document.body.dataset.ghostlight = 'ready';
+  },
+  (error: unknown) => {
+    // The mounts show their own panel; errors before them (bad URL flags) need one too.
+    if (!container.querySelector('.ghostlight-error')) showErrorPanel(container, error);
+    document.body.dataset.ghostlight = 'error';
+    console.error(error);
+  },
+);

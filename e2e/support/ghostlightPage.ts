@@ -34,7 +34,7 @@ export async function openGhostlight(page: Page, options: OpenOptions = {}): Pro
   });
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
   const { width = 160, height = 120, seed = 7 } = options;
-  await page.goto(`/?deterministic&seed=${seed}&size=${width}x${height}`);
+  await page.goto(`/?scene=room&deterministic&seed=${seed}&size=${width}x${height}`);
   await page.waitForFunction(() => document.body.dataset.ghostlight !== undefined);
   const state = await page.evaluate(() => document.body.dataset.ghostlight);
   if (state !== 'ready') {

@@ -3,12 +3,22 @@
 //   &seed=42              the random seed (ghost flicker)
 //   &step=0.016666        seconds per deterministic frame
 //   &size=160x120         a fixed drawing-buffer size in pixels
+//   &scene=room           the lit demo room instead of the maze game (the renderer's tests use it)
+//   &level=level2         start the game at a bundled level, or &level=levels/my.txt to play one file
+//   &play                 skip the title screen
 // A flag that does not parse is an error naming the flag and the expected form.
 
 import { GhostlightInputError } from '../lighting/validate';
 import type { GhostlightOptions } from './mount';
 
-const KNOWN_FLAGS = ['deterministic', 'seed', 'step', 'size'];
+const KNOWN_FLAGS = ['deterministic', 'seed', 'step', 'size', 'scene', 'level', 'play'];
+
+export interface PageFlags {
+  scene: 'maze' | 'room';
+  /** Level files to play, in order. */
+  levels: readonly string[];
+  skipTitle: boolean;
+}
 
 function flagError(flag: string, value: string, expected: string): GhostlightInputError {
   return new GhostlightInputError(`URL flag "${flag}" is "${value}"; expected ${expected}`);
@@ -44,4 +54,22 @@ export function optionsFromUrl(search: string): GhostlightOptions {
     options.size = { width: Number(match[1]), height: Number(match[2]) };
   }
   return options;
+}
+
+/** The page's own flags (which scene, which levels); optionsFromUrl reads the mount options. */
+export function pageFlagsFromUrl(search: string, bundled: readonly string[]): PageFlags {
+  const params = new URLSearchParams(search);
+  const scene = params.get('scene') ?? 'maze';
+  if (scene !== 'maze' && scene !== 'room') throw flagError('scene', scene, '"maze" (the game, the default) or "room" (the lit demo room)');
+  let levels = bundled;
+  const level = params.get('level');
+  if (level !== null) {
+    const bundledIndex = bundled.findIndex((file) => file === `levels/${level}.txt` || file === level);
+    if (bundledIndex >= 0) levels = bundled.slice(bundledIndex);
+    else if (/^[A-Za-z0-9_\-]+(\/[A-Za-z0-9_\-]+)*\.txt$/.test(level)) levels = [level];
+    else throw flagError('level', level, `a bundled level (${bundled.map((file) => file.replace(/^levels\/|\.txt$/g, '')).join(', ')}) or a path to a .txt file like levels/my-level.txt`);
+  }
+  const play = params.get('play');
+  if (play !== null && !['', '1', 'true'].includes(play)) throw flagError('play', play, 'no value, 1 or true');
+  return { scene, levels, skipTitle: play !== null };
 }

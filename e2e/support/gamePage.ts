@@ -1,0 +1,77 @@
+// Opening the maze game in deterministic mode from a Playwright test: the page's URL flags, test
+// levels served from e2e/levels/ in place of files under public/, and what a player sees (the
+// HUD's text, the menu on screen) read from the page.
+
+import { readFileSync } from 'node:fs';
+import { expect, type Page } from '@playwright/test';
+import type { GameReadout } from '../../src/app/game';
+
+export interface OpenGameOptions {
+  width?: number;
+  height?: number;
+  seed?: number;
+  /** A bundled level name ("level2") or a test level of e2e/levels/ ("tiny"). */
+  level?: string;
+  /** Skip the title screen. */
+  play?: boolean;
+}
+
+export interface GamePage {
+  page: Page;
+  problems: string[];
+  step(frames: number): Promise<void>;
+  /** Presses and releases a key between frames (keydown and keyup on the page). */
+  press(key: string): Promise<void>;
+  state(): Promise<GameReadout>;
+  hud(field: 'score' | 'lives' | 'level' | 'pellets'): Promise<string>;
+  /** The data-screen of the menu on screen, or null while playing. */
+  menu(): Promise<string | null>;
+  expectClean(): Promise<void>;
+}
+
+const TEST_LEVELS = new URL('../levels/', import.meta.url);
+
+export async function openGame(page: Page, options: OpenGameOptions = {}): Promise<GamePage> {
+  const problems: string[] = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error') problems.push(`console.error: ${message.text()}`);
+  });
+  page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
+  // 480 px wide: past the width where the touch pad shows by itself (touch.spec.ts covers the pad).
+  const { width = 480, height = 320, seed = 7, level, play = false } = options;
+  await page.setViewportSize({ width, height });
+  let levelFlag = '';
+  if (level && !/^level\d+$/.test(level)) {
+    // Test levels are served as if they were on the site, so the page loads them like any other.
+    const text = readFileSync(new URL(`${level}.txt`, TEST_LEVELS), 'utf8');
+    await page.route(`**/levels/test/${level}.txt`, (route) => route.fulfill({ body: text, contentType: 'text/plain' }));
+    levelFlag = `&level=levels/test/${level}.txt`;
+  } else if (level) {
+    levelFlag = `&level=${level}`;
+  }
+  await page.goto(`/?deterministic&seed=${seed}&size=${width}x${height}${levelFlag}${play ? '&play' : ''}`);
+  await page.waitForFunction(() => document.body.dataset.ghostlight !== undefined);
+  const state = await page.evaluate(() => document.body.dataset.ghostlight);
+  if (state !== 'ready') {
+    const panel = await page.evaluate(() => document.querySelector('.ghostlight-error')?.textContent ?? '(no panel)');
+    throw new Error(`the game did not start: ${panel}\n${problems.join('\n')}`);
+  }
+  return {
+    page,
+    problems,
+    step: (frames) => page.evaluate((n) => window.ghostlightGame!.step(n), frames),
+    async press(key) {
+      await page.keyboard.down(key);
+      await page.keyboard.up(key);
+    },
+    state: () => page.evaluate(() => window.ghostlightGame!.state()),
+    // evaluate, not locator.textContent: that one waits up to the test timeout for a missing element.
+    hud: (field) => page.evaluate((f) => document.querySelector(`[data-hud="${f}"]`)?.textContent ?? '(no HUD)', field),
+    menu: () => page.evaluate(() => document.querySelector('.ghostlight-menu')?.getAttribute('data-screen') ?? null),
+    async expectClean() {
+      expect(problems).toEqual([]);
+      const errors = await page.evaluate(() => window.ghostlightGame!.instance.instruments!.glErrors());
+      expect(errors).toEqual([]);
+    },
+  };
+}

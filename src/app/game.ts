@@ -1,0 +1,321 @@
+// The game on a page: the levels in order, the title, pause, level-complete, game-over and win
+// screens, the HUD, the settings (kept in localStorage), sound, and every input device. The maze
+// itself plays inside the world (game/ and the Maze systems); this file decides which screen is
+// up, when the world runs, and what the page shows and plays about it.
+
+import { redraw, runFrame } from '../ecs/pipeline';
+import { releaseAction } from '../ecs/input';
+import { attachMaze } from '../game/attachMaze';
+import type { Level } from '../game/level';
+import { STARTING_LIVES, type GameEventKind, type GameProgress } from '../game/maze';
+import { mazeScene } from '../game/mazeScene';
+import { createSoundBoard, type SoundBoard, type SoundName } from '../audio/sounds';
+import { createGameUi, type GameUi, type MenuScreen } from '../ui/gameUi';
+import { createGamepadPoller, type GamepadPoller } from './gamepad';
+import { loadLevels } from './levelLoader';
+import { mountGhostlight, type GhostlightInstance, type GhostlightOptions } from './mount';
+import { QUALITY_PRESETS } from './quality';
+import { browserStorage, loadSettings, saveSettings, type Settings } from './settings';
+import { attachTouchControls, type TouchpadMode } from './touch';
+import { startFrameLoop } from './frameLoop';
+import { showErrorPanel } from './errorPanel';
+
+/** How long the level-complete banner stays before the next level starts. */
+export const LEVEL_BANNER_SECONDS = 2.5;
+
+export interface GameOptions extends Pick<GhostlightOptions, 'seed' | 'deterministic' | 'fixedStep' | 'size' | 'maxPixelRatio' | 'keyboardTarget'> {
+  /** Level files in play order, relative to `baseUrl`. */
+  levels: readonly string[];
+  /** Where level paths are resolved from; default the page's address. */
+  baseUrl?: string;
+  /** Sound off regardless of the settings; default on in deterministic mode. */
+  muted?: boolean;
+  /** Start on the title screen (default) or straight in play. */
+  skipTitle?: boolean;
+  /** The on-screen d-pad: shown on touch screens and small containers by default. */
+  touchpad?: TouchpadMode;
+  /** Where settings are kept; default localStorage (null: nowhere). */
+  storage?: Storage | null;
+}
+
+/** What a test or a curious player can read about the game. */
+export interface GameReadout {
+  screen: MenuScreen['kind'] | 'playing';
+  phase: string;
+  score: number;
+  lives: number;
+  /** 1-based. */
+  level: number;
+  levelCount: number;
+  pelletsLeft: number;
+  frightenedLeft: number;
+  player: { column: number; row: number };
+  ghosts: { column: number; row: number; mode: number }[];
+  soundsPlayed: number;
+}
+
+export interface GameHandle {
+  readonly instance: GhostlightInstance;
+  readonly levels: readonly Level[];
+  readonly deterministic: boolean;
+  /** Deterministic mode: runs `frames` fixed steps of the game (screens included). */
+  step(frames?: number): void;
+  state(): GameReadout;
+  start(): void;
+  pause(): void;
+  resume(): void;
+  restart(): void;
+  readonly settings: Settings;
+  destroy(): void;
+}
+
+const EVENT_SOUNDS: Partial<Record<GameEventKind, SoundName>> = {
+  pellet: 'pellet',
+  power: 'power',
+  ghostEaten: 'ghostEaten',
+  death: 'death',
+  levelComplete: 'levelComplete',
+};
+
+export async function mountGame(container: HTMLElement, options: GameOptions): Promise<GameHandle> {
+  const deterministic = options.deterministic ?? false;
+  const storage = options.storage === undefined ? browserStorage() : options.storage;
+  let settings = loadSettings(storage, (message) => console.warn(message));
+  const ui = createGameUi(container, uiActions(), settings);
+  ui.show({ kind: 'loading', what: 'levels' });
+
+  let levels: Level[];
+  let instance: GhostlightInstance;
+  try {
+    levels = await loadLevels(options.levels, options.baseUrl ?? location.href);
+    if (levels.length === 0) throw new Error('mountGame: no levels to play; expected at least one level file');
+    const progress0: GameProgress = { score: 0, lives: STARTING_LIVES };
+    instance = mountGhostlight(container, {
+      ...options,
+      quality: QUALITY_PRESETS[settings.quality],
+      scene: mazeScene(levels[0]!),
+      setupWorld: (world, names) => attachMaze(world, names, levels[0]!, progress0),
+    });
+  } catch (error) {
+    ui.destroy();
+    if (!container.querySelector('.ghostlight-error')) showErrorPanel(container, error);
+    throw error;
+  }
+  const sounds: SoundBoard = createSoundBoard({ volume: settings.volume, muted: settings.muted || (options.muted ?? deterministic) });
+
+  let levelIndex = 0;
+  let screen: MenuScreen | null = null;
+  /** Seconds the level-complete banner has been up. */
+  let bannerTime = 0;
+  let drawnSize = '';
+  let stopLoop: (() => void) | null = null;
+
+  const maze = () => instance.world.maze!;
+  const show = (next: MenuScreen | null): void => {
+    screen = next;
+    ui.show(next);
+    drawnSize = ''; // the frame behind a new screen is drawn once more
+    // Keys held when a menu opens would otherwise still be held when play resumes.
+    for (const action of [...instance.world.input.held]) releaseAction(instance.world.input, action);
+  };
+
+  let devices = attachDevices();
+  function attachDevices(): { gamepad: GamepadPoller; detach: () => void } {
+    const input = instance.world.input;
+    const detachTouch = attachTouchControls(container, input, { pad: options.touchpad ?? 'auto' });
+    const gamepad = createGamepadPoller(input, { onPause: togglePause, onConfirm: confirm });
+    return { gamepad, detach: detachTouch };
+  }
+
+  function loadLevel(index: number, progress: GameProgress): void {
+    const level = levels[index]!;
+    instance.loadScene(mazeScene(level), (world, names) => attachMaze(world, names, level, progress));
+    levelIndex = index;
+    devices.detach();
+    devices = attachDevices();
+  }
+
+  function uiActions() {
+    return {
+      start: () => handle.start(),
+      resume: () => handle.resume(),
+      restart: () => handle.restart(),
+      openSettings: (returnTo: 'title' | 'paused') => show({ kind: 'settings', returnTo }),
+      closeSettings: () => show(screen?.kind === 'settings' && screen.returnTo === 'title' ? titleScreen() : { kind: 'paused' }),
+      changeSettings: (next: Settings) => applySettings(next),
+    };
+  }
+
+  function titleScreen(): MenuScreen {
+    return { kind: 'title', levelCount: levels.length };
+  }
+
+  function applySettings(next: Settings): void {
+    settings = next;
+    saveSettings(storage, settings, (message) => console.warn(message));
+    sounds.setVolume(settings.volume);
+    sounds.setMuted(settings.muted || (options.muted ?? deterministic));
+    instance.setQuality(QUALITY_PRESETS[settings.quality]);
+    ui.setSettings(settings);
+    drawnSize = '';
+  }
+
+  function togglePause(): void {
+    if (screen === null) handle.pause();
+    else if (screen.kind === 'paused') handle.resume();
+    else if (screen.kind === 'settings' && screen.returnTo === 'paused') show({ kind: 'paused' });
+  }
+
+  function confirm(): void {
+    if (screen?.kind === 'title') handle.start();
+    else if (screen?.kind === 'paused') handle.resume();
+    else if (screen?.kind === 'gameOver' || screen?.kind === 'won') handle.restart();
+  }
+
+  function playEvents(): void {
+    for (const event of maze().events) {
+      const sound = EVENT_SOUNDS[event.kind];
+      if (sound) sounds.play(sound);
+    }
+  }
+
+  function afterFrame(delta: number): void {
+    const current = maze();
+    if (current.phase === 'over' && screen === null) {
+      show({ kind: 'gameOver', score: current.progress.score, level: levelIndex + 1 });
+    } else if (current.phase === 'cleared') {
+      if (screen === null) {
+        show({ kind: 'levelComplete', level: levelIndex + 1, levelName: current.level.name, score: current.progress.score });
+        bannerTime = 0;
+      } else if (screen.kind === 'levelComplete') {
+        bannerTime += delta;
+        if (bannerTime >= LEVEL_BANNER_SECONDS) {
+          if (levelIndex + 1 < levels.length) {
+            loadLevel(levelIndex + 1, current.progress);
+            show(null);
+          } else {
+            show({ kind: 'won', score: current.progress.score });
+          }
+        }
+      }
+    }
+  }
+
+  function frame(delta: number): void {
+    devices.gamepad.poll();
+    const world = instance.world;
+    if (screen === null || screen.kind === 'levelComplete') {
+      runFrame(world, delta);
+      playEvents();
+      afterFrame(delta);
+    } else {
+      // Behind a menu the world stands still; it is drawn again only when the picture could have
+      // changed (a new screen, a resize, another quality), not every frame.
+      const size = `${instance.canvas.width}x${instance.canvas.height}`;
+      if (size !== drawnSize) {
+        redraw(world);
+        drawnSize = size;
+      }
+      world.input.pressed.clear();
+    }
+    const current = maze();
+    ui.setHud({
+      score: current.progress.score,
+      lives: current.progress.lives,
+      level: levelIndex + 1,
+      levelCount: levels.length,
+      levelName: current.level.name,
+      pelletsLeft: current.pelletsLeft,
+    });
+  }
+
+  const onKeyDown = (event: Event): void => {
+    const key = event as KeyboardEvent;
+    sounds.unlock();
+    if (key.ctrlKey || key.metaKey || key.altKey) return;
+    if (key.code === 'Escape' || key.code === 'KeyP') {
+      event.preventDefault();
+      togglePause();
+    }
+  };
+  const onPointerDown = (): void => sounds.unlock();
+  const onVisibility = (): void => {
+    if (document.hidden && screen === null) handle.pause();
+  };
+  const keyTarget = options.keyboardTarget ?? window;
+  keyTarget.addEventListener('keydown', onKeyDown);
+  container.addEventListener('pointerdown', onPointerDown);
+  document.addEventListener('visibilitychange', onVisibility);
+
+  const onFrameError = (error: unknown): void => {
+    stopLoop = null;
+    console.error(error);
+    showErrorPanel(container, error);
+  };
+
+  let destroyed = false;
+  const handle: GameHandle = {
+    get instance() {
+      return instance;
+    },
+    levels,
+    deterministic,
+    get settings() {
+      return settings;
+    },
+    step(frames = 1) {
+      if (!deterministic) throw new Error('step: only in deterministic mode; the real-time loop runs the game otherwise');
+      for (let i = 0; i < frames; i++) frame(instance.deterministic ? 1 / 60 : 0);
+    },
+    state() {
+      const current = maze();
+      const { GridMover: m, GhostBrain: b } = instance.world.components;
+      return {
+        screen: screen ? screen.kind : 'playing',
+        phase: current.phase,
+        score: current.progress.score,
+        lives: current.progress.lives,
+        level: levelIndex + 1,
+        levelCount: levels.length,
+        pelletsLeft: current.pelletsLeft,
+        frightenedLeft: current.frightenedLeft,
+        player: { column: m.column[current.player]!, row: m.row[current.player]! },
+        ghosts: current.ghosts.map((eid) => ({ column: m.column[eid]!, row: m.row[eid]!, mode: b.mode[eid]! })),
+        soundsPlayed: sounds.played,
+      };
+    },
+    start() {
+      if (screen?.kind === 'title') show(null);
+    },
+    pause() {
+      if (screen === null) show({ kind: 'paused' });
+    },
+    resume() {
+      if (screen?.kind === 'paused') {
+        show(null);
+        instance.canvas.focus();
+      }
+    },
+    restart() {
+      loadLevel(0, { score: 0, lives: STARTING_LIVES });
+      show(null);
+      instance.canvas.focus();
+    },
+    destroy() {
+      if (destroyed) return;
+      destroyed = true;
+      stopLoop?.();
+      keyTarget.removeEventListener('keydown', onKeyDown);
+      container.removeEventListener('pointerdown', onPointerDown);
+      document.removeEventListener('visibilitychange', onVisibility);
+      devices.detach();
+      sounds.destroy();
+      ui.destroy();
+      instance.destroy();
+    },
+  };
+
+  show(options.skipTitle ? null : titleScreen());
+  if (!deterministic) stopLoop = startFrameLoop(frame, onFrameError);
+  return handle;
+}
