@@ -15,7 +15,11 @@ export function createInput(): Input {
 }
 
 export function pressAction(input: Input, action: Action): void {
-  if (!input.held.has(action)) input.pressed.add(action);
+  if (!input.held.has(action)) {
+    // Moved to the end on a second press in one frame: `pressed` keeps the order of the presses.
+    input.pressed.delete(action);
+    input.pressed.add(action);
+  }
   input.held.add(action);
 }
 

@@ -19,6 +19,8 @@ export const CONTACT_DISTANCE = 0.6;
 export const PICKUP_REACH = 0.5;
 /** Ghosts leave the house one after another, this many seconds apart. */
 export const GHOST_RELEASE_INTERVAL = 2.5;
+/** An eaten ghost back home waits this long in the house before it roams again. */
+export const REVIVED_WAIT_SECONDS = 1;
 /** Speed factors of a ghost's modes, against the level's ghost speed. */
 export const FRIGHTENED_SPEED_FACTOR = 0.6;
 export const EATEN_SPEED_FACTOR = 2;

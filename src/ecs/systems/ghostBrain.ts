@@ -7,7 +7,8 @@ import { cellIndex, columnAt, distanceField, rowAt, type Direction } from '../..
 import {
   chooseDirection, ERRATIC_TURN_CHANCE, GhostMode, Personality, randomDirection, roamingTarget, stepToward, type PlayerView,
 } from '../../game/ghostBrain';
-import { isChasing } from '../../game/maze';
+import { isChasing, REVIVED_WAIT_SECONDS } from '../../game/maze';
+import { ghostSpeed } from './mazeRules';
 import type { Cell } from '../../game/level';
 import type { GhostlightWorld } from '../world';
 
@@ -41,15 +42,20 @@ export function ghostBrainSystem(world: GhostlightWorld): void {
       if (maze.playTime < b.releaseAt[eid]!) continue;
       mode = b.mode[eid] = GhostMode.Roaming;
       b.decidedCell[eid] = -1;
+      m.speed[eid] = ghostSpeed(maze, GhostMode.Roaming);
     }
     const column = m.column[eid]!;
     const row = m.row[eid]!;
     const at = c.Transformation.position[eid]!;
     if (mode === GhostMode.Eaten && columnAt(grid, at[0]!) === b.homeColumn[eid] && rowAt(grid, at[2]!) === b.homeRow[eid]) {
-      // Home (within half a tile of its own cell): alive again, its light back under the GhostSystem.
-      mode = b.mode[eid] = GhostMode.Roaming;
+      // Home (within half a tile of its own cell): alive again, its light back under the GhostSystem,
+      // waiting in the house a moment first, so a player standing there is not caught at once.
+      b.mode[eid] = GhostMode.House;
+      b.releaseAt[eid] = maze.playTime + REVIVED_WAIT_SECONDS;
       b.decidedCell[eid] = -1;
+      m.speed[eid] = 0; // it stays where it came back to life until its release
       addComponent(world, eid, c.Ghost);
+      continue;
     }
     const cell = cellIndex(grid, column, row);
     if (cell === b.decidedCell[eid]) continue;
