@@ -221,7 +221,9 @@ describe('ghosts through the ECS', () => {
     }
     // Back to life at home, then a wait in the house before it roams again.
     expect(home).toBeGreaterThanOrEqual(0);
-    expect(out - home).toBe(REVIVED_WAIT_SECONDS * 60);
+    // 60 frames of 1/60 s, or one more where the summed float time falls just short of the second.
+    expect(out - home).toBeGreaterThanOrEqual(REVIVED_WAIT_SECONDS * 60);
+    expect(out - home).toBeLessThanOrEqual(REVIVED_WAIT_SECONDS * 60 + 1);
   });
 
   it('on level 2, the ghosts whose homes are the house\'s dead-end ends get home when eaten', () => {
