@@ -194,3 +194,36 @@ test('a standard gamepad steers with the d-pad and pauses with Start', async ({ 
   expect(await game.menu()).toBe('paused');
   await game.expectClean();
 });
+
+test('a completed level leads to the next, with the score and lives carried over', async ({ page }) => {
+  const game = await openGame(page, { level: 'tiny,tiny-east', play: true });
+  expect(await game.hud('level')).toBe('1 / 2 · Tiny');
+  await game.press('ArrowLeft');
+  await game.step(SECOND / 2);
+  expect(await game.menu()).toBe('levelComplete');
+  expect(await game.page.textContent('.ghostlight-menu')).toContain('Level 1');
+  await game.step(3 * SECOND);
+  expect(await game.menu()).toBeNull();
+  expect(await game.hud('level')).toBe('2 / 2 · Tiny East');
+  expect(await game.state()).toMatchObject({ level: 2, score: 30, lives: 3, pelletsLeft: 3 });
+  await game.press('ArrowRight');
+  await game.step(SECOND / 2);
+  await game.step(3 * SECOND);
+  expect(await game.menu()).toBe('won');
+  expect(await game.page.textContent('[data-menu="score"]')).toBe('60');
+  await game.expectClean();
+});
+
+test('in real time (no flags) the game runs on its own once started', async ({ page }) => {
+  const problems: string[] = [];
+  page.on('pageerror', (error) => problems.push(error.message));
+  await page.setViewportSize({ width: 480, height: 320 });
+  await page.goto('/');
+  await page.waitForFunction(() => document.body.dataset.ghostlight === 'ready');
+  expect(await page.evaluate(() => window.ghostlightGame!.state().screen)).toBe('title');
+  await page.keyboard.press('Enter');
+  // Ghosts leave the house within a few seconds of real play; no test steps this page.
+  await page.waitForFunction(() => window.ghostlightGame!.state().ghosts.some((ghost) => ghost.mode !== 0), null, { timeout: 20_000 });
+  expect(await page.evaluate(() => window.ghostlightGame!.state().screen)).toBe('playing');
+  expect(problems).toEqual([]);
+});

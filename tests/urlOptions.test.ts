@@ -1,7 +1,7 @@
 // The page's URL flags: what parses into which option, and the message for each that does not.
 
 import { describe, expect, it } from 'vitest';
-import { optionsFromUrl } from '../src/app/urlOptions';
+import { optionsFromUrl, pageFlagsFromUrl } from '../src/app/urlOptions';
 
 describe('optionsFromUrl', () => {
   it('reads the deterministic flags', () => {
@@ -23,8 +23,34 @@ describe('optionsFromUrl', () => {
     ['?size=0x10', 'URL flag "size" is "0x10"; expected WIDTHxHEIGHT in pixels (1 to 8192 each), like 160x120'],
     ['?size=9000x10', 'URL flag "size" is "9000x10"; expected WIDTHxHEIGHT in pixels (1 to 8192 each), like 160x120'],
     ['?deterministic=no', 'URL flag "deterministic" is "no"; expected no value, 1 or true'],
-    ['?sede=3', 'URL flag "sede" is "3"; expected one of the flags deterministic, seed, step, size'],
+    ['?sede=3', 'URL flag "sede" is "3"; expected one of the flags deterministic, seed, step, size, scene, level, play'],
   ])('%s is refused', (search, message) => {
     expect(() => optionsFromUrl(search)).toThrow(message);
+  });
+});
+
+describe('pageFlagsFromUrl', () => {
+  const BUNDLED = ['levels/level1.txt', 'levels/level2.txt', 'levels/level3.txt'];
+
+  it('plays the bundled levels from the title by default', () => {
+    expect(pageFlagsFromUrl('', BUNDLED)).toEqual({ scene: 'maze', levels: BUNDLED, skipTitle: false });
+    expect(pageFlagsFromUrl('?scene=room', BUNDLED).scene).toBe('room');
+    expect(pageFlagsFromUrl('?play', BUNDLED).skipTitle).toBe(true);
+  });
+
+  it('starts at a bundled level by name, or plays the files given, in order', () => {
+    expect(pageFlagsFromUrl('?level=level2', BUNDLED).levels).toEqual(['levels/level2.txt', 'levels/level3.txt']);
+    expect(pageFlagsFromUrl('?level=levels/level3.txt', BUNDLED).levels).toEqual(['levels/level3.txt']);
+    expect(pageFlagsFromUrl('?level=levels/a.txt,custom/b-2.txt', BUNDLED).levels).toEqual(['levels/a.txt', 'custom/b-2.txt']);
+  });
+
+  it.each([
+    ['?scene=hall', 'URL flag "scene" is "hall"; expected "maze" (the game, the default) or "room" (the lit demo room)'],
+    ['?level=level9', 'URL flag "level" is "level9"; expected a bundled level (level1, level2, level3), or paths to .txt files separated by commas, like levels/a.txt,levels/b.txt'],
+    ['?level=../secret.txt', 'URL flag "level" is "../secret.txt"; expected a bundled level (level1, level2, level3), or paths to .txt files separated by commas, like levels/a.txt,levels/b.txt'],
+    ['?level=https://elsewhere.example/x.txt', 'URL flag "level" is "https://elsewhere.example/x.txt"; expected a bundled level'],
+    ['?play=later', 'URL flag "play" is "later"; expected no value, 1 or true'],
+  ])('%s is refused', (search, message) => {
+    expect(() => pageFlagsFromUrl(search, BUNDLED)).toThrow(message);
   });
 });

@@ -10,7 +10,7 @@ export interface OpenGameOptions {
   width?: number;
   height?: number;
   seed?: number;
-  /** A bundled level name ("level2") or a test level of e2e/levels/ ("tiny"). */
+  /** A bundled level name ("level2"), or test levels of e2e/levels/ played in order ("tiny,tiny-east"). */
   level?: string;
   /** Skip the title screen. */
   play?: boolean;
@@ -43,9 +43,12 @@ export async function openGame(page: Page, options: OpenGameOptions = {}): Promi
   let levelFlag = '';
   if (level && !/^level\d+$/.test(level)) {
     // Test levels are served as if they were on the site, so the page loads them like any other.
-    const text = readFileSync(new URL(`${level}.txt`, TEST_LEVELS), 'utf8');
-    await page.route(`**/levels/test/${level}.txt`, (route) => route.fulfill({ body: text, contentType: 'text/plain' }));
-    levelFlag = `&level=levels/test/${level}.txt`;
+    const names = level.split(',');
+    for (const name of names) {
+      const text = readFileSync(new URL(`${name}.txt`, TEST_LEVELS), 'utf8');
+      await page.route(`**/levels/test/${name}.txt`, (route) => route.fulfill({ body: text, contentType: 'text/plain' }));
+    }
+    levelFlag = `&level=${names.map((name) => `levels/test/${name}.txt`).join(',')}`;
   } else if (level) {
     levelFlag = `&level=${level}`;
   }

@@ -285,7 +285,9 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
       };
     },
     start() {
-      if (screen?.kind === 'title') show(null);
+      if (screen?.kind !== 'title') return;
+      show(null);
+      instance.canvas.focus();
     },
     pause() {
       if (screen === null) show({ kind: 'paused' });

@@ -7,8 +7,12 @@ import { parseLevel, type Level } from '../game/level';
 /** A level file path as the page may ask for it: relative to the site's root, a .txt file. */
 const LEVEL_PATH = /^[A-Za-z0-9_\-]+(\/[A-Za-z0-9_\-]+)*\.txt$/;
 
+export function isLevelPath(file: unknown): file is string {
+  return typeof file === 'string' && LEVEL_PATH.test(file);
+}
+
 export function checkLevelPath(where: string, file: string): string {
-  if (typeof file !== 'string' || !LEVEL_PATH.test(file)) {
+  if (!isLevelPath(file)) {
     throw new GhostlightInputError(
       `${where}: level file is ${JSON.stringify(file)}; expected a path to a .txt file on this site, like "levels/level1.txt"`,
     );

@@ -4,11 +4,13 @@
 //   &step=0.016666        seconds per deterministic frame
 //   &size=160x120         a fixed drawing-buffer size in pixels
 //   &scene=room           the lit demo room instead of the maze game (the renderer's tests use it)
-//   &level=level2         start the game at a bundled level, or &level=levels/my.txt to play one file
+//   &level=level2         start the game at a bundled level, or &level=levels/a.txt,levels/b.txt to
+//                         play those files in order
 //   &play                 skip the title screen
 // A flag that does not parse is an error naming the flag and the expected form.
 
 import { GhostlightInputError } from '../lighting/validate';
+import { isLevelPath } from './levelLoader';
 import type { GhostlightOptions } from './mount';
 
 const KNOWN_FLAGS = ['deterministic', 'seed', 'step', 'size', 'scene', 'level', 'play'];
@@ -65,9 +67,13 @@ export function pageFlagsFromUrl(search: string, bundled: readonly string[]): Pa
   const level = params.get('level');
   if (level !== null) {
     const bundledIndex = bundled.findIndex((file) => file === `levels/${level}.txt` || file === level);
+    const files = level.split(',');
     if (bundledIndex >= 0) levels = bundled.slice(bundledIndex);
-    else if (/^[A-Za-z0-9_\-]+(\/[A-Za-z0-9_\-]+)*\.txt$/.test(level)) levels = [level];
-    else throw flagError('level', level, `a bundled level (${bundled.map((file) => file.replace(/^levels\/|\.txt$/g, '')).join(', ')}) or a path to a .txt file like levels/my-level.txt`);
+    else if (files.every(isLevelPath)) levels = files;
+    else {
+      const names = bundled.map((file) => file.replace(/^levels\/|\.txt$/g, '')).join(', ');
+      throw flagError('level', level, `a bundled level (${names}), or paths to .txt files separated by commas, like levels/a.txt,levels/b.txt`);
+    }
   }
   const play = params.get('play');
   if (play !== null && !['', '1', 'true'].includes(play)) throw flagError('play', play, 'no value, 1 or true');
