@@ -4,21 +4,15 @@
 // reference (as in screenshots.spec.ts), so a golden never freezes a wrong picture.
 
 import { expect, test, type Page } from '@playwright/test';
-import { compareToReference, describeComparison } from './support/referenceComparison';
+import { expectWholeFrameMatches } from './support/referenceComparison';
 import { openGame, type GamePage } from './support/gamePage';
 
 async function expectMazeMatchesReference(game: GamePage, label: string): Promise<void> {
-  const { page } = game;
-  const [inputs, probe, frame] = await page.evaluate(() => {
+  const readbacks = await game.page.evaluate(() => {
     const instruments = window.ghostlightGame!.instance.instruments!;
-    return [instruments.shadingInputs(), instruments.probeSurface(), instruments.readFrame()] as const;
+    return { inputs: instruments.shadingInputs(), probe: instruments.probeSurface(), frame: instruments.readFrame() };
   });
-  const result = compareToReference(frame, probe, inputs);
-  console.log(describeComparison(label, result));
-  expect(result.compared).toBeGreaterThan(5_000);
-  expect(result.worst, describeComparison(label, result)).toBeLessThanOrEqual(2);
-  expect(result.compared + result.unlitCompared).toBe(frame.width * frame.height);
-  expect(result.unlitWorst, describeComparison(label, result)).toBeLessThanOrEqual(2);
+  expectWholeFrameMatches(readbacks, label, 5_000);
 }
 
 const screen = (page: Page) => page.locator('#app');

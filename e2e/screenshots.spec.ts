@@ -6,19 +6,13 @@
 
 import { expect, test, type Page } from '@playwright/test';
 import { openGhostlight, type GhostlightPage } from './support/ghostlightPage';
-import { compareToReference, describeComparison } from './support/referenceComparison';
+import { expectWholeFrameMatches } from './support/referenceComparison';
 
 async function expectFrameMatchesReference(ghostlight: GhostlightPage, label: string): Promise<void> {
   const inputs = await ghostlight.shadingInputs();
   const probe = await ghostlight.probeSurface();
   const frame = await ghostlight.readFrame();
-  const result = compareToReference(frame, probe, inputs);
-  console.log(describeComparison(label, result));
-  expect(result.compared).toBeGreaterThan(10_000);
-  expect(result.worst, describeComparison(label, result)).toBeLessThanOrEqual(2);
-  // Every other pixel too (emitters and background), so the golden freezes a frame checked whole.
-  expect(result.compared + result.unlitCompared).toBe(frame.width * frame.height);
-  expect(result.unlitWorst, describeComparison(label, result)).toBeLessThanOrEqual(2);
+  expectWholeFrameMatches({ frame, probe, inputs }, label, 10_000);
 }
 
 const canvas = (page: Page) => page.locator('canvas.ghostlight-canvas');

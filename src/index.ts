@@ -11,3 +11,7 @@ export { roomScene, PLAYER_LIGHT } from './scene/room';
 export { shade, toDisplayByte, type ShadingInput, type ReferenceLight, type ReferenceMaterial } from './lighting/model';
 export { GhostlightInputError } from './lighting/validate';
 export { MAX_LIGHT_COUNT } from './lighting/limits';
+export { mountGame, type GameHandle, type GameOptions, type GameReadout } from './app/game';
+export { BUNDLED_LEVELS } from './game/bundledLevels';
+export { parseLevel, LevelError, type Level } from './game/level';
+export { QUALITY_PRESETS, type QualityName, type RenderQuality } from './app/quality';

@@ -3,6 +3,7 @@
 // received; the reference's fragment stage shades those same inputs, and both are compared as the
 // bytes an RGBA8 canvas stores. The vertex stage (to_light = light − P) is checked on its own.
 
+import { expect } from '@playwright/test';
 import { safeLength, shadeFragment, toDisplayByte, type Vec3 } from '../../src/lighting/model';
 import { PROBE_KIND } from '../../src/app/probeLabels';
 import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/app/instruments';
@@ -176,4 +177,23 @@ export function describeComparison(label: string, result: PixelComparison): stri
   const where = at ? ` at (${at.x}, ${at.y}) channel ${'RGB'[at.channel]} on "${at.entity}": GPU ${at.gpu}, reference ${at.reference}` : '';
   const [exact, one, two, more] = result.histogram;
   return `${label}: ${result.compared} pixels compared, worst error ${result.worst}/255${where}; channel errors 0: ${exact}, 1: ${one}, 2: ${two}, >2: ${more}; vertex stage within ${result.vertexStageError.toExponential(1)}; ${result.unlitCompared} emitter/background pixels, worst ${result.unlitWorst}/255`;
+}
+
+/**
+ * The check a golden frame passes first: at least `minimumLit` lit pixels, each within 2/255 of the
+ * reference, and every other pixel (emitters, background) within 2/255 of its expected colour.
+ */
+export function expectWholeFrameMatches(
+  readbacks: { frame: PixelReadback; probe: SurfaceProbeReadback; inputs: ShadingInputsReadback },
+  label: string,
+  minimumLit: number,
+): void {
+  const { frame, probe, inputs } = readbacks;
+  const result = compareToReference(frame, probe, inputs);
+  const summary = describeComparison(label, result);
+  console.log(summary);
+  expect(result.compared).toBeGreaterThan(minimumLit);
+  expect(result.worst, summary).toBeLessThanOrEqual(2);
+  expect(result.compared + result.unlitCompared).toBe(frame.width * frame.height);
+  expect(result.unlitWorst, summary).toBeLessThanOrEqual(2);
 }
