@@ -33,14 +33,15 @@ describe('pageFlagsFromUrl', () => {
   const BUNDLED = ['levels/level1.txt', 'levels/level2.txt', 'levels/level3.txt'];
 
   it('plays the bundled levels from the title by default', () => {
-    expect(pageFlagsFromUrl('', BUNDLED)).toEqual({ scene: 'maze', levels: BUNDLED, skipTitle: false });
+    expect(pageFlagsFromUrl('', BUNDLED)).toEqual({ scene: 'maze', levels: BUNDLED, startLevel: 0, skipTitle: false });
     expect(pageFlagsFromUrl('?scene=room', BUNDLED).scene).toBe('room');
     expect(pageFlagsFromUrl('?play', BUNDLED).skipTitle).toBe(true);
   });
 
   it('starts at a bundled level by name, or plays the files given, in order', () => {
-    expect(pageFlagsFromUrl('?level=level2', BUNDLED).levels).toEqual(['levels/level2.txt', 'levels/level3.txt']);
-    expect(pageFlagsFromUrl('?level=levels/level3.txt', BUNDLED).levels).toEqual(['levels/level3.txt']);
+    expect(pageFlagsFromUrl('?level=level2', BUNDLED)).toMatchObject({ levels: BUNDLED, startLevel: 1 });
+    expect(pageFlagsFromUrl('?level=levels/level3.txt', BUNDLED)).toMatchObject({ levels: BUNDLED, startLevel: 2 });
+    expect(pageFlagsFromUrl('?level=levels/a.txt', BUNDLED)).toMatchObject({ levels: ['levels/a.txt'], startLevel: 0 });
     expect(pageFlagsFromUrl('?level=levels/a.txt,custom/b-2.txt', BUNDLED).levels).toEqual(['levels/a.txt', 'custom/b-2.txt']);
   });
 

@@ -19,6 +19,7 @@ import { browserStorage, loadSettings, saveSettings, type Settings } from './set
 import { attachTouchControls, type TouchpadMode } from './touch';
 import { startFrameLoop } from './frameLoop';
 import { showErrorPanel } from './errorPanel';
+import { GhostlightInputError } from '../lighting/validate';
 
 /** How long the level-complete banner stays before the next level starts. */
 export const LEVEL_BANNER_SECONDS = 2.5;
@@ -26,6 +27,8 @@ export const LEVEL_BANNER_SECONDS = 2.5;
 export interface GameOptions extends Pick<GhostlightOptions, 'seed' | 'deterministic' | 'fixedStep' | 'size' | 'maxPixelRatio' | 'keyboardTarget'> {
   /** Level files in play order, relative to `baseUrl`. */
   levels: readonly string[];
+  /** Index of the level to begin with (a restart goes back to the first); default 0. */
+  startLevel?: number;
   /** Where level paths are resolved from; default the page's address. */
   baseUrl?: string;
   /** Sound off regardless of the settings; default on in deterministic mode. */
@@ -79,6 +82,7 @@ const EVENT_SOUNDS: Partial<Record<GameEventKind, SoundName>> = {
 
 export async function mountGame(container: HTMLElement, options: GameOptions): Promise<GameHandle> {
   const deterministic = options.deterministic ?? false;
+  const startLevel = options.startLevel ?? 0;
   const storage = options.storage === undefined ? browserStorage() : options.storage;
   let settings = loadSettings(storage, (message) => console.warn(message));
   const ui = createGameUi(container, uiActions(), settings);
@@ -88,13 +92,18 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   let instance: GhostlightInstance;
   try {
     levels = await loadLevels(options.levels, options.baseUrl ?? location.href);
-    if (levels.length === 0) throw new Error('mountGame: no levels to play; expected at least one level file');
+    if (levels.length === 0) throw new GhostlightInputError('mountGame: no levels to play; expected at least one level file');
+    if (!(Number.isInteger(startLevel) && startLevel >= 0 && startLevel < levels.length)) {
+      throw new GhostlightInputError(`mountGame: startLevel is ${startLevel}; expected a whole number from 0 to ${levels.length - 1}`);
+    }
+    const first = levels[startLevel]!;
     const progress0: GameProgress = { score: 0, lives: STARTING_LIVES };
+    const { seed, fixedStep, size, maxPixelRatio, keyboardTarget } = options;
     instance = mountGhostlight(container, {
-      ...options,
+      seed, deterministic, fixedStep, size, maxPixelRatio, keyboardTarget,
       quality: QUALITY_PRESETS[settings.quality],
-      scene: mazeScene(levels[0]!),
-      setupWorld: (world, names) => attachMaze(world, names, levels[0]!, progress0),
+      scene: mazeScene(first),
+      setupWorld: (world, names) => attachMaze(world, names, first, progress0),
     });
   } catch (error) {
     ui.destroy();
@@ -103,7 +112,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   }
   const sounds: SoundBoard = createSoundBoard({ volume: settings.volume, muted: settings.muted || (options.muted ?? deterministic) });
 
-  let levelIndex = 0;
+  let levelIndex = startLevel;
   let screen: MenuScreen | null = null;
   /** Seconds the level-complete banner has been up. */
   let bannerTime = 0;

@@ -4,7 +4,7 @@
 //   &step=0.016666        seconds per deterministic frame
 //   &size=160x120         a fixed drawing-buffer size in pixels
 //   &scene=room           the lit demo room instead of the maze game (the renderer's tests use it)
-//   &level=level2         start the game at a bundled level, or &level=levels/a.txt,levels/b.txt to
+//   &level=level2         start the game at a bundled level (of all three), or &level=levels/a.txt,levels/b.txt to
 //                         play those files in order
 //   &play                 skip the title screen
 // A flag that does not parse is an error naming the flag and the expected form.
@@ -19,6 +19,8 @@ export interface PageFlags {
   scene: 'maze' | 'room';
   /** Level files to play, in order. */
   levels: readonly string[];
+  /** Index into `levels` of the one to start at. */
+  startLevel: number;
   skipTitle: boolean;
 }
 
@@ -64,11 +66,12 @@ export function pageFlagsFromUrl(search: string, bundled: readonly string[]): Pa
   const scene = params.get('scene') ?? 'maze';
   if (scene !== 'maze' && scene !== 'room') throw flagError('scene', scene, '"maze" (the game, the default) or "room" (the lit demo room)');
   let levels = bundled;
+  let startLevel = 0;
   const level = params.get('level');
   if (level !== null) {
     const bundledIndex = bundled.findIndex((file) => file === `levels/${level}.txt` || file === level);
     const files = level.split(',');
-    if (bundledIndex >= 0) levels = bundled.slice(bundledIndex);
+    if (bundledIndex >= 0) startLevel = bundledIndex;
     else if (files.every(isLevelPath)) levels = files;
     else {
       const names = bundled.map((file) => file.replace(/^levels\/|\.txt$/g, '')).join(', ');
@@ -77,5 +80,5 @@ export function pageFlagsFromUrl(search: string, bundled: readonly string[]): Pa
   }
   const play = params.get('play');
   if (play !== null && !['', '1', 'true'].includes(play)) throw flagError('play', play, 'no value, 1 or true');
-  return { scene, levels, skipTitle: play !== null };
+  return { scene, levels, startLevel, skipTitle: play !== null };
 }
