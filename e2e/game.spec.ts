@@ -227,3 +227,38 @@ test('in real time (no flags) the game runs on its own once started', async ({ p
   expect(await page.evaluate(() => window.ghostlightGame!.state().screen)).toBe('playing');
   expect(problems).toEqual([]);
 });
+
+test('with sound on, eating and clearing a level play sounds through Web Audio', async ({ page }) => {
+  const game = await openGame(page, { level: 'tiny', play: true, sound: true });
+  // The key press is the user gesture that lets the page start its AudioContext.
+  await game.press('ArrowLeft');
+  await game.step(SECOND / 2);
+  const state = await game.state();
+  expect(state.screen).toBe('levelComplete');
+  // Three pellets and the level's end.
+  expect(state.soundsPlayed).toBe(4);
+  expect(await page.evaluate(() => typeof AudioContext)).toBe('function');
+  await game.expectClean();
+});
+
+test('C switches to the free camera: the keys fly it, the player keeps its course', async ({ page }) => {
+  const game = await openGame(page, { level: 'level1', play: true });
+  await game.press('ArrowLeft');
+  await game.step(5);
+  const camera = () => page.evaluate(() => Array.from(window.ghostlightGame!.instance.world.view.cameraPosition));
+  const before = await camera();
+  await game.press('KeyC');
+  await page.keyboard.down('ArrowUp');
+  await game.step(30);
+  await page.keyboard.up('ArrowUp');
+  const flown = await camera();
+  // Flown forward (toward -z, where the scene camera looked) and the player still runs west.
+  expect(flown[2]!).toBeLessThan(before[2]! - 0.5);
+  const state = await game.state();
+  expect(state.player.row).toBe(12);
+  expect(state.player.column).toBeLessThan(8);
+  await game.press('KeyC');
+  await game.step(1);
+  expect(await page.evaluate(() => window.ghostlightGame!.instance.world.cameras.active === window.ghostlightGame!.instance.world.cameras.follow)).toBe(true);
+  await game.expectClean();
+});

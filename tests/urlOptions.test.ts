@@ -23,7 +23,7 @@ describe('optionsFromUrl', () => {
     ['?size=0x10', 'URL flag "size" is "0x10"; expected WIDTHxHEIGHT in pixels (1 to 8192 each), like 160x120'],
     ['?size=9000x10', 'URL flag "size" is "9000x10"; expected WIDTHxHEIGHT in pixels (1 to 8192 each), like 160x120'],
     ['?deterministic=no', 'URL flag "deterministic" is "no"; expected no value, 1 or true'],
-    ['?sede=3', 'URL flag "sede" is "3"; expected one of the flags deterministic, seed, step, size, scene, level, play'],
+    ['?sede=3', 'URL flag "sede" is "3"; expected one of the flags deterministic, seed, step, size, scene, level, play, sound'],
   ])('%s is refused', (search, message) => {
     expect(() => optionsFromUrl(search)).toThrow(message);
   });
@@ -33,7 +33,8 @@ describe('pageFlagsFromUrl', () => {
   const BUNDLED = ['levels/level1.txt', 'levels/level2.txt', 'levels/level3.txt'];
 
   it('plays the bundled levels from the title by default', () => {
-    expect(pageFlagsFromUrl('', BUNDLED)).toEqual({ scene: 'maze', levels: BUNDLED, startLevel: 0, skipTitle: false });
+    expect(pageFlagsFromUrl('', BUNDLED)).toEqual({ scene: 'maze', levels: BUNDLED, startLevel: 0, skipTitle: false, sound: false });
+    expect(pageFlagsFromUrl('?sound', BUNDLED).sound).toBe(true);
     expect(pageFlagsFromUrl('?scene=room', BUNDLED).scene).toBe('room');
     expect(pageFlagsFromUrl('?play', BUNDLED).skipTitle).toBe(true);
   });
@@ -51,6 +52,7 @@ describe('pageFlagsFromUrl', () => {
     ['?level=../secret.txt', 'URL flag "level" is "../secret.txt"; expected a bundled level (level1, level2, level3), or paths to .txt files separated by commas, like levels/a.txt,levels/b.txt'],
     ['?level=https://elsewhere.example/x.txt', 'URL flag "level" is "https://elsewhere.example/x.txt"; expected a bundled level'],
     ['?play=later', 'URL flag "play" is "later"; expected no value, 1 or true'],
+    ['?sound=loud', 'URL flag "sound" is "loud"; expected no value, 1 or true'],
   ])('%s is refused', (search, message) => {
     expect(() => pageFlagsFromUrl(search, BUNDLED)).toThrow(message);
   });

@@ -7,13 +7,14 @@
 //   &level=level2         start the game at a bundled level (of all three), or &level=levels/a.txt,levels/b.txt to
 //                         play those files in order
 //   &play                 skip the title screen
+//   &sound                sound on even in deterministic mode (which is muted otherwise)
 // A flag that does not parse is an error naming the flag and the expected form.
 
 import { GhostlightInputError } from '../lighting/validate';
 import { isLevelPath } from './levelLoader';
 import type { GhostlightOptions } from './mount';
 
-const KNOWN_FLAGS = ['deterministic', 'seed', 'step', 'size', 'scene', 'level', 'play'];
+const KNOWN_FLAGS = ['deterministic', 'seed', 'step', 'size', 'scene', 'level', 'play', 'sound'];
 
 export interface PageFlags {
   scene: 'maze' | 'room';
@@ -22,6 +23,8 @@ export interface PageFlags {
   /** Index into `levels` of the one to start at. */
   startLevel: number;
   skipTitle: boolean;
+  /** Sound on in deterministic mode too. */
+  sound: boolean;
 }
 
 function flagError(flag: string, value: string, expected: string): GhostlightInputError {
@@ -78,7 +81,10 @@ export function pageFlagsFromUrl(search: string, bundled: readonly string[]): Pa
       throw flagError('level', level, `a bundled level (${names}), or paths to .txt files separated by commas, like levels/a.txt,levels/b.txt`);
     }
   }
-  const play = params.get('play');
-  if (play !== null && !['', '1', 'true'].includes(play)) throw flagError('play', play, 'no value, 1 or true');
-  return { scene, levels, startLevel, skipTitle: play !== null };
+  const isSet = (flag: string): boolean => {
+    const value = params.get(flag);
+    if (value !== null && !['', '1', 'true'].includes(value)) throw flagError(flag, value, 'no value, 1 or true');
+    return value !== null;
+  };
+  return { scene, levels, startLevel, skipTitle: isSet('play'), sound: isSet('sound') };
 }
