@@ -10,7 +10,7 @@ import type { Level } from '../game/level';
 import { STARTING_LIVES, type GameEventKind, type GameProgress } from '../game/maze';
 import { mazeScene } from '../game/mazeScene';
 import { createSoundBoard, type SoundBoard, type SoundName } from '../audio/sounds';
-import { createGameUi, type GameUi, type MenuScreen } from '../ui/gameUi';
+import { createGameUi, type HudValues, type MenuScreen } from '../ui/gameUi';
 import { createGamepadPoller, type GamepadPoller } from './gamepad';
 import { loadLevels } from './levelLoader';
 import { mountGhostlight, type GhostlightInstance, type GhostlightOptions } from './mount';
@@ -210,6 +210,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     }
   }
 
+  const hud: HudValues = { score: 0, lives: 0, level: 0, levelCount: levels.length, levelName: '', pelletsLeft: 0 };
   function frame(delta: number): void {
     devices.gamepad.poll();
     const world = instance.world;
@@ -228,14 +229,13 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
       world.input.pressed.clear();
     }
     const current = maze();
-    ui.setHud({
-      score: current.progress.score,
-      lives: current.progress.lives,
-      level: levelIndex + 1,
-      levelCount: levels.length,
-      levelName: current.level.name,
-      pelletsLeft: current.pelletsLeft,
-    });
+    // One object, refilled each frame; the HUD writes to the page only what changed.
+    hud.score = current.progress.score;
+    hud.lives = current.progress.lives;
+    hud.level = levelIndex + 1;
+    hud.levelName = current.level.name;
+    hud.pelletsLeft = current.pelletsLeft;
+    ui.setHud(hud);
   }
 
   const onKeyDown = (event: Event): void => {

@@ -63,28 +63,24 @@ export function createHud(): Hud {
   const level = item('level', 'Level');
   const pellets = item('pellets', 'Pellets');
 
-  // What each element shows now; null before the first set.
-  let shown: { score: string; lives: string; level: string; pellets: string } | null = null;
+  // The values each element shows now (NaN before the first set, so the first set writes all).
+  // Compared as numbers and names first, so a frame where nothing changed formats no strings.
+  const shown = { score: NaN, lives: NaN, level: NaN, levelCount: NaN, levelName: '', pelletsLeft: NaN };
 
   return {
     element,
     set(values) {
-      const next = {
-        score: formatCount(values.score),
-        lives: formatCount(values.lives),
-        level: formatLevel(values.level, values.levelCount, values.levelName),
-        pellets: formatCount(values.pelletsLeft),
-      };
-      if (shown?.score !== next.score) score.textContent = next.score;
-      if (shown?.lives !== next.lives) {
-        const count = Number(next.lives);
-        lives.textContent = formatLives(count);
-        lives.setAttribute('aria-label', livesLabel(count));
-        lives.setAttribute('data-value', next.lives);
+      if (values.score !== shown.score) score.textContent = formatCount(values.score);
+      if (values.lives !== shown.lives) {
+        lives.textContent = formatLives(values.lives);
+        lives.setAttribute('aria-label', livesLabel(values.lives));
+        lives.setAttribute('data-value', formatCount(values.lives));
       }
-      if (shown?.level !== next.level) level.textContent = next.level;
-      if (shown?.pellets !== next.pellets) pellets.textContent = next.pellets;
-      shown = next;
+      if (values.level !== shown.level || values.levelCount !== shown.levelCount || values.levelName !== shown.levelName) {
+        level.textContent = formatLevel(values.level, values.levelCount, values.levelName);
+      }
+      if (values.pelletsLeft !== shown.pelletsLeft) pellets.textContent = formatCount(values.pelletsLeft);
+      Object.assign(shown, values);
     },
   };
 }

@@ -11,6 +11,7 @@ import type { GhostlightWorld } from '../world';
 const FRIGHTENED_BODY = vec3.fromValues(0.12, 0.16, 0.75);
 const FRIGHTENED_LIGHT = vec3.fromValues(0.15, 0.25, 1);
 const WARNING_BODY = vec3.fromValues(0.95, 0.95, 1);
+const GHOST_BODY = vec3.fromValues(...GHOST_MATERIAL.diffuse);
 const EYES_RADIUS = 0.12;
 /** Flashes per second in the warning time. */
 const WARNING_FLASH_RATE = 4;
@@ -28,11 +29,11 @@ export function mazeLookSystem(world: GhostlightWorld): void {
       vec3.copy(diffuse, warning ? WARNING_BODY : FRIGHTENED_BODY);
       vec3.copy(Light.color[eid]!, FRIGHTENED_LIGHT);
     } else {
-      vec3.set(diffuse, ...GHOST_MATERIAL.diffuse);
+      vec3.copy(diffuse, GHOST_BODY);
       vec3.copy(Light.color[eid]!, b.color[eid]!);
     }
-    vec3.set(Transformation.scale[eid]!, 1, 1, 1);
-    vec3.scale(Transformation.scale[eid]!, Transformation.scale[eid]!, mode === GhostMode.Eaten ? EYES_RADIUS : GHOST_RADIUS);
+    const radius = mode === GhostMode.Eaten ? EYES_RADIUS : GHOST_RADIUS;
+    vec3.set(Transformation.scale[eid]!, radius, radius, radius);
   }
   const dying = maze.phase === 'dying' || maze.phase === 'over' ? Math.min(1, maze.phaseTime / DEATH_SECONDS) : 0;
   const playerScale = PLAYER_RADIUS * (1 - 0.85 * (maze.phase === 'over' ? 1 : dying));
