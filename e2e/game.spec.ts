@@ -262,3 +262,14 @@ test('C switches to the free camera: the keys fly it, the player keeps its cours
   expect(await page.evaluate(() => window.ghostlightGame!.instance.world.cameras.active === window.ghostlightGame!.instance.world.cameras.follow)).toBe(true);
   await game.expectClean();
 });
+
+test('the step flag sets the game\'s time step: 9 frames of 0.05 s carry the player 1.8 tiles', async ({ page }) => {
+  const game = await openGame(page, { level: 'level1', play: true, fixedStep: 0.05 });
+  const start = (await game.state()).player;
+  await game.press('ArrowLeft');
+  // Level 1's player runs 4 tiles a second: 0.45 s is 1.8 tiles, past the first cell's centre and
+  // heading for the second (at the default 1/60 s, 9 frames would not reach the first).
+  await game.step(9);
+  expect((await game.state()).player).toEqual({ column: start.column - 2, row: start.row });
+  await game.expectClean();
+});

@@ -16,6 +16,8 @@ export interface OpenGameOptions {
   play?: boolean;
   /** Sound on (deterministic mode is muted otherwise). */
   sound?: boolean;
+  /** Seconds per frame (the page's default is 1/60). */
+  fixedStep?: number;
 }
 
 export interface GamePage {
@@ -40,7 +42,7 @@ export async function openGame(page: Page, options: OpenGameOptions = {}): Promi
   });
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
   // 480 px wide: past the width where the touch pad shows by itself (touch.spec.ts covers the pad).
-  const { width = 480, height = 320, seed = 7, level, play = false, sound = false } = options;
+  const { width = 480, height = 320, seed = 7, level, play = false, sound = false, fixedStep } = options;
   await page.setViewportSize({ width, height });
   let levelFlag = '';
   if (level && !/^level\d+$/.test(level)) {
@@ -54,7 +56,7 @@ export async function openGame(page: Page, options: OpenGameOptions = {}): Promi
   } else if (level) {
     levelFlag = `&level=${level}`;
   }
-  await page.goto(`/?deterministic&seed=${seed}&size=${width}x${height}${levelFlag}${play ? '&play' : ''}${sound ? '&sound' : ''}`);
+  await page.goto(`/?deterministic&seed=${seed}&size=${width}x${height}${levelFlag}${play ? '&play' : ''}${sound ? '&sound' : ''}${fixedStep ? `&step=${fixedStep}` : ''}`);
   await page.waitForFunction(() => document.body.dataset.ghostlight !== undefined);
   const state = await page.evaluate(() => document.body.dataset.ghostlight);
   if (state !== 'ready') {

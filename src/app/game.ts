@@ -21,6 +21,9 @@ import { startFrameLoop } from './frameLoop';
 import { showErrorPanel } from './errorPanel';
 import { GhostlightInputError } from '../lighting/validate';
 
+/** Seconds per deterministic frame unless the options say otherwise (as in mount). */
+const DEFAULT_FIXED_STEP = 1 / 60;
+
 /** How long the level-complete banner stays before the next level starts. */
 export const LEVEL_BANNER_SECONDS = 2.5;
 
@@ -274,7 +277,8 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     },
     step(frames = 1) {
       if (!deterministic) throw new Error('step: only in deterministic mode; the real-time loop runs the game otherwise');
-      for (let i = 0; i < frames; i++) frame(instance.deterministic ? 1 / 60 : 0);
+      if (!(Number.isInteger(frames) && frames >= 0)) throw new GhostlightInputError(`step: frames is ${frames}; expected a whole number >= 0`);
+      for (let i = 0; i < frames; i++) frame(options.fixedStep ?? DEFAULT_FIXED_STEP);
     },
     state() {
       const current = maze();
