@@ -273,3 +273,22 @@ test('the step flag sets the game\'s time step: 9 frames of 0.05 s carry the pla
   expect((await game.state()).player).toEqual({ column: start.column - 2, row: start.row });
   await game.expectClean();
 });
+
+test('the canvas fills the page and follows its size, at the device pixel ratio capped at 2', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 400, height: 300 }, deviceScaleFactor: 3 });
+  const page = await context.newPage();
+  await page.goto('/?deterministic&play');
+  await page.waitForFunction(() => document.body.dataset.ghostlight === 'ready');
+  const canvasSize = () => page.evaluate(() => {
+    const canvas = window.ghostlightGame!.instance.canvas;
+    return { width: canvas.width, height: canvas.height, cssWidth: canvas.clientWidth, cssHeight: canvas.clientHeight };
+  });
+  // CSS size × min(3, 2) × the default preset's 75 % resolution scale.
+  expect(await canvasSize()).toEqual({ width: 600, height: 450, cssWidth: 400, cssHeight: 300 });
+  await page.setViewportSize({ width: 500, height: 260 });
+  await page.waitForFunction(() => window.ghostlightGame!.instance.canvas.width === 750);
+  expect(await canvasSize()).toEqual({ width: 750, height: 390, cssWidth: 500, cssHeight: 260 });
+  await page.evaluate(() => window.ghostlightGame!.step(1));
+  expect(await page.evaluate(() => window.ghostlightGame!.instance.world.view.aspect)).toBeCloseTo(750 / 390, 6);
+  await context.close();
+});
