@@ -4,7 +4,10 @@
 // up, when the world runs, and what the page shows and plays about it.
 
 import { redraw, runFrame } from '../ecs/pipeline';
-import { releaseAction } from '../ecs/input';
+import { pressAction, releaseAction, type Action } from '../ecs/input';
+import type { GhostlightEventMap, GhostlightEventType } from '../embed/api';
+import { captureFrame } from './capture';
+import { KEY_BINDINGS } from './keyboard';
 import { attachMaze } from '../game/attachMaze';
 import type { Level } from '../game/level';
 import { STARTING_LIVES, type GameEventKind, type GameProgress } from '../game/maze';
@@ -12,10 +15,10 @@ import { mazeScene } from '../game/mazeScene';
 import { createSoundBoard, type SoundBoard, type SoundName } from '../audio/sounds';
 import { createGameUi, type HudValues, type MenuScreen } from '../ui/gameUi';
 import { createGamepadPoller, type GamepadPoller } from './gamepad';
-import { loadLevels } from './levelLoader';
+import { loadLevels, type LevelSource } from './levelLoader';
 import { mountGhostlight, type GhostlightInstance, type GhostlightOptions } from './mount';
-import { QUALITY_PRESETS } from './quality';
-import { browserStorage, loadSettings, saveSettings, type Settings } from './settings';
+import { QUALITY_PRESETS, type QualityName } from './quality';
+import { browserStorage, checkSettings, loadSettings, saveSettings, type Settings } from './settings';
 import { attachTouchControls, type TouchpadMode } from './touch';
 import { startFrameLoop } from './frameLoop';
 import { showErrorPanel } from './errorPanel';
@@ -28,8 +31,8 @@ const DEFAULT_FIXED_STEP = 1 / 60;
 export const LEVEL_BANNER_SECONDS = 2.5;
 
 export interface GameOptions extends Pick<GhostlightOptions, 'seed' | 'deterministic' | 'fixedStep' | 'size' | 'maxPixelRatio' | 'keyboardTarget'> {
-  /** Level files in play order, relative to `baseUrl`. */
-  levels: readonly string[];
+  /** The levels in play order: site paths relative to `baseUrl`, or sources with their text or URL. */
+  levels: readonly (string | LevelSource)[];
   /** Index of the level to begin with (a restart goes back to the first); default 0. */
   startLevel?: number;
   /** Where level paths are resolved from; default the page's address. */
@@ -42,6 +45,14 @@ export interface GameOptions extends Pick<GhostlightOptions, 'seed' | 'determini
   touchpad?: TouchpadMode;
   /** Where settings are kept; default localStorage (null: nowhere). */
   storage?: Storage | null;
+  /** This game's quality preset, instead of the player's saved one. */
+  quality?: QualityName;
+  /** Keyboard, touch and gamepad; default on. Off, only the API (press, hold, release) steers. */
+  controls?: boolean;
+  /** Told what happens in the game, as the embedding API's events. */
+  onEvent?: <K extends GhostlightEventType>(type: K, detail: GhostlightEventMap[K]) => void;
+  /** Told when a frame fails or the GL context is lost (the panel says so in the page too). */
+  onError?: (error: Error) => void;
 }
 
 /** What a test or a curious player can read about the game. */
@@ -55,8 +66,14 @@ export interface GameReadout {
   levelCount: number;
   pelletsLeft: number;
   frightenedLeft: number;
+  /** The cell each heads for. */
   player: { column: number; row: number };
   ghosts: { column: number; row: number; mode: number }[];
+  /** World positions on the floor (x east, z south), in tiles from the maze's centre. */
+  playerPosition: { x: number; z: number };
+  ghostPositions: { x: number; z: number }[];
+  /** Every light of the scene by entity name, and whether it shines now. */
+  lights: { name: string; on: boolean }[];
   soundsPlayed: number;
 }
 
@@ -71,8 +88,23 @@ export interface GameHandle {
   pause(): void;
   resume(): void;
   restart(): void;
+  setQuality(quality: QualityName): void;
+  setMuted(muted: boolean): void;
   readonly settings: Settings;
+  /** Scripted input between frames, by KeyboardEvent.code (the test API; works with controls off). */
+  press(code: string): void;
+  hold(code: string): void;
+  release(code: string): void;
+  /** The current frame, drawn again and read from the GL drawing buffer, as PNG bytes. */
+  capture(): Promise<Uint8Array>;
   destroy(): void;
+}
+
+/** Keys the game itself handles (menus), beside the movement bindings. */
+const MENU_KEYS = ['Enter', 'Escape', 'KeyP'];
+
+function asError(error: unknown): Error {
+  return error instanceof Error ? error : new Error(String(error));
 }
 
 const EVENT_SOUNDS: Partial<Record<GameEventKind, SoundName>> = {
@@ -87,7 +119,10 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   const deterministic = options.deterministic ?? false;
   const startLevel = options.startLevel ?? 0;
   const storage = options.storage === undefined ? browserStorage() : options.storage;
-  let settings = loadSettings(storage, (message) => console.warn(message));
+  const saved = loadSettings(storage, (message) => console.warn(message));
+  let settings: Settings = options.quality ? { ...saved, quality: options.quality } : saved;
+  const controls = options.controls ?? true;
+  let muted = options.muted ?? deterministic;
   const ui = createGameUi(container, uiActions(), settings);
   ui.show({ kind: 'loading', what: 'levels' });
 
@@ -103,7 +138,8 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     const progress0: GameProgress = { score: 0, lives: STARTING_LIVES };
     const { seed, fixedStep, size, maxPixelRatio, keyboardTarget } = options;
     instance = mountGhostlight(container, {
-      seed, deterministic, fixedStep, size, maxPixelRatio, keyboardTarget,
+      seed, deterministic, fixedStep, size, maxPixelRatio, keyboardTarget, keyboard: controls,
+      onError: (error) => options.onError?.(asError(error)),
       quality: QUALITY_PRESETS[settings.quality],
       scene: mazeScene(first),
       setupWorld: (world, names) => attachMaze(world, names, first, progress0),
@@ -113,7 +149,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     if (!container.querySelector('.ghostlight-error')) showErrorPanel(container, error);
     throw error;
   }
-  const sounds: SoundBoard = createSoundBoard({ volume: settings.volume, muted: settings.muted || (options.muted ?? deterministic) });
+  const sounds: SoundBoard = createSoundBoard({ volume: settings.volume, muted: settings.muted || muted });
 
   let levelIndex = startLevel;
   let screen: MenuScreen | null = null;
@@ -133,6 +169,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
 
   let devices = attachDevices();
   function attachDevices(): { gamepad: GamepadPoller; detach: () => void } {
+    if (!controls) return { gamepad: { poll() {} }, detach() {} };
     const input = instance.world.input;
     const detachTouch = attachTouchControls(container, input, { pad: options.touchpad ?? 'auto' });
     const gamepad = createGamepadPoller(input, { onPause: togglePause, onConfirm: confirm });
@@ -166,7 +203,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     settings = next;
     saveSettings(storage, settings, (message) => console.warn(message));
     sounds.setVolume(settings.volume);
-    sounds.setMuted(settings.muted || (options.muted ?? deterministic));
+    sounds.setMuted(settings.muted || muted);
     instance.setQuality(QUALITY_PRESETS[settings.quality]);
     ui.setSettings(settings);
     drawnSize = '';
@@ -185,9 +222,16 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   }
 
   function playEvents(): void {
-    for (const event of maze().events) {
+    const current = maze();
+    for (const event of current.events) {
       const sound = EVENT_SOUNDS[event.kind];
       if (sound) sounds.play(sound);
+      const notify = options.onEvent;
+      if (!notify) continue;
+      if (event.points > 0) notify('score', { score: current.progress.score, points: event.points });
+      if (event.kind === 'death') notify('life-lost', { lives: current.progress.lives });
+      if (event.kind === 'levelComplete') notify('level-complete', { level: levelIndex + 1, levelName: current.level.name, score: current.progress.score });
+      if (event.kind === 'gameOver') notify('game-over', { score: current.progress.score, level: levelIndex + 1 });
     }
   }
 
@@ -255,7 +299,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     if (document.hidden && screen === null) handle.pause();
   };
   const keyTarget = options.keyboardTarget ?? window;
-  keyTarget.addEventListener('keydown', onKeyDown);
+  if (controls) keyTarget.addEventListener('keydown', onKeyDown);
   container.addEventListener('pointerdown', onPointerDown);
   document.addEventListener('visibilitychange', onVisibility);
 
@@ -263,7 +307,19 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     stopLoop = null;
     console.error(error);
     showErrorPanel(container, error);
+    options.onError?.(asError(error));
   };
+
+  function scriptedAction(code: string, where: string): Action | null {
+    const action = KEY_BINDINGS[code];
+    if (action) return action;
+    if (!MENU_KEYS.includes(code)) {
+      throw new GhostlightInputError(
+        `${where}: key "${code}" does nothing in the game; expected a KeyboardEvent.code of ${[...Object.keys(KEY_BINDINGS), ...MENU_KEYS].join(', ')}`,
+      );
+    }
+    return null;
+  }
 
   let destroyed = false;
   const handle: GameHandle = {
@@ -282,7 +338,8 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     },
     state() {
       const current = maze();
-      const { GridMover: m, GhostBrain: b } = instance.world.components;
+      const { GridMover: m, GhostBrain: b, Transformation, Name, Light } = instance.world.components;
+      const floorPosition = (eid: number) => ({ x: Transformation.position[eid]![0]!, z: Transformation.position[eid]![2]! });
       return {
         screen: screen ? screen.kind : 'playing',
         phase: current.phase,
@@ -294,8 +351,43 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
         frightenedLeft: current.frightenedLeft,
         player: { column: m.column[current.player]!, row: m.row[current.player]! },
         ghosts: current.ghosts.map((eid) => ({ column: m.column[eid]!, row: m.row[eid]!, mode: b.mode[eid]! })),
+        playerPosition: floorPosition(current.player),
+        ghostPositions: current.ghosts.map(floorPosition),
+        lights: instance.world.queries.lights().map((eid) => ({ name: Name[eid] ?? `entity ${eid}`, on: Light.enabled[eid] === true })),
         soundsPlayed: sounds.played,
       };
+    },
+    press(code) {
+      const action = scriptedAction(code, 'press');
+      if (action) {
+        // Down and up between two frames: the next frame still sees it as pressed.
+        pressAction(instance.world.input, action);
+        releaseAction(instance.world.input, action);
+      } else if (code === 'Enter') {
+        confirm();
+      } else {
+        togglePause();
+      }
+    },
+    hold(code) {
+      const action = scriptedAction(code, 'hold');
+      if (!action) throw new GhostlightInputError(`hold: key "${code}" opens or closes menus; press it instead`);
+      pressAction(instance.world.input, action);
+    },
+    release(code) {
+      const action = scriptedAction(code, 'release');
+      if (action) releaseAction(instance.world.input, action);
+    },
+    capture() {
+      return captureFrame(instance.world);
+    },
+    setQuality(name) {
+      applySettings(checkSettings('setQuality', { ...settings, quality: name }));
+    },
+    setMuted(value) {
+      if (typeof value !== 'boolean') throw new GhostlightInputError(`setMuted: muted is ${JSON.stringify(value)}; expected true or false`);
+      muted = value;
+      sounds.setMuted(settings.muted || muted);
     },
     start() {
       if (screen?.kind !== 'title') return;
@@ -320,7 +412,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
       if (destroyed) return;
       destroyed = true;
       stopLoop?.();
-      keyTarget.removeEventListener('keydown', onKeyDown);
+      if (controls) keyTarget.removeEventListener('keydown', onKeyDown);
       container.removeEventListener('pointerdown', onPointerDown);
       document.removeEventListener('visibilitychange', onVisibility);
       devices.detach();

@@ -39,6 +39,8 @@ export interface GhostlightOptions {
   antialias?: boolean;
   /** Where keys are listened for; default the canvas itself (focus it to play). */
   keyboardTarget?: EventTarget;
+  /** Listen for keys at all; default true (off when the page drives the game by its API). */
+  keyboard?: boolean;
   /** Runs on each new world after its scene is spawned (game state, extra components); may refuse by throwing. */
   setupWorld?: WorldSetup;
   /** Called when a frame fails in play mode (the loop stops and the panel says why). */
@@ -96,7 +98,7 @@ function checkOptions(options: GhostlightOptions): void {
   if (options.maxPixelRatio !== undefined && !(options.maxPixelRatio >= 0.25 && options.maxPixelRatio <= 8)) {
     fail('maxPixelRatio', `is ${options.maxPixelRatio}; expected a number from 0.25 to 8`);
   }
-  for (const flag of ['deterministic', 'antialias'] as const) {
+  for (const flag of ['deterministic', 'antialias', 'keyboard'] as const) {
     if (options[flag] !== undefined && typeof options[flag] !== 'boolean') fail(flag, `is ${JSON.stringify(options[flag])}; expected true or false`);
   }
   for (const hook of ['onError', 'setupWorld'] as const) {
@@ -171,8 +173,9 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   };
   resize();
   const unwatchSize = sizing.fixed ? () => {} : watchContainerSize(container, resize);
-  const detachKeyboard = attachKeyboard(options.keyboardTarget ?? canvas, world.input);
-  let detachInput = detachKeyboard;
+  const listenToKeys = (next: GhostlightWorld): (() => void) =>
+    options.keyboard === false ? () => {} : attachKeyboard(options.keyboardTarget ?? canvas, next.input);
+  let detachInput = listenToKeys(world);
 
   let stopLoop: (() => void) | null = null;
   const onFrameError = (error: unknown): void => {
@@ -220,7 +223,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       refuseIfDestroyed('loadScene');
       const next = buildWorld(scene, setup);
       detachInput();
-      detachInput = attachKeyboard(options.keyboardTarget ?? canvas, next.input);
+      detachInput = listenToKeys(next);
       world = next;
       resize();
       // A scene that loaded runs again: whatever stopped the last one no longer stands.

@@ -1,4 +1,4 @@
-// The HUD's and the menus' look, as one <style> element per container. Every selector sits under
+// The HUD's and the menus' look, as one stylesheet per document (see injectStyles). Every selector sits under
 // the `.ghostlight-ui` root, so nothing leaks into the embedding page; no fonts, images, animations
 // or transitions (screenshots must be the same frame to frame).
 //
@@ -153,8 +153,23 @@ function adoptSheet(scope: Document | ShadowRoot): StyleHold | null {
 /** How many UIs share each container's style element. */
 const shared = new WeakMap<HTMLElement, { style: HTMLStyleElement; fallback: StyleHold | null; users: number }>();
 
-/** Puts the style element into `container` (once, however many UIs it holds); returns its release. */
+/**
+ * Gives `container`'s document (or shadow root) the stylesheet, once however many UIs it holds;
+ * returns its release. A constructed sheet first: it is CSSOM, which no style-src policy blocks,
+ * so a strict CSP reports no violation. A <style> element (with the page's nonce) only where the
+ * browser cannot adopt sheets.
+ */
 export function injectStyles(container: HTMLElement): () => void {
+  const root = container.getRootNode();
+  const adoptedHold = adoptSheet(root instanceof ShadowRoot ? root : container.ownerDocument);
+  if (adoptedHold) {
+    let released = false;
+    return () => {
+      if (released) return;
+      released = true;
+      adoptedHold.release();
+    };
+  }
   let entry = shared.get(container);
   if (!entry || !entry.style.isConnected) {
     const style = document.createElement('style');
@@ -163,11 +178,7 @@ export function injectStyles(container: HTMLElement): () => void {
     if (nonce) style.nonce = nonce;
     style.textContent = CSS;
     container.append(style);
-    // A style element the CSP refused has no sheet.
-    const root = container.getRootNode();
-    const scope = root instanceof ShadowRoot ? root : container.ownerDocument;
-    const fallback = style.sheet ? null : adoptSheet(scope);
-    entry = { style, fallback, users: 0 };
+    entry = { style, fallback: null, users: 0 };
     shared.set(container, entry);
   }
   entry.users += 1;

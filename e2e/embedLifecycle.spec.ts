@@ -1,0 +1,152 @@
+// destroy() gives everything back: after 50 mount/destroy cycles in one page (real-time games,
+// so the animation-frame loop runs too), the live WebGL contexts, event listeners, GL objects,
+// pending animation frames and resize observers are back where they started. The page's own
+// functions are wrapped before anything loads, to count what is taken and what is given back.
+
+import { expect, test } from '@playwright/test';
+
+interface Counts {
+  contexts: number;
+  listeners: number;
+  glObjects: number;
+  animationFrames: number;
+  observers: number;
+}
+
+declare global {
+  interface Window {
+    ghostlightCounts?: () => Counts;
+  }
+}
+
+test.beforeEach(async ({ page }) => {
+  await page.addInitScript(() => {
+    // Listeners: keyed by target, type, function and capture, as the browser keys them.
+    const live = new Map<EventTarget, Set<string>>();
+    const ids = new WeakMap<object, number>();
+    let nextId = 1;
+    const idOf = (value: object): number => {
+      if (!ids.has(value)) ids.set(value, nextId++);
+      return ids.get(value)!;
+    };
+    const key = (type: string, listener: unknown, options: unknown): string => {
+      const capture = typeof options === 'boolean' ? options : Boolean((options as { capture?: boolean } | undefined)?.capture);
+      return `${type} ${listener && typeof listener === 'object' || typeof listener === 'function' ? idOf(listener as object) : 0} ${capture}`;
+    };
+    const add = EventTarget.prototype.addEventListener;
+    const remove = EventTarget.prototype.removeEventListener;
+    EventTarget.prototype.addEventListener = function (type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions) {
+      if (!live.has(this)) live.set(this, new Set());
+      live.get(this)!.add(key(type, listener, options));
+      return add.call(this, type, listener, options);
+    };
+    EventTarget.prototype.removeEventListener = function (type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | EventListenerOptions) {
+      live.get(this)?.delete(key(type, listener, options));
+      return remove.call(this, type, listener, options);
+    };
+
+    // WebGL contexts: live from creation until lost (destroy loses its context on purpose).
+    let contexts = 0;
+    const getContext = HTMLCanvasElement.prototype.getContext;
+    const seen = new WeakSet<object>();
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      const context = (getContext as (...args: unknown[]) => RenderingContext | null).call(this, type, ...rest);
+      if (type === 'webgl2' && context && !seen.has(context)) {
+        seen.add(context);
+        contexts++;
+        add.call(this, 'webglcontextlost', () => contexts--);
+      }
+      return context;
+    } as typeof getContext;
+
+    // GL objects: created minus deleted, over every kind the renderer makes.
+    let glObjects = 0;
+    const proto = WebGL2RenderingContext.prototype as unknown as Record<string, (...args: unknown[]) => unknown>;
+    for (const kind of ['Buffer', 'VertexArray', 'Program', 'Shader', 'Texture', 'Framebuffer', 'Renderbuffer']) {
+      const create = proto[`create${kind}`]!;
+      const destroy = proto[`delete${kind}`]!;
+      proto[`create${kind}`] = function (this: unknown, ...args: unknown[]) {
+        const made = create.apply(this, args);
+        if (made) glObjects++;
+        return made;
+      };
+      proto[`delete${kind}`] = function (this: unknown, ...args: unknown[]) {
+        if (args[0]) glObjects--;
+        return destroy.apply(this, args);
+      };
+    }
+
+    // Animation frames asked for and not yet run or cancelled.
+    const pending = new Set<number>();
+    const request = window.requestAnimationFrame.bind(window);
+    const cancel = window.cancelAnimationFrame.bind(window);
+    window.requestAnimationFrame = (callback) => {
+      const id = request((time) => {
+        pending.delete(id);
+        callback(time);
+      });
+      pending.add(id);
+      return id;
+    };
+    window.cancelAnimationFrame = (id) => {
+      pending.delete(id);
+      cancel(id);
+    };
+
+    // Resize observers observing something.
+    let observers = 0;
+    const observe = ResizeObserver.prototype.observe;
+    const disconnect = ResizeObserver.prototype.disconnect;
+    const observing = new WeakSet<ResizeObserver>();
+    ResizeObserver.prototype.observe = function (this: ResizeObserver, ...args: Parameters<ResizeObserver['observe']>) {
+      if (!observing.has(this)) {
+        observing.add(this);
+        observers++;
+      }
+      return observe.apply(this, args);
+    };
+    ResizeObserver.prototype.disconnect = function (this: ResizeObserver) {
+      if (observing.delete(this)) observers--;
+      return disconnect.call(this);
+    };
+
+    window.ghostlightCounts = () => ({
+      contexts,
+      listeners: [...live.values()].reduce((sum, set) => sum + set.size, 0),
+      glObjects,
+      animationFrames: pending.size,
+      observers,
+    });
+  });
+});
+
+test('50 mount/destroy cycles leave no context, listener, GL object, frame or observer behind', async ({ page }) => {
+  await page.goto('/e2e/pages/embed.html');
+  await page.waitForFunction(() => document.body.dataset.embed === 'loaded');
+  const result = await page.evaluate(async () => {
+    const box = document.getElementById('one')!;
+    const { mount } = window.GhostlightEmbed!;
+    const before = window.ghostlightCounts!();
+    let whileRunning: Counts | null = null;
+    for (let cycle = 0; cycle < 50; cycle++) {
+      const game = mount(box, { skipTitle: true, level: 'level1', seed: cycle, storage: null });
+      await game.ready;
+      // Let the real-time loop run a few frames before tearing down.
+      await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+      if (cycle === 0) whileRunning = window.ghostlightCounts!();
+      game.destroy();
+    }
+    // Context loss is reported asynchronously; give the browser a moment to deliver the events.
+    await new Promise((resolve) => setTimeout(resolve, 200));
+    return { before, whileRunning: whileRunning!, after: window.ghostlightCounts!(), children: box.childElementCount };
+  });
+  console.log(`before ${JSON.stringify(result.before)}; one game running ${JSON.stringify(result.whileRunning)}; after 50 cycles ${JSON.stringify(result.after)}`);
+  // A running game does hold each kind of thing, so the counts below are not trivially zero.
+  expect(result.whileRunning.contexts).toBe(result.before.contexts + 1);
+  expect(result.whileRunning.listeners).toBeGreaterThan(result.before.listeners);
+  expect(result.whileRunning.glObjects).toBeGreaterThan(result.before.glObjects);
+  expect(result.whileRunning.animationFrames).toBeGreaterThan(0);
+  expect(result.whileRunning.observers).toBeGreaterThan(result.before.observers);
+  expect(result.after).toEqual(result.before);
+  expect(result.children).toBe(0);
+});

@@ -1,0 +1,88 @@
+// The embedding API's types: what a page that embeds Ghostlight passes in and gets back. The
+// implementation is mount.ts; the custom element (element.ts) is a thin layer over it.
+
+import type { GameReadout } from '../app/game';
+import type { QualityName } from '../app/quality';
+
+/** Events an embedded game fires, with what each carries. */
+export interface GhostlightEventMap {
+  /** The score changed (a pellet, an orb, a ghost eaten). */
+  score: { score: number; points: number };
+  /** The player touched a ghost. */
+  'life-lost': { lives: number };
+  /** Every pellet of a level was eaten; `level` is 1-based. */
+  'level-complete': { level: number; levelName: string; score: number };
+  'game-over': { score: number; level: number };
+  /** Mounting failed (bad options, a bad level) or a frame failed; the host page goes on. */
+  error: { error: Error; message: string };
+}
+
+export type GhostlightEventType = keyof GhostlightEventMap;
+
+export interface GhostlightMountOptions {
+  /**
+   * What to play: a bundled level's name ("level1", "level2", "level3": from there on, then the
+   * rest of the bundled levels), a URL of a level file (absolute, or relative to the page), or
+   * the text of a level itself (anything with a line break). Default: the bundled levels from 1.
+   */
+  level?: string;
+  /** Seed of the game's random generator: a whole number from 0 to 4294967295. */
+  seed?: number;
+  /** Quality preset; default the player's saved setting, else medium. */
+  quality?: QualityName;
+  /** Sound off; default false (true in deterministic mode). */
+  muted?: boolean;
+  /** Keyboard, touch and gamepad input; default true. Off, the page drives the game by the API. */
+  controls?: boolean;
+  /** Cap on the device pixel ratio of the drawing buffer; default 2. */
+  maxPixelRatio?: number;
+  /** Fixed time step, frames only on step(), input only by press/hold/release when controls are off. */
+  deterministic?: boolean;
+  /** Seconds per deterministic frame; default 1/60. */
+  fixedStep?: number;
+  /** A fixed drawing-buffer size in pixels (before the quality's resolution scale). */
+  size?: { width: number; height: number };
+  /** Start playing at once instead of on the title screen; default false. */
+  skipTitle?: boolean;
+  /** Where settings are kept; default localStorage, null for nowhere. */
+  storage?: Storage | null;
+}
+
+/** The state read-out of the deterministic test API. */
+export interface GhostlightState extends GameReadout {
+  /** World positions (x, z) of the player and the ghosts, in tiles from the maze's centre. */
+  playerPosition: { x: number; z: number };
+  ghostPositions: { x: number; z: number }[];
+  /** Every light of the scene by entity name, and whether it shines now. */
+  lights: { name: string; on: boolean }[];
+}
+
+export interface GhostlightGame {
+  /** Resolves when the levels are loaded and the game is drawn; rejects (and fires `error`) otherwise. */
+  readonly ready: Promise<GhostlightGame>;
+  /** Null until ready, and after destroy. */
+  readonly canvas: HTMLCanvasElement | null;
+  readonly destroyed: boolean;
+  pause(): void;
+  resume(): void;
+  restart(): void;
+  setQuality(quality: QualityName): void;
+  setMuted(muted: boolean): void;
+  /** Releases every GL object, listener, timer and animation frame; the container is left as it was. */
+  destroy(): void;
+  /** Adds a listener; returns the function that removes it. */
+  on<K extends GhostlightEventType>(type: K, listener: (detail: GhostlightEventMap[K]) => void): () => void;
+  off<K extends GhostlightEventType>(type: K, listener: (detail: GhostlightEventMap[K]) => void): void;
+
+  // The deterministic test API (deterministic: true).
+  /** Advances `frames` fixed steps (menus included) and draws each. */
+  step(frames?: number): void;
+  /** A key press between frames, by KeyboardEvent.code: "ArrowLeft", "KeyW", "Enter", "Escape", "KeyP", ... */
+  press(code: string): void;
+  /** Holds a key down until release(code). */
+  hold(code: string): void;
+  release(code: string): void;
+  /** The current frame as PNG bytes, read from the GL drawing buffer. */
+  capture(): Promise<Uint8Array>;
+  state(): GhostlightState;
+}

@@ -1,0 +1,12 @@
+// The library's public entry (dist/lib/ghostlight.js and its declarations). Only what an embedding
+// page needs is exported here, so that the engine's internals can change without breaking embedders;
+// src/index.ts remains the wider entry for building on the engine itself.
+
+export { mount } from './mount';
+export { defineGhostlightGame, GhostlightGameElement } from './element';
+export type * from './api';
+
+export { QUALITY_NAMES, QUALITY_PRESETS, type QualityName } from '../app/quality';
+export { BUNDLED_LEVELS } from '../game/bundledLevels';
+export { parseLevel, LevelError } from '../game/level';
+export { GhostlightInputError } from '../lighting/validate';
