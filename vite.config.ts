@@ -1,9 +1,20 @@
 // Vite serves the game (npm start), builds it, and hosts the vitest unit tests.
+import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vitest/config';
 
 export default defineConfig({
   server: { host: '127.0.0.1', port: 5173 },
-  build: { target: 'es2022', sourcemap: true },
+  build: {
+    target: 'es2022',
+    sourcemap: true,
+    rolldownOptions: {
+      // Every page of the site, so that the embedding example ships (and breaks the build) with the game.
+      input: {
+        main: fileURLToPath(new URL('./index.html', import.meta.url)),
+        examples: fileURLToPath(new URL('./examples/index.html', import.meta.url)),
+      },
+    },
+  },
   // Pre-bundled at start-up: discovered on first page load instead, Vite would re-optimise and
   // reload the page under a running test.
   optimizeDeps: { include: ['bitecs', 'gl-matrix'] },
