@@ -1,8 +1,10 @@
 // Vite serves the game (npm start), builds it, and hosts the vitest unit tests.
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vitest/config';
+import { bundledLevelsPlugin } from './build/bundledLevelsPlugin.ts';
 
 export default defineConfig({
+  plugins: [bundledLevelsPlugin()],
   server: { host: '127.0.0.1', port: 5173 },
   build: {
     target: 'es2022',

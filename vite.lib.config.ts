@@ -2,8 +2,10 @@
 // that a page loads with <script type="module"> and no bundler. Declarations come from
 // tsconfig.lib.json, not from here.
 import { defineConfig } from 'vite';
+import { bundledLevelsPlugin } from './build/bundledLevelsPlugin.ts';
 
 export default defineConfig({
+  plugins: [bundledLevelsPlugin()],
   // public/ belongs to the app build; copying it into dist/lib would ship the levels twice.
   publicDir: false,
   define: {
