@@ -56,7 +56,8 @@ test('the per-vertex lit program is built at start-up with every one of the lit 
     };
   });
   expect(distinct).toBe(true);
-  expect(Object.keys(lit)).toHaveLength(13);
+  // The seed's nine, the matrices, ambient and light_index (which lights each object evaluates).
+  expect(Object.keys(lit)).toHaveLength(14);
   // None optimised away: a term missing from the per-vertex sum would drop its uniform here.
   expect(litPerVertex).toEqual(lit);
   await ghostlight.expectClean();

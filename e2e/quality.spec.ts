@@ -20,7 +20,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { dot, safeLength, shade, subtract, toDisplayByte, type Vec3 } from '../src/lighting/model';
 import { MAX_LIGHT_COUNT } from '../src/lighting/limits';
 import { PROBE_KIND } from '../src/app/probeLabels';
-import { checkRenderQuality, QUALITY_NAMES, QUALITY_PRESETS, type RenderQuality } from '../src/app/quality';
+import { checkRenderQuality, QUALITY_NAMES, QUALITY_PRESETS, type RenderQualityOptions } from '../src/app/quality';
 import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../src/app/instruments';
 import type { GeometryDescription, SceneDescription } from '../src/scene/description';
 import { openGhostlight, type GhostlightPage } from './support/ghostlightPage';
@@ -32,7 +32,7 @@ const FLOAT_BOUND = 1e-5;
 const WIDTH = 160;
 const HEIGHT = 120;
 
-async function setQuality(page: Page, quality: RenderQuality): Promise<void> {
+async function setQuality(page: Page, quality: RenderQualityOptions): Promise<void> {
   await page.evaluate((q) => window.ghostlight!.setQuality(q), quality);
 }
 
@@ -43,7 +43,7 @@ async function pageState(page: Page) {
     return {
       quality: { ...g.quality },
       lighting: g.world.renderer!.lighting,
-      capacity: g.world.lightSetup.capacity,
+      lightBudget: g.world.renderer!.lightBudget,
       canvas: { width: g.canvas.width, height: g.canvas.height, cssWidth: g.canvas.clientWidth, cssHeight: g.canvas.clientHeight },
       drawingBuffer: { width: g.world.renderer!.gl.drawingBufferWidth, height: g.world.renderer!.gl.drawingBufferHeight },
     };
@@ -81,12 +81,15 @@ test.describe('checkRenderQuality (the checks behind the mount option and setQua
     [{ ...high, resolutionScale: 1.5 }, 'setQuality: quality.resolutionScale is 1.5; expected a number from 0.25 to 1'],
     [{ ...high, resolutionScale: Number.NaN }, 'setQuality: quality.resolutionScale is NaN; expected a number from 0.25 to 1'],
     [{ ...high, resolutionScale: '1' }, 'setQuality: quality.resolutionScale is "1"; expected a number from 0.25 to 1'],
-    [{ ...high, lighting: 'pixel' }, 'setQuality: quality.lighting is "pixel"; expected "vertex" or "fragment"'],
+    [{ ...high, lighting: 'pixel' }, 'setQuality: quality.lighting is "pixel"; expected one of "vertex", "split", "fragment"'],
+    [{ ...high, lightCutoff: -0.1 }, 'setQuality: quality.lightCutoff is -0.1; expected a number from 0 (skip nothing) to 1'],
+    [{ ...high, precision: 'lowp' }, 'setQuality: quality.precision is "lowp"; expected "highp" or "mediump"'],
+    [{ ...high, tessellation: 'smooth' }, 'setQuality: quality.tessellation is "smooth"; expected one of "coarse", "standard", "fine"'],
     [{ ...high, lightBudget: 0 }, 'setQuality: quality.lightBudget is 0; expected a whole number of lights from 1 to 8 (MAX_LIGHT_COUNT)'],
     [{ ...high, lightBudget: 9 }, 'setQuality: quality.lightBudget is 9; expected a whole number of lights from 1 to 8 (MAX_LIGHT_COUNT)'],
     [{ ...high, lightBudget: 2.5 }, 'setQuality: quality.lightBudget is 2.5; expected a whole number of lights from 1 to 8 (MAX_LIGHT_COUNT)'],
-    [{ resolutionScale: 1, lighting: 'fragment' }, 'setQuality: quality.lightBudget is undefined; expected a whole number of lights from 1 to 8 (MAX_LIGHT_COUNT)'],
-    [{ ...high, lightbudget: 4 }, 'setQuality: quality.lightbudget is not a RenderQuality field; expected only resolutionScale, lighting, lightBudget'],
+    [{ resolutionScale: 1, lighting: 'split' }, 'setQuality: quality.lightBudget is undefined; expected a whole number of lights from 1 to 8 (MAX_LIGHT_COUNT)'],
+    [{ ...high, lightbudget: 4 }, 'setQuality: quality.lightbudget is not a RenderQuality field; expected only resolutionScale, lighting, lightBudget, lightCutoff, precision, tessellation'],
   ] as const) {
     test(`refuses ${JSON.stringify(value) ?? String(value)}`, () => {
       expect(() => checkRenderQuality('setQuality', value)).toThrow(message);
@@ -100,8 +103,8 @@ test.describe('every preset on the room', () => {
     // Today's behaviour is the default: full size, per fragment, every light.
     expect(await pageState(page)).toMatchObject({
       quality: QUALITY_PRESETS.high,
-      lighting: 'fragment',
-      capacity: MAX_LIGHT_COUNT,
+      lighting: 'split',
+      lightBudget: MAX_LIGHT_COUNT,
       canvas: { width: WIDTH, height: HEIGHT, cssWidth: WIDTH, cssHeight: HEIGHT },
     });
     await page.evaluate(() => {
@@ -119,7 +122,7 @@ test.describe('every preset on the room', () => {
       expect(state, name).toEqual({
         quality: preset,
         lighting: preset.lighting,
-        capacity: preset.lightBudget,
+        lightBudget: preset.lightBudget,
         // The CSS size stays put: the browser upscales the smaller buffer.
         canvas: { width, height, cssWidth: WIDTH, cssHeight: HEIGHT },
         drawingBuffer: { width, height },
@@ -132,8 +135,9 @@ test.describe('every preset on the room', () => {
       expect(lit, `${name}: share of pixels brighter than 8/255`).toBeGreaterThan(0.3);
       expect(max, `${name}: brightest byte`).toBeGreaterThan(100);
       const inputs = await ghostlight.shadingInputs();
-      expect(inputs.lights.length, `${name}: lights uploaded`).toBeLessThanOrEqual(preset.lightBudget);
-      if (preset.lighting === 'fragment') {
+      // The LightSetup uploads every light; the budget is what each object evaluates of them.
+      expect(inputs.lights.length, `${name}: lights uploaded`).toBeLessThanOrEqual(MAX_LIGHT_COUNT);
+      if (preset.lighting !== 'vertex') {
         const comparison = compareToReference(frame, await ghostlight.probeSurface(), inputs);
         console.log(describeComparison(`room, ${name}`, comparison));
         expect(comparison.compared).toBeGreaterThan(0.3 * width * height);
@@ -181,35 +185,49 @@ test.describe('every preset on the room', () => {
 });
 
 test.describe('the light budget', () => {
-  test('uploads only the strongest `lightBudget` lights, counts the rest as dropped, and carries over to loadScene', async ({ page }) => {
+  test('each object evaluates only its strongest `lightBudget` lights, from the next frame on', async ({ page }) => {
     const ghostlight = await openGhostlight(page, { width: WIDTH, height: HEIGHT });
-    // Six infinite lights at one spot, of distinct brightness: influence is their colour.
+    // Six infinite lights at one spot, of distinct brightness: at the plane, strength is their colour.
     const brightnessOf = [0.05, 0.3, 0.1, 0.25, 0.15, 0.2];
-    const description: SceneDescription = {
+    const scene = (colours: readonly number[]): SceneDescription => ({
       globalAmbient: [0.02, 0.02, 0.02],
       camera: { position: [0, 2.2, 2.6], lookAt: [0, 0, 0], fovY: 60 },
       entities: [
         { name: 'surface', mesh: 'plane', scale: [4, 1, 4], position: [0, 0, 0], material: { diffuse: [0.7, 0.6, 0.5], specular: [0.3, 0.3, 0.3], shininess: 12 } },
-        ...brightnessOf.map((c, index) => ({ name: `light-${index}`, position: [0.2, 1.5, 0.1] as Vec3, light: { color: [c, c, c] as Vec3, attenuation: [0, 0, 1] as Vec3 } })),
+        ...colours.map((c, index) => ({ name: `light-${index}`, position: [0.2, 1.5, 0.1] as Vec3, light: { color: [c, c, c] as Vec3, attenuation: [0, 0, 1] as Vec3 } })),
       ],
+    });
+    /** The frame of the scene with only the `budget` brightest lights, every one evaluated: what a budget must give. */
+    const expectedFor = async (budget: number) => {
+      const kept = brightnessOf.filter((c) => [...brightnessOf].sort((a, b) => b - a).slice(0, budget).includes(c));
+      await setQuality(page, QUALITY_PRESETS.high);
+      await ghostlight.loadScene(scene(kept));
+      await ghostlight.step(1);
+      return { probe: await ghostlight.probeSurface(), inputs: await ghostlight.shadingInputs() };
     };
-    const strongestFirst = [...brightnessOf].sort((a, b) => b - a).map(Math.fround);
     for (const budget of [1, 2, 4, 6, 8]) {
+      const expected = await expectedFor(budget);
       await setQuality(page, { ...QUALITY_PRESETS.high, lightBudget: budget });
-      await ghostlight.loadScene(description);
+      await ghostlight.loadScene(scene(brightnessOf));
       await ghostlight.step(1);
       const inputs = await ghostlight.shadingInputs();
-      const kept = Math.min(budget, brightnessOf.length);
-      expect(inputs.lights.map((l) => l.color[0]), `budget ${budget}: uploaded lights`).toEqual(strongestFirst.slice(0, kept));
-      expect(inputs.droppedLights, `budget ${budget}: dropped`).toBe(brightnessOf.length - kept);
-      // And the GPU sums exactly those (the reference is given only the uploaded ones).
-      const comparison = compareToReference(await ghostlight.readFrame(), await ghostlight.probeSurface(), inputs);
-      expect(comparison.worst, describeComparison(`budget ${budget}`, comparison)).toBeLessThanOrEqual(2);
+      expect(inputs.lights.length, `budget ${budget}: every light is still uploaded`).toBe(brightnessOf.length);
+      const frame = await ghostlight.readFrame();
+      const comparison = compareToReference(frame, expected.probe, expected.inputs);
+      expect(comparison.worst, describeComparison(`budget ${budget} against its strongest lights`, comparison)).toBeLessThanOrEqual(2);
+      // It discriminates: below six, the frame is not the all-lights picture.
+      const all = compareToReference(frame, await ghostlight.probeSurface(), inputs);
+      if (budget < brightnessOf.length) expect(all.worst, `budget ${budget} against all six`).toBeGreaterThan(2);
     }
-    // Lowering the budget applies to the running world at once, before its next frame.
+    // A lower budget applies to the running world from its next frame.
+    const expected = await expectedFor(3);
+    await setQuality(page, QUALITY_PRESETS.high);
+    await ghostlight.loadScene(scene(brightnessOf));
+    await ghostlight.step(1);
     await setQuality(page, { ...QUALITY_PRESETS.high, lightBudget: 3 });
-    const now = await ghostlight.shadingInputs();
-    expect([now.lights.length, now.droppedLights]).toEqual([3, 3]);
+    await ghostlight.step(1);
+    const comparison = compareToReference(await ghostlight.readFrame(), expected.probe, expected.inputs);
+    expect(comparison.worst, describeComparison('budget lowered to 3 while running', comparison)).toBeLessThanOrEqual(2);
     await ghostlight.expectClean();
   });
 });
@@ -393,7 +411,7 @@ test.describe('per-vertex (Gouraud) lighting against the float64 reference', () 
     const perFragment = compareToReference(frame, probe, inputs);
     console.log(describeComparison('Gouraud frame against the per-fragment reference', perFragment));
     expect(perFragment.worst).toBeGreaterThan(20);
-    await setQuality(page, { ...QUALITY_PRESETS.high, lighting: 'fragment' });
+    await setQuality(page, { ...QUALITY_PRESETS.high, lighting: 'split' });
     await ghostlight.step(1);
     const fragmentFrame = await ghostlight.readFrame();
     const fragmentAgainstGouraud = worstAgainst(fragmentFrame, reference, true);

@@ -84,7 +84,8 @@ function declaredUniforms(shader: ComposedShader): Map<string, string> {
   const path = writeStage(`uniforms-${shader.stage}`, shader);
   const preprocessed = execFileSync(validator, ['-E', path], { encoding: 'utf8' });
   const uniforms = new Map<string, string>();
-  for (const match of preprocessed.matchAll(/^\s*uniform\s+(\w+)\s+(\w+)\s*(\[\s*(\d+)\s*\])?\s*;/gm)) {
+  // An explicit precision (highp on the geometry of the mediump variants) is not part of the type.
+  for (const match of preprocessed.matchAll(/^\s*uniform\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+(\w+)\s*(\[\s*(\d+)\s*\])?\s*;/gm)) {
     const [, type, name, , size] = match;
     uniforms.set(name!, size ? `${type}[${size}]` : type!);
   }
@@ -119,7 +120,8 @@ describe('the per-vertex (Gouraud) lit program', () => {
   const litUniforms = new Map([...declaredUniforms(PROGRAM_SOURCES.lit.vertex), ...declaredUniforms(PROGRAM_SOURCES.lit.fragment)]);
 
   it("declares every one of the lit program's uniforms, with the same types, in the vertex stage", () => {
-    expect(litUniforms.size).toBe(13);
+    // The seed's nine, the three matrices, ambient, and light_index (the per-object light selection).
+    expect(litUniforms.size).toBe(14);
     expect(Object.fromEntries(vertexUniforms)).toEqual(Object.fromEntries(litUniforms));
     // The fragment stage only writes the interpolated colour.
     expect(fragmentUniforms.size).toBe(0);
@@ -129,8 +131,51 @@ describe('the per-vertex (Gouraud) lit program', () => {
     const vertex = PROGRAM_SOURCES.litPerVertex.vertex;
     expect(vertex.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/lighting.glsl', 'src/shaders/litPerVertex.vert.glsl']);
     expect(vertex.source).toContain(`#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}\n`);
-    expect(vertex.source).toMatch(/for \(int i = 0; i < MAX_LIGHT_COUNT; \+\+i\) \{\s*(\/\/[^\n]*\s*)?if \(uint\(i\) >= light_count\) break;\s*intensity \+= light_color\[i\] \*\s*light_reflection\(/);
+    expect(vertex.source).toMatch(/for \(int i = 0; i < MAX_LIGHT_COUNT; \+\+i\) \{\s*(\/\/[^\n]*\s*)?if \(uint\(i\) >= light_count\) break;\s*int light = light_index\[i\];\s*intensity \+= light_color\[light\] \*\s*light_reflection\(/);
     expect(vertex.source).toMatch(/global_ambient \* ambient/);
     expect(PROGRAM_SOURCES.litPerVertex.fragment.source).not.toContain('light_reflection');
+  });
+});
+
+describe('the fully per-fragment lit program', () => {
+  const vertexUniforms = declaredUniforms(PROGRAM_SOURCES.litPerFragment.vertex);
+  const fragmentUniforms = declaredUniforms(PROGRAM_SOURCES.litPerFragment.fragment);
+  const litUniforms = new Map([...declaredUniforms(PROGRAM_SOURCES.lit.vertex), ...declaredUniforms(PROGRAM_SOURCES.lit.fragment)]);
+
+  it('transforms in the vertex stage and does all the lighting, with every lit uniform, in the fragment stage', () => {
+    expect([...vertexUniforms.keys()].sort()).toEqual(['model', 'normal_matrix', 'view_projection']);
+    const lighting = new Map([...litUniforms].filter(([name]) => !vertexUniforms.has(name)));
+    expect(Object.fromEntries(fragmentUniforms)).toEqual(Object.fromEntries(lighting));
+  });
+
+  it('interpolates the world position and the normal only, and forms to_light in the fragment stage', () => {
+    const vertex = PROGRAM_SOURCES.litPerFragment.vertex.source;
+    expect([...vertex.matchAll(/^out\s+vec3\s+(\w+);/gm)].map((match) => match[1])).toEqual(['world_position', 'normal']);
+    expect(PROGRAM_SOURCES.litPerFragment.fragment.source).toMatch(/light_position\[light\] - world_position/);
+  });
+});
+
+describe('the mediump variants', () => {
+  for (const name of ['lit', 'litPerVertex', 'litPerFragment'] as const) {
+    it(`${name}.mediump runs its fragment stage at mediump and is otherwise ${name}`, () => {
+      const highp = PROGRAM_SOURCES[name];
+      const mediump = PROGRAM_SOURCES[`${name}.mediump`];
+      expect(mediump.vertex.source).toBe(highp.vertex.source);
+      expect(mediump.fragment.source).toBe(highp.fragment.source.replace('precision highp float;', 'precision mediump float;'));
+      expect(mediump.fragment.source).toContain('precision mediump float;\nprecision highp int;');
+    });
+  }
+
+  it('keep distances and attenuation highp, where 16-bit floats overflow past 65504', () => {
+    const split = PROGRAM_SOURCES['lit.mediump'].fragment.source;
+    for (const declaration of ['in highp vec3 to_light[MAX_LIGHT_COUNT];', 'in highp vec3 to_camera;', 'in highp vec3 normal;',
+      'uniform highp vec3 light_color[MAX_LIGHT_COUNT];', 'uniform highp vec3 light_attenuation[MAX_LIGHT_COUNT];',
+      'highp float safe_length(highp vec3 v)', 'highp float att_factor(highp vec3 attenuation, highp float d)']) {
+      expect(split).toContain(declaration);
+    }
+    const full = PROGRAM_SOURCES['litPerFragment.mediump'].fragment.source;
+    for (const declaration of ['in highp vec3 world_position;', 'uniform highp vec3 light_position[MAX_LIGHT_COUNT];', 'uniform highp vec3 camera_position;']) {
+      expect(full).toContain(declaration);
+    }
   });
 });

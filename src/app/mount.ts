@@ -7,12 +7,11 @@ import { applyCanvasSize, watchContainerSize, type CanvasSizing } from './canvas
 import { showErrorPanel } from './errorPanel';
 import { startFrameLoop } from './frameLoop';
 import { createInstruments, type Instruments } from './instruments';
-import { checkRenderQuality, QUALITY_PRESETS, type RenderQuality } from './quality';
+import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from './quality';
 import { runFrame } from '../ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
 import { GhostlightInputError } from '../lighting/validate';
-import { setLightCapacity } from '../lighting/lightSetup';
-import { createRenderer, destroyRenderer, type Renderer } from '../render/renderer';
+import { createRenderer, destroyRenderer, useLitVariant, type Renderer } from '../render/renderer';
 import type { SceneDescription } from '../scene/description';
 import { roomScene } from '../scene/room';
 import { spawnScene } from '../scene/spawn';
@@ -34,7 +33,7 @@ export interface GhostlightOptions {
    * Resolution scale, lighting mode and light budget; default QUALITY_PRESETS.high (full resolution,
    * per-fragment lighting, all MAX_LIGHT_COUNT lights). Change it later with setQuality.
    */
-  quality?: RenderQuality;
+  quality?: RenderQualityOptions;
   /** Multisampling; default on for play, off in deterministic mode (one sample per pixel). */
   antialias?: boolean;
   /** Where keys are listened for; default the canvas itself (focus it to play). */
@@ -75,7 +74,7 @@ export interface GhostlightInstance {
    * drawing buffer (which resizes it, so a deterministic page shows the new size from the next
    * step). A bad quality throws and changes nothing.
    */
-  setQuality(quality: RenderQuality): void;
+  setQuality(quality: RenderQualityOptions): void;
   destroy(): void;
 }
 
@@ -111,6 +110,11 @@ function checkOptions(options: GhostlightOptions): void {
   }
 }
 
+function setLightSelection(renderer: Renderer, quality: Readonly<RenderQuality>): void {
+  renderer.lightBudget = quality.lightBudget;
+  renderer.lightCutoff = quality.lightCutoff;
+}
+
 export function mountGhostlight(container: HTMLElement, options: GhostlightOptions = {}): GhostlightInstance {
   if (!(container instanceof HTMLElement)) {
     throw new GhostlightInputError(`mountGhostlight: container is ${String(container)}; expected an HTML element to draw into`);
@@ -143,7 +147,10 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
 
   let renderer: Renderer;
   try {
-    renderer = createRenderer(canvas, { antialias: options.antialias ?? !deterministic, checkErrors: deterministic, lighting: quality.lighting });
+    renderer = createRenderer(canvas, {
+      antialias: options.antialias ?? !deterministic, checkErrors: deterministic, lighting: quality.lighting, precision: quality.precision,
+    });
+    setLightSelection(renderer, quality);
   } catch (error) {
     canvas.remove();
     return fail(error);
@@ -151,7 +158,8 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
 
   const buildWorld = (scene: SceneDescription, setup = options.setupWorld): GhostlightWorld => {
     const next = createGhostlightWorld({ seed });
-    setLightCapacity(next.lightSetup, quality.lightBudget);
+    // Tessellation is geometry, built as the scene spawns: a new quality's takes effect with the next scene.
+    next.sphereDetail = TESSELLATIONS[quality.tessellation];
     const names = spawnScene(next, scene);
     setup?.(next, names);
     next.renderer = renderer;
@@ -236,9 +244,10 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     setQuality(next) {
       refuseIfDestroyed('setQuality');
       const checked = checkRenderQuality('setQuality', next);
+      // Builds the variant if this renderer has not yet: here, between frames, never inside one.
+      useLitVariant(renderer, checked.lighting, checked.precision);
       quality = checked;
-      renderer.lighting = checked.lighting;
-      setLightCapacity(world.lightSetup, checked.lightBudget);
+      setLightSelection(renderer, checked);
       if (sizing.resolutionScale !== checked.resolutionScale) {
         sizing.resolutionScale = checked.resolutionScale;
         resize();

@@ -1,29 +1,60 @@
-// The quality presets a player picks in the settings: each maps to concrete renderer options.
-// Every variant is built when the renderer starts, so switching preset while playing compiles
-// nothing.
+// The renderer's speed-for-accuracy options, and the quality presets a player picks in the
+// settings, each a set of them. A shader variant is compiled when its option is chosen (at start
+// or by setQuality, behind a menu), never inside a frame.
 
 import { MAX_LIGHT_COUNT } from '../lighting/limits';
 import { GhostlightInputError } from '../lighting/validate';
 
-/** Where the seed's lighting formula is evaluated: per vertex (Gouraud) or per fragment (the seed's split). */
-export type LightingMode = 'vertex' | 'fragment';
+/**
+ * Where the seed's lighting formula is evaluated: per vertex (Gouraud), the seed's split
+ * (to_light per vertex, lambert and phong per fragment), or fully per fragment (the world position
+ * interpolated, to_light formed in the fragment stage).
+ */
+export type LightingMode = 'vertex' | 'split' | 'fragment';
+export const LIGHTING_MODES: readonly LightingMode[] = ['vertex', 'split', 'fragment'];
+
+/** The fragment stage's float precision. SwiftShader runs both as 32-bit; phones run mediump as 16-bit. */
+export type FragmentPrecision = 'highp' | 'mediump';
+export const FRAGMENT_PRECISIONS: readonly FragmentPrecision[] = ['highp', 'mediump'];
+
+/** How finely built-in spheres are tessellated (rings × segments), applied when a scene loads. */
+export type Tessellation = 'coarse' | 'standard' | 'fine';
+export const TESSELLATIONS: Readonly<Record<Tessellation, { rings: number; segments: number }>> = {
+  coarse: { rings: 8, segments: 12 },
+  standard: { rings: 16, segments: 24 },
+  fine: { rings: 32, segments: 48 },
+};
 
 export interface RenderQuality {
   /** Drawing-buffer pixels per CSS pixel, before the device pixel ratio (0.25 to 1). */
   resolutionScale: number;
   lighting: LightingMode;
-  /** How many lights are uploaded per frame, at most (1 to MAX_LIGHT_COUNT). */
+  /** How many lights each object evaluates at most: those that reach it most strongly (1 to MAX_LIGHT_COUNT). */
   lightBudget: number;
+  /**
+   * A light whose largest possible contribution at an object (its brightest channel over attFactor
+   * at the object's nearest point) is below this is skipped there; 0 skips nothing. 0 to 1.
+   */
+  lightCutoff: number;
+  precision: FragmentPrecision;
+  tessellation: Tessellation;
 }
+
+/** What the optional fields of RenderQualityOptions default to. */
+export const QUALITY_DEFAULTS = { lightCutoff: 0, precision: 'highp', tessellation: 'standard' } as const satisfies Partial<RenderQuality>;
+
+/** A RenderQuality as callers give it: the last three fields may be left out (QUALITY_DEFAULTS). */
+export type RenderQualityOptions = Pick<RenderQuality, 'resolutionScale' | 'lighting' | 'lightBudget'> &
+  Partial<Pick<RenderQuality, 'lightCutoff' | 'precision' | 'tessellation'>>;
 
 export type QualityName = 'low' | 'medium' | 'high';
 
 export const QUALITY_NAMES: readonly QualityName[] = ['low', 'medium', 'high'];
 
 export const QUALITY_PRESETS: Readonly<Record<QualityName, Readonly<RenderQuality>>> = {
-  low: { resolutionScale: 0.5, lighting: 'vertex', lightBudget: 4 },
-  medium: { resolutionScale: 0.75, lighting: 'fragment', lightBudget: 6 },
-  high: { resolutionScale: 1, lighting: 'fragment', lightBudget: 8 },
+  low: { resolutionScale: 0.5, lighting: 'vertex', lightBudget: 4, ...QUALITY_DEFAULTS },
+  medium: { resolutionScale: 0.75, lighting: 'split', lightBudget: 6, ...QUALITY_DEFAULTS },
+  high: { resolutionScale: 1, lighting: 'split', lightBudget: 8, ...QUALITY_DEFAULTS },
 };
 
 export const DEFAULT_QUALITY: QualityName = 'medium';
@@ -46,19 +77,36 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
     if (!QUALITY_FIELDS.includes(key)) fail(`quality.${key}`, `is not a RenderQuality field; expected only ${QUALITY_FIELDS.join(', ')}`);
   }
   const { resolutionScale, lighting, lightBudget } = quality;
+  const { lightCutoff = QUALITY_DEFAULTS.lightCutoff, precision = QUALITY_DEFAULTS.precision, tessellation = QUALITY_DEFAULTS.tessellation } = quality;
   if (typeof resolutionScale !== 'number' || !(resolutionScale >= MIN_RESOLUTION_SCALE && resolutionScale <= 1)) {
     fail('quality.resolutionScale', `is ${describe(resolutionScale)}; expected a number from ${MIN_RESOLUTION_SCALE} to 1`);
   }
-  if (lighting !== 'vertex' && lighting !== 'fragment') {
-    fail('quality.lighting', `is ${describe(lighting)}; expected "vertex" or "fragment"`);
+  if (!LIGHTING_MODES.includes(lighting as LightingMode)) {
+    fail('quality.lighting', `is ${describe(lighting)}; expected one of ${LIGHTING_MODES.map((mode) => `"${mode}"`).join(', ')}`);
   }
   if (typeof lightBudget !== 'number' || !Number.isInteger(lightBudget) || lightBudget < 1 || lightBudget > MAX_LIGHT_COUNT) {
     fail('quality.lightBudget', `is ${describe(lightBudget)}; expected a whole number of lights from 1 to ${MAX_LIGHT_COUNT} (MAX_LIGHT_COUNT)`);
   }
-  return Object.freeze({ resolutionScale: resolutionScale as number, lighting: lighting as LightingMode, lightBudget: lightBudget as number });
+  if (typeof lightCutoff !== 'number' || !(lightCutoff >= 0 && lightCutoff <= 1)) {
+    fail('quality.lightCutoff', `is ${describe(lightCutoff)}; expected a number from 0 (skip nothing) to 1`);
+  }
+  if (!FRAGMENT_PRECISIONS.includes(precision as FragmentPrecision)) {
+    fail('quality.precision', `is ${describe(precision)}; expected "highp" or "mediump"`);
+  }
+  if (typeof tessellation !== 'string' || !Object.hasOwn(TESSELLATIONS, tessellation)) {
+    fail('quality.tessellation', `is ${describe(tessellation)}; expected one of ${Object.keys(TESSELLATIONS).map((name) => `"${name}"`).join(', ')}`);
+  }
+  return Object.freeze({
+    resolutionScale: resolutionScale as number,
+    lighting: lighting as LightingMode,
+    lightBudget: lightBudget as number,
+    lightCutoff: lightCutoff as number,
+    precision: precision as FragmentPrecision,
+    tessellation: tessellation as Tessellation,
+  });
 }
 
-const QUALITY_FIELDS: readonly string[] = ['resolutionScale', 'lighting', 'lightBudget'];
+const QUALITY_FIELDS: readonly string[] = ['resolutionScale', 'lighting', 'lightBudget', 'lightCutoff', 'precision', 'tessellation'];
 const MIN_RESOLUTION_SCALE = 0.25;
 
 function describe(value: unknown): string {

@@ -65,6 +65,8 @@ export interface Resources {
   ghostFlicker: GhostFlicker;
   cameras: CameraRig;
   meshes: MeshLibrary;
+  /** How finely spawnScene tessellates built-in spheres (the quality's tessellation). */
+  sphereDetail: { rings: number; segments: number };
   /** The maze game played in this world, or null for a plain scene (the room, the tests' scenes). */
   maze: Maze | null;
   /** Null for a world simulated without drawing (unit tests, servers). */
@@ -100,6 +102,7 @@ export function createGhostlightWorld(options: WorldOptions): GhostlightWorld {
     ghostFlicker: { budget: 2, minInterval: 0.08, maxInterval: 0.45, countdown: 0 },
     cameras: { active: -1, follow: -1, free: -1 },
     meshes: createMeshLibrary(),
+    sphereDetail: { rings: 16, segments: 24 },
     maze: null,
     renderer: null,
     failure: null,

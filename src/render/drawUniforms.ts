@@ -2,6 +2,7 @@
 // draw). Shared by the render system and the surface probe, so both see identical inputs.
 
 import type { GhostlightWorld } from '../ecs/world';
+import { ALL_LIGHTS, type LightSelection } from './lightSelection';
 import type { LinkedProgram } from './program';
 
 export function uploadSceneUniforms(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld): void {
@@ -14,6 +15,8 @@ export function uploadSceneUniforms(gl: WebGL2RenderingContext, program: LinkedP
   gl.uniform3fv(u.light_color, setup.color);
   gl.uniform3fv(u.light_attenuation, setup.attenuation);
   gl.uniform1ui(u.light_count, setup.count);
+  // Every object evaluates every light unless the render system selects fewer for it.
+  gl.uniform1iv(u.light_index, ALL_LIGHTS);
   gl.uniform3fv(u.global_ambient, world.globalAmbient);
 }
 
@@ -30,4 +33,10 @@ export function uploadObjectMaterial(gl: WebGL2RenderingContext, program: Linked
   gl.uniform3fv(u.specular, ObjectMaterial.specular[eid]!);
   gl.uniform3fv(u.ambient, ObjectMaterial.ambient[eid]!);
   gl.uniform1ui(u.shininess, ObjectMaterial.shininess[eid]!);
+}
+
+/** Which lights the next draws evaluate: light_count and light_index. */
+export function uploadLightSelection(gl: WebGL2RenderingContext, program: LinkedProgram, selection: LightSelection): void {
+  gl.uniform1ui(program.uniforms.light_count, selection.count);
+  gl.uniform1iv(program.uniforms.light_index, selection.indices);
 }

@@ -16,10 +16,20 @@ export interface Geometry {
 export interface MeshLibrary {
   readonly geometries: Geometry[];
   readonly byName: Map<string, number>;
+  /** Per geometry: the largest distance of a vertex from its origin (a bounding sphere's radius). */
+  readonly radius: number[];
 }
 
 export function createMeshLibrary(): MeshLibrary {
-  return { geometries: [], byName: new Map() };
+  return { geometries: [], byName: new Map(), radius: [] };
+}
+
+function boundingRadius(positions: Float32Array): number {
+  let largest = 0;
+  for (let i = 0; i < positions.length; i += 3) {
+    largest = Math.max(largest, Math.hypot(positions[i]!, positions[i + 1]!, positions[i + 2]!));
+  }
+  return largest;
 }
 
 /**
@@ -39,6 +49,7 @@ export function addGeometry(library: MeshLibrary, geometry: Geometry): number {
   }
   checkGeometry(geometry);
   library.geometries.push(geometry);
+  library.radius.push(boundingRadius(geometry.positions));
   library.byName.set(geometry.name, library.geometries.length - 1);
   return library.geometries.length - 1;
 }

@@ -13,7 +13,7 @@ export const ATTRIBUTE_LOCATIONS = { vertex_position: 0, vertex_normal: 1 } as c
 
 /** Every uniform name the renderer sets, in any program. */
 const ALL_UNIFORMS = [
-  'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'camera_position',
+  'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'light_index', 'camera_position',
   'diffuse', 'specular', 'ambient', 'shininess', 'light_color', 'light_attenuation', 'global_ambient',
   'emission', 'probe_entity', 'probe_kind', 'probe_slot',
 ] as const;

@@ -9,6 +9,8 @@ import litVertex from '../shaders/lit.vert.glsl?raw';
 import litFragment from '../shaders/lit.frag.glsl?raw';
 import litPerVertexVertex from '../shaders/litPerVertex.vert.glsl?raw';
 import litPerVertexFragment from '../shaders/litPerVertex.frag.glsl?raw';
+import litPerFragmentVertex from '../shaders/litPerFragment.vert.glsl?raw';
+import litPerFragmentFragment from '../shaders/litPerFragment.frag.glsl?raw';
 import emissiveVertex from '../shaders/emissive.vert.glsl?raw';
 import emissiveFragment from '../shaders/emissive.frag.glsl?raw';
 import surfaceProbeFragment from '../shaders/surfaceProbe.frag.glsl?raw';
@@ -33,7 +35,22 @@ export interface ProgramSource {
   fragment: ComposedShader;
 }
 
-export type ProgramName = 'lit' | 'litPerVertex' | 'emissive' | 'surfaceProbe';
+import type { FragmentPrecision, LightingMode } from '../app/quality';
+
+/** The lit variants: 'lit' is the seed's program (split, highp); the rest trade speed for accuracy. */
+export type LitProgramName = 'lit' | 'litPerVertex' | 'litPerFragment' | 'lit.mediump' | 'litPerVertex.mediump' | 'litPerFragment.mediump';
+export type ProgramName = LitProgramName | 'emissive' | 'surfaceProbe';
+
+const LIT_BASE_NAMES: Readonly<Record<LightingMode, 'lit' | 'litPerVertex' | 'litPerFragment'>> = {
+  split: 'lit',
+  vertex: 'litPerVertex',
+  fragment: 'litPerFragment',
+};
+
+export function litProgramName(lighting: LightingMode, precision: FragmentPrecision): LitProgramName {
+  const base = LIT_BASE_NAMES[lighting];
+  return precision === 'highp' ? base : `${base}.mediump`;
+}
 
 const PRELUDE_FILE = '(prelude)';
 
@@ -42,9 +59,11 @@ function glslFloat(value: number): string {
   return Number.isInteger(value) ? value.toFixed(1) : String(value);
 }
 
-function prelude(): string {
+// Vertex stages always run at highp (GLSL ES's default there). Integers stay highp everywhere: a
+// uniform used in both stages (light_count, light_index) must have one precision in both.
+function prelude(floatPrecision: FragmentPrecision): string {
   return [
-    'precision highp float;',
+    `precision ${floatPrecision} float;`,
     'precision highp int;',
     `#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}`,
     `#define SPECULAR_FADE_SLOPE ${glslFloat(SPECULAR_FADE_SLOPE)}`,
@@ -52,8 +71,8 @@ function prelude(): string {
   ].join('\n');
 }
 
-function compose(stage: ShaderStage, files: readonly ShaderPart[]): ComposedShader {
-  const parts = [{ file: PRELUDE_FILE, source: prelude() }, ...files];
+function compose(stage: ShaderStage, files: readonly ShaderPart[], floatPrecision: FragmentPrecision = 'highp'): ComposedShader {
+  const parts = [{ file: PRELUDE_FILE, source: prelude(floatPrecision) }, ...files];
   const body = parts.map((part, index) => `#line 1 ${index + 1}\n${part.source}`).join('\n');
   return { stage, parts, source: `#version 300 es\n${body}` };
 }
@@ -63,19 +82,32 @@ const part = (file: string, source: string): ShaderPart => ({ file: `src/shaders
 const LIGHTING = part('lighting.glsl', lightingChunk);
 const LIT_VERTEX = part('lit.vert.glsl', litVertex);
 
+function litVariants(precision: FragmentPrecision): Record<string, ProgramSource> {
+  const name = (lighting: LightingMode): LitProgramName => litProgramName(lighting, precision);
+  return {
+    [name('split')]: {
+      name: name('split'),
+      vertex: compose('vertex', [LIT_VERTEX]),
+      fragment: compose('fragment', [LIGHTING, part('lit.frag.glsl', litFragment)], precision),
+    },
+    // Gouraud: the same formula, composed into the vertex stage instead.
+    [name('vertex')]: {
+      name: name('vertex'),
+      vertex: compose('vertex', [LIGHTING, part('litPerVertex.vert.glsl', litPerVertexVertex)]),
+      fragment: compose('fragment', [part('litPerVertex.frag.glsl', litPerVertexFragment)], precision),
+    },
+    [name('fragment')]: {
+      name: name('fragment'),
+      vertex: compose('vertex', [part('litPerFragment.vert.glsl', litPerFragmentVertex)]),
+      fragment: compose('fragment', [LIGHTING, part('litPerFragment.frag.glsl', litPerFragmentFragment)], precision),
+    },
+  };
+}
+
 /** Every program the renderer can build; the shader validation test walks this same list. */
-export const PROGRAM_SOURCES: Readonly<Record<ProgramName, ProgramSource>> = {
-  lit: {
-    name: 'lit',
-    vertex: compose('vertex', [LIT_VERTEX]),
-    fragment: compose('fragment', [LIGHTING, part('lit.frag.glsl', litFragment)]),
-  },
-  // Gouraud: the same formula, composed into the vertex stage instead (the 'vertex' lighting mode).
-  litPerVertex: {
-    name: 'litPerVertex',
-    vertex: compose('vertex', [LIGHTING, part('litPerVertex.vert.glsl', litPerVertexVertex)]),
-    fragment: compose('fragment', [part('litPerVertex.frag.glsl', litPerVertexFragment)]),
-  },
+export const PROGRAM_SOURCES = {
+  ...litVariants('highp'),
+  ...litVariants('mediump'),
   emissive: {
     name: 'emissive',
     vertex: compose('vertex', [part('emissive.vert.glsl', emissiveVertex)]),
@@ -86,7 +118,7 @@ export const PROGRAM_SOURCES: Readonly<Record<ProgramName, ProgramSource>> = {
     vertex: compose('vertex', [LIT_VERTEX]),
     fragment: compose('fragment', [part('surfaceProbe.frag.glsl', surfaceProbeFragment)]),
   },
-};
+} as Readonly<Record<ProgramName, ProgramSource>>;
 
 /**
  * Rewrites a compiler log's "0:12:" / "2:14:" locations as "src/shaders/lit.frag.glsl:14:", the

@@ -37,9 +37,10 @@ const ENTITY_FIELDS = [
 ] as const;
 const CAMERA_FIELDS = ['position', 'lookAt', 'fovY', 'near', 'far', 'follow'] as const;
 
-const BUILT_IN_MESHES: Record<BuiltInMesh, () => Geometry> = {
+const BUILT_IN_MESHES: Record<BuiltInMesh, (world: GhostlightWorld) => Geometry> = {
   box: boxGeometry,
-  sphere: () => sphereGeometry(),
+  // As finely as the world's quality asks (its tessellation).
+  sphere: (world) => sphereGeometry(world.sphereDetail.rings, world.sphereDetail.segments),
   plane: planeGeometry,
 };
 
@@ -111,7 +112,7 @@ function spawnEntity(world: GhostlightWorld, description: EntityDescription): nu
 }
 
 function addGeometryOf(world: GhostlightWorld, description: EntityDescription): number {
-  const geometry = geometryOf(description);
+  const geometry = geometryOf(world, description);
   try {
     return addGeometry(world.meshes, geometry);
   } catch (error) {
@@ -120,10 +121,10 @@ function addGeometryOf(world: GhostlightWorld, description: EntityDescription): 
   }
 }
 
-function geometryOf(description: EntityDescription): Geometry {
+function geometryOf(world: GhostlightWorld, description: EntityDescription): Geometry {
   const mesh = description.mesh;
   if (typeof mesh === 'string') {
-    if (Object.hasOwn(BUILT_IN_MESHES, mesh)) return BUILT_IN_MESHES[mesh as BuiltInMesh]();
+    if (Object.hasOwn(BUILT_IN_MESHES, mesh)) return BUILT_IN_MESHES[mesh as BuiltInMesh](world);
   } else if (mesh && typeof mesh === 'object') {
     const at = `entity "${description.name}": mesh`;
     for (const field of ['positions', 'normals', 'indices'] as const) {

@@ -1,25 +1,30 @@
 // The seed's lighting formula on the GPU. It mirrors src/lighting/model.ts term by term (the two
 // places the formula lives); read that file's header for why each guard is there.
+//
+// Geometry (distances, attenuation) is highp even in the mediump variants: in 16-bit floats a
+// to_light component or attFactor passes 65504 at a few hundred units and becomes Infinity, then
+// NaN (the emulated study in tests/lighting/emulatedPrecision.test.ts shows where). The [0, 1]
+// terms (lambert, phong, the material products) are what mediump is allowed to round.
 
 // |v| with the largest component factored out, so d² never overflows (d up to 1e19 and beyond)
 // or underflows (d down to 1e-6, normals of length 1e-30).
-float safe_length(vec3 v) {
-  float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+highp float safe_length(highp vec3 v) {
+  highp float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
   if (!(m > 0.0)) return 0.0;
-  vec3 s = v / m;
+  highp vec3 s = v / m;
   return m * sqrt(dot(s, s));
 }
 
 // v / |v|, or the zero vector when v has no direction (instead of 0/0 = NaN).
-vec3 safe_normalize(vec3 v) {
-  float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+vec3 safe_normalize(highp vec3 v) {
+  highp float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
   if (!(m > 0.0)) return vec3(0.0);
-  vec3 s = v / m;
+  highp vec3 s = v / m;
   return s * inversesqrt(dot(s, s));
 }
 
 // attFactor = x·d² + y·d + z in Horner form: an infinite light (x = y = 0) never computes 0·Inf.
-float att_factor(vec3 attenuation, float d) {
+highp float att_factor(highp vec3 attenuation, highp float d) {
   return (attenuation.x * d + attenuation.y) * d + attenuation.z;
 }
 
@@ -50,12 +55,12 @@ float specular_term(vec3 n, vec3 s, vec3 v, float lambert, uint shininess) {
 
 // What one light adds per unit of its colour:
 // material_d · lambert / attFactor + material_s · phong^f / attFactor.
-vec3 light_reflection(vec3 n, vec3 v, vec3 to_light_vector, vec3 attenuation,
+vec3 light_reflection(vec3 n, vec3 v, highp vec3 to_light_vector, highp vec3 attenuation,
                       vec3 material_diffuse, vec3 material_specular, uint material_shininess) {
-  float d = safe_length(to_light_vector);
+  highp float d = safe_length(to_light_vector);
   vec3 s = safe_normalize(to_light_vector);
   float lambert = lambert_term(n, s);
   float specular_value = specular_term(n, s, v, lambert, material_shininess);
-  float att = att_factor(attenuation, d);
+  highp float att = att_factor(attenuation, d);
   return material_diffuse * (lambert / att) + material_specular * (specular_value / att);
 }

@@ -7,14 +7,15 @@ uniform vec3 specular;
 uniform vec3 ambient;
 uniform uint shininess;
 
-uniform vec3 light_color[MAX_LIGHT_COUNT];
-uniform vec3 light_attenuation[MAX_LIGHT_COUNT];
+uniform highp vec3 light_color[MAX_LIGHT_COUNT];
+uniform highp vec3 light_attenuation[MAX_LIGHT_COUNT];
 uniform uint light_count;
+uniform int light_index[MAX_LIGHT_COUNT];
 uniform vec3 global_ambient;
 
-in vec3 to_light[MAX_LIGHT_COUNT];
-in vec3 to_camera;
-in vec3 normal;
+in highp vec3 to_light[MAX_LIGHT_COUNT];
+in highp vec3 to_camera;
+in highp vec3 normal;
 
 out vec4 frag_color;
 
@@ -25,8 +26,9 @@ void main() {
   for (int i = 0; i < MAX_LIGHT_COUNT; ++i) {
     // Slots past light_count hold nothing uploaded this frame and are never read.
     if (uint(i) >= light_count) break;
-    intensity += light_color[i] *
-      light_reflection(n, v, to_light[i], light_attenuation[i], diffuse, specular, shininess);
+    int light = light_index[i];
+    intensity += light_color[light] *
+      light_reflection(n, v, to_light[i], light_attenuation[light], diffuse, specular, shininess);
   }
   intensity += global_ambient * ambient;
   frag_color = vec4(intensity, 1.0);

@@ -10,6 +10,9 @@ uniform mat4 view_projection;
 
 uniform vec3 light_position[MAX_LIGHT_COUNT];
 uniform uint light_count;
+// Which uploaded lights this object uses, strongest-at-the-object first cut by the light budget and
+// cut-off (see render/lightSelection.ts); slot i of the varyings is light light_index[i].
+uniform int light_index[MAX_LIGHT_COUNT];
 uniform vec3 camera_position;
 
 out vec3 to_light[MAX_LIGHT_COUNT];
@@ -21,7 +24,7 @@ void main() {
   // GLSL needs a static loop end; light_count ends it early (the seed's optimisation).
   for (int i = 0; i < MAX_LIGHT_COUNT; ++i) {
     if (uint(i) >= light_count) break;
-    to_light[i] = light_position[i] - world_position;
+    to_light[i] = light_position[light_index[i]] - world_position;
   }
   to_camera = camera_position - world_position;
   normal = normal_matrix * vertex_normal;

@@ -12,6 +12,7 @@ uniform mat4 view_projection;
 
 uniform vec3 light_position[MAX_LIGHT_COUNT];
 uniform uint light_count;
+uniform int light_index[MAX_LIGHT_COUNT];
 uniform vec3 camera_position;
 
 uniform vec3 diffuse;
@@ -35,8 +36,9 @@ void main() {
   // GLSL needs a static loop end; light_count ends it early (the seed's optimisation).
   for (int i = 0; i < MAX_LIGHT_COUNT; ++i) {
     if (uint(i) >= light_count) break;
-    intensity += light_color[i] *
-      light_reflection(n, v, light_position[i] - world_position, light_attenuation[i], diffuse, specular, shininess);
+    int light = light_index[i];
+    intensity += light_color[light] *
+      light_reflection(n, v, light_position[light] - world_position, light_attenuation[light], diffuse, specular, shininess);
   }
   vertex_intensity = intensity + global_ambient * ambient;
   gl_Position = view_projection * vec4(world_position, 1.0);
