@@ -4,9 +4,14 @@
 // bytes an RGBA8 canvas stores. The vertex stage (to_light = light − P) is checked on its own.
 
 import { expect } from '@playwright/test';
-import { safeLength, shadeFragment, toDisplayByte, type Vec3 } from '../../src/lighting/model';
+import { safeLength, toDisplayByte, type Vec3 } from '../../src/lighting/model';
 import { PROBE_KIND } from '../../src/app/probeLabels';
 import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/app/instruments';
+import { entityAt, kindAt, referenceAt, unlitColorAt, vectorAt } from './errorMeasure';
+
+// The per-pixel reference lives in errorMeasure.ts (free of Playwright, so Node scripts share it);
+// re-exported here for the tests that import it from this file.
+export { referenceAt };
 
 export interface PixelComparison {
   /** Pixels covered by a lit object and compared. */
@@ -26,30 +31,6 @@ export interface PixelComparison {
   /** Emitter and background pixels, held to their own colour and the clear colour. */
   unlitCompared: number;
   unlitWorst: number;
-}
-
-function vectorAt(values: readonly number[], pixel: number): Vec3 {
-  return [values[pixel * 4]!, values[pixel * 4 + 1]!, values[pixel * 4 + 2]!];
-}
-
-const kindAt = (probe: SurfaceProbeReadback, pixel: number): number => probe.normal[pixel * 4 + 3]!;
-
-/** The reference's unclamped intensity where a lit object was drawn; null elsewhere. */
-export function referenceAt(probe: SurfaceProbeReadback, inputs: ShadingInputsReadback, pixel: number): Vec3 | null {
-  if (kindAt(probe, pixel) !== PROBE_KIND.lit) return null;
-  const entity = probe.toCameraAndEntity[pixel * 4 + 3]!;
-  const material = inputs.materials[entity];
-  if (!material) throw new Error(`probe names entity ${entity}, which has no material in the shading inputs`);
-  if (probe.toLight.length !== inputs.lights.length) {
-    throw new Error(`probe read ${probe.toLight.length} to_light slots for ${inputs.lights.length} uploaded lights`);
-  }
-  return shadeFragment({
-    normal: vectorAt(probe.normal, pixel),
-    toCamera: vectorAt(probe.toCameraAndEntity, pixel),
-    lights: inputs.lights.map((light, slot) => ({ toLight: vectorAt(probe.toLight[slot]!, pixel), color: light.color, attenuation: light.attenuation })),
-    material,
-    globalAmbient: inputs.globalAmbient,
-  });
 }
 
 /**
@@ -90,10 +71,7 @@ export function compareToReference(frame: PixelReadback, probe: SurfaceProbeRead
   for (let pixel = 0; pixel < pixels; pixel++) {
     const intensity = referenceAt(probe, inputs, pixel);
     if (!intensity) {
-      const kind = kindAt(probe, pixel);
-      const entity = probe.toCameraAndEntity[pixel * 4 + 3]!;
-      const expected = kind === PROBE_KIND.emitter ? inputs.emissive[entity] : inputs.clearColor;
-      if (!expected) throw new Error(`probe marks pixel ${pixel} as drawn by emitter ${entity}, which the shading inputs do not know`);
+      const expected = unlitColorAt(probe, inputs, pixel);
       unlitCompared++;
       for (let channel = 0; channel < 3; channel++) {
         unlitWorst = Math.max(unlitWorst, Math.abs(frame.rgba[pixel * 4 + channel]! - toDisplayByte(expected[channel]!)));
@@ -110,7 +88,7 @@ export function compareToReference(frame: PixelReadback, probe: SurfaceProbeRead
       histogram[Math.min(error, 3)]!++;
       if (worstAt === null || error > worst) {
         worst = error;
-        const entity = probe.toCameraAndEntity[pixel * 4 + 3]!;
+        const entity = entityAt(probe, pixel);
         worstAt = { x: pixel % frame.width, y: Math.floor(pixel / frame.width), channel, gpu, reference, entity: inputs.names[entity] ?? String(entity) };
       }
     }
