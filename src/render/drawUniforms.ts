@@ -26,13 +26,44 @@ export function uploadObjectTransform(gl: WebGL2RenderingContext, program: Linke
   gl.uniformMatrix3fv(program.uniforms.normal_matrix, false, TransformationMatrix.normal[eid]!);
 }
 
-export function uploadObjectMaterial(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld, eid: number): void {
+/** The material a program holds now, so a draw with the same one uploads nothing. */
+export interface MaterialCache {
+  readonly values: Float32Array;
+  /** False until the first upload of a frame. */
+  valid: boolean;
+}
+
+export function createMaterialCache(): MaterialCache {
+  return { values: new Float32Array(10), valid: false };
+}
+
+/**
+ * The object's ObjectMaterial, unless `cache` says the program already holds exactly it (pellets,
+ * walls and floors share one material: most draws of a maze upload none).
+ */
+export function uploadObjectMaterial(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld, eid: number, cache?: MaterialCache): void {
   const { ObjectMaterial } = world.components;
+  const diffuse = ObjectMaterial.diffuse[eid]!;
+  const specular = ObjectMaterial.specular[eid]!;
+  const ambient = ObjectMaterial.ambient[eid]!;
+  const shininess = ObjectMaterial.shininess[eid]!;
+  if (cache) {
+    const held = cache.values;
+    if (cache.valid && held[0] === diffuse[0] && held[1] === diffuse[1] && held[2] === diffuse[2] && held[3] === specular[0] && held[4] === specular[1] &&
+      held[5] === specular[2] && held[6] === ambient[0] && held[7] === ambient[1] && held[8] === ambient[2] && held[9] === shininess) {
+      return;
+    }
+    held.set(diffuse, 0);
+    held.set(specular, 3);
+    held.set(ambient, 6);
+    held[9] = shininess;
+    cache.valid = true;
+  }
   const u = program.uniforms;
-  gl.uniform3fv(u.diffuse, ObjectMaterial.diffuse[eid]!);
-  gl.uniform3fv(u.specular, ObjectMaterial.specular[eid]!);
-  gl.uniform3fv(u.ambient, ObjectMaterial.ambient[eid]!);
-  gl.uniform1ui(u.shininess, ObjectMaterial.shininess[eid]!);
+  gl.uniform3fv(u.diffuse, diffuse);
+  gl.uniform3fv(u.specular, specular);
+  gl.uniform3fv(u.ambient, ambient);
+  gl.uniform1ui(u.shininess, shininess);
 }
 
 /** Which lights the next draws evaluate: light_count and light_index. */

@@ -4,7 +4,7 @@
 // fragments before they are shaded.
 
 import { drawMesh } from '../../render/gpuMesh';
-import { uploadLightSelection, uploadObjectMaterial, uploadObjectTransform } from '../../render/drawUniforms';
+import { createMaterialCache, uploadLightSelection, uploadObjectMaterial, uploadObjectTransform } from '../../render/drawUniforms';
 import { createFrustumPlanes, setFrustumPlanes, sphereOutsideFrustum } from '../../render/frustum';
 import { allLightsMask, createLightSelection, selectLights } from '../../render/lightSelection';
 import { litProgram } from '../../render/renderer';
@@ -12,6 +12,7 @@ import type { GhostlightWorld } from '../world';
 
 // Scratch, grown as needed and reused, so a frame allocates nothing but a sort's view.
 const selection = createLightSelection();
+const material = createMaterialCache();
 const centre = new Float64Array(3);
 const planes = createFrustumPlanes();
 let visible = new Int32Array(64);
@@ -66,6 +67,8 @@ export function renderSystem(world: GhostlightWorld): void {
   const lit = litProgram(renderer);
   const { lightSetup } = world;
   let uploadedMask = allLightsMask(lightSetup.count);
+  // Another lit variant may be in use this frame, holding another material: start afresh.
+  material.valid = false;
   const litCount = visibleNearestFirst(world, world.queries.litDrawables());
   for (let i = 0; i < litCount; i++) {
     const eid = visible[i]!;
@@ -80,7 +83,7 @@ export function renderSystem(world: GhostlightWorld): void {
       uploadedMask = selection.mask;
     }
     uploadObjectTransform(gl, lit, world, eid);
-    uploadObjectMaterial(gl, lit, world, eid);
+    uploadObjectMaterial(gl, lit, world, eid, material);
     drawMesh(gl, meshes[MeshRef.mesh[eid]!]!);
   }
 
