@@ -7,6 +7,11 @@
 // mode step(1) also ends with gl.getError() (Stop3DDraw: renderer.checkErrors), a round trip to the
 // GPU process that three.js does not make; it is timed by default, as the page runs it, and
 // `glErrorCheck: false` switches it off for the run to show what it costs.
+//
+// Independent flicker (`ghostSystem: false` at load, `independentFlicker` periods in run): the ghost
+// lights are loaded as plain lights, keeping their names, and the page switches each one itself
+// before every frame (Light.enabled), so that how many shine changes from frame to frame, which the
+// GhostSystem (exactly `budget` at a time) never does. three.js does the same (bench/pages/three.ts).
 
 import type { Page } from '@playwright/test';
 import { QUALITY_PRESETS, type RenderQuality } from '../src/app/quality';
@@ -17,11 +22,26 @@ import type { BenchLoadOptions, BenchRunOptions, BenchRunResult, BenchSize, Pixe
 export interface GhostlightLoadOptions extends BenchLoadOptions {
   /** Default QUALITY_PRESETS.high (full resolution, per fragment, 8 lights). */
   quality?: RenderQuality;
+  /**
+   * Default true: a flicker scene's ghost lights are ghosts, switched by the GhostSystem. false:
+   * plain lights under the same names, for run()'s independentFlicker to switch.
+   */
+  ghostSystem?: boolean;
 }
 
 export interface GhostlightRunOptions extends BenchRunOptions {
   /** gl.getError() at the end of each step, as deterministic mode does; default true. */
   glErrorCheck?: boolean;
+  /**
+   * Per ghost light (in light order), a period in frames: before frame i of the run, ghost k shines
+   * when floor(i / periods[k]) is even. Needs a scene loaded with ghostSystem: false.
+   */
+  independentFlicker?: number[];
+}
+
+/** The rule both pages follow for independent flicker; inlined in the page scripts, which cannot import. */
+export function independentFlickerMask(frame: number, periods: readonly number[]): number {
+  return periods.reduce((mask, period, k) => (Math.floor(frame / period) % 2 === 0 ? mask | (1 << k) : mask), 0);
 }
 
 export interface GhostlightBench extends RendererBench {
@@ -49,13 +69,18 @@ export function ghostlightBench(page: Page): GhostlightBench {
         const panel = await page.evaluate(() => document.querySelector('.ghostlight-error')?.textContent ?? 'no error panel');
         throw new Error(`Ghostlight did not start (state "${state}"): ${panel}`);
       }
-      const description = toSceneDescription(scene, { fixedStep: FIXED_STEP, flickerEvery: options.flickerEvery ?? DEFAULT_FLICKER_EVERY });
+      const full = toSceneDescription(scene, { fixedStep: FIXED_STEP, flickerEvery: options.flickerEvery ?? DEFAULT_FLICKER_EVERY });
+      // Without the ghost tag (and the GhostSystem's settings) nothing but the page switches them.
+      const { ghostFlicker: _ghostFlicker, ...withoutFlicker } = full;
+      const description =
+        options.ghostSystem === false ? { ...withoutFlicker, entities: full.entities.map(({ ghost: _ghost, ...entity }) => entity) } : full;
       const quality = options.quality ?? QUALITY_PRESETS.high;
       await page.evaluate(
         ({ description, quality }) => {
           const game = window.ghostlight!;
-          game.loadScene(description);
+          // Quality first: tessellation is built as a scene spawns, so it applies only to the next loadScene.
           game.setQuality(quality);
+          game.loadScene(description);
           // The warm-up frame, as the three.js page draws one: meshes are uploaded on first use.
           game.step(1);
           const gl = game.world.renderer!.gl;
@@ -67,7 +92,7 @@ export function ghostlightBench(page: Page): GhostlightBench {
     },
     run: (frames, options = {}) =>
       page.evaluate(
-        ({ frames, flickerEvery, glErrorCheck, fixedStep }) => {
+        ({ frames, flickerEvery, glErrorCheck, fixedStep, periods }) => {
           const game = window.ghostlight!;
           const world = game.world;
           const renderer = world.renderer!;
@@ -76,8 +101,17 @@ export function ghostlightBench(page: Page): GhostlightBench {
             world.ghostFlicker.minInterval = flickerEvery * fixedStep;
             world.ghostFlicker.maxInterval = flickerEvery * fixedStep;
           }
-          const ghosts = Array.from(world.queries.ghosts());
           const enabled = world.components.Light.enabled;
+          // Independent flicker: the ghost lights found by name, in light order as three.js holds them.
+          const named = world.components.Name.flatMap((name, eid) => {
+            const match = /^ghost-light-(\d+)$/.exec(name ?? '');
+            return match && enabled[eid] !== undefined ? [{ eid, index: Number(match[1]) }] : [];
+          });
+          named.sort((a, b) => a.index - b.index);
+          if (periods !== null && named.length !== periods.length) {
+            throw new Error(`independentFlicker: ${periods.length} periods for ${named.length} ghost lights named ghost-light-N`);
+          }
+          const ghosts = periods !== null ? named.map((entry) => entry.eid) : Array.from(world.queries.ghosts());
           const checkErrors = renderer.checkErrors;
           renderer.checkErrors = glErrorCheck;
           const pixel = new Uint8Array(4);
@@ -88,6 +122,10 @@ export function ghostlightBench(page: Page): GhostlightBench {
           try {
             for (let i = 0; i < frames; i++) {
               const start = performance.now();
+              if (periods !== null) {
+                // Inside the timed frame: three.js sets light.visible inside its timed frame too.
+                for (let k = 0; k < periods.length; k++) enabled[ghosts[k]!] = Math.floor(i / periods[k]!) % 2 === 0;
+              }
               game.step(1);
               gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
               times.push(performance.now() - start);
@@ -103,7 +141,13 @@ export function ghostlightBench(page: Page): GhostlightBench {
             ghostMasks,
           };
         },
-        { frames, flickerEvery: options.flickerEvery ?? null, glErrorCheck: options.glErrorCheck ?? true, fixedStep: FIXED_STEP },
+        {
+          frames,
+          flickerEvery: options.flickerEvery ?? null,
+          glErrorCheck: options.glErrorCheck ?? true,
+          fixedStep: FIXED_STEP,
+          periods: options.independentFlicker ?? null,
+        },
       ),
     readPixels: (): Promise<PixelFrame> => page.evaluate(() => window.ghostlight!.instruments!.readFrame()),
   };

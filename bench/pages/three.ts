@@ -33,6 +33,12 @@ export interface BenchLoadOptions {
 export interface BenchRunOptions {
   /** Frames between ghost picks from this run on (a flicker scene only). */
   flickerEvery?: number;
+  /**
+   * Instead of the GhostSystem's picks: per ghost light, a period in frames; before frame i of the
+   * run ghost k shines when floor(i / periods[k]) is even (as bench/ghostlightBench.ts switches
+   * Ghostlight's), so how many lights shine changes, and with it three.js's light count.
+   */
+  independentFlicker?: number[];
 }
 
 export interface BenchRunResult {
@@ -166,8 +172,12 @@ function load(description: BenchScene, size: BenchSize, options: BenchLoadOption
 }
 
 /** One frame as Ghostlight's step(1) does it: the flicker first, then the drawing, then the sync. */
-function frame(state: Loaded, advance: boolean): void {
-  if (advance && state.mirror) {
+function frame(state: Loaded, advance: boolean, shiningNow?: readonly boolean[]): void {
+  if (shiningNow) {
+    state.ghostLights.forEach((light, k) => {
+      light.visible = shiningNow[k]!;
+    });
+  } else if (advance && state.mirror) {
     const shining = state.mirror.advance();
     state.ghostLights.forEach((light, k) => {
       // visible, not intensity: a hidden light leaves three's light count, which is what recompiles.
@@ -191,14 +201,25 @@ function run(frames: number, options: BenchRunOptions = {}): BenchRunResult {
     const interval = options.flickerEvery * FIXED_STEP;
     state.mirror.setIntervals(interval, interval);
   }
+  const periods = options.independentFlicker;
+  if (periods && periods.length !== state.ghostLights.length) {
+    throw new RangeError(`threeBench.run: ${periods.length} flicker periods for ${state.ghostLights.length} ghost lights`);
+  }
+  const shining = state.ghostLights.map(() => true);
   const linksBefore = programLinks();
   const times: number[] = [];
   const ghostMasks: number[] = [];
   for (let i = 0; i < frames; i++) {
     const start = performance.now();
-    frame(state, true);
+    if (periods) {
+      for (let k = 0; k < periods.length; k++) shining[k] = Math.floor(i / periods[k]!) % 2 === 0;
+      frame(state, true, shining);
+    } else {
+      frame(state, true);
+    }
     times.push(performance.now() - start);
-    if (state.mirror) ghostMasks.push(ghostMask(state.mirror.shining));
+    if (periods) ghostMasks.push(ghostMask(shining));
+    else if (state.mirror) ghostMasks.push(ghostMask(state.mirror.shining));
   }
   return { times, programLinks: programLinks() - linksBefore, programLinksAtLoad: state.linksAtLoad, ghostMasks };
 }
