@@ -103,7 +103,7 @@ test.describe('every preset on the room', () => {
     // Today's behaviour is the default: full size, per fragment, every light.
     expect(await pageState(page)).toMatchObject({
       quality: QUALITY_PRESETS.high,
-      lighting: 'split',
+      lighting: 'fragment',
       lightBudget: MAX_LIGHT_COUNT,
       canvas: { width: WIDTH, height: HEIGHT, cssWidth: WIDTH, cssHeight: HEIGHT },
     });

@@ -51,10 +51,17 @@ export type QualityName = 'low' | 'medium' | 'high';
 
 export const QUALITY_NAMES: readonly QualityName[] = ['low', 'medium', 'high'];
 
+/**
+ * From bench/results/speed-accuracy.md: fully per-fragment lighting is as accurate as the seed's
+ * split (worst 1/255, mean 0.000) and faster in five of its six scene groups (2x at 128x128: 26
+ * interpolated vectors cost more triangle setup than forming to_light per fragment), so high and
+ * medium use it. Low keeps Gouraud at half resolution: the cheapest on the game's maze, whose
+ * walls and floor have few vertices (bench/mazeFrameTime.bench.ts).
+ */
 export const QUALITY_PRESETS: Readonly<Record<QualityName, Readonly<RenderQuality>>> = {
   low: { resolutionScale: 0.5, lighting: 'vertex', lightBudget: 4, ...QUALITY_DEFAULTS },
-  medium: { resolutionScale: 0.75, lighting: 'split', lightBudget: 6, ...QUALITY_DEFAULTS },
-  high: { resolutionScale: 1, lighting: 'split', lightBudget: 8, ...QUALITY_DEFAULTS },
+  medium: { resolutionScale: 0.75, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
+  high: { resolutionScale: 1, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
 };
 
 export const DEFAULT_QUALITY: QualityName = 'medium';
