@@ -15,7 +15,10 @@ for (const [width, height] of [[480, 320], [640, 480]] as const) {
     await page.setViewportSize({ width, height });
     await page.goto(`/?deterministic&seed=7&size=${width}x${height}&level=level1&play`);
     await page.waitForFunction(() => document.body.dataset.ghostlight === 'ready');
-    for (const name of QUALITY_NAMES) {
+    // The presets, and high with the seed's split beside it: which variant a scene favours depends
+    // on its vertices against its pixels, so the maze gets its own side-by-side figure.
+    const variants = [...QUALITY_NAMES.map((name) => [name, QUALITY_PRESETS[name]] as const), ['high, split', { ...QUALITY_PRESETS.high, lighting: 'split' }] as const];
+    for (const [name, quality] of variants) {
       const result = await page.evaluate(
         ({ runs, frames, quality }) => {
           const game = window.ghostlightGame!;
@@ -37,7 +40,7 @@ for (const [width, height] of [[480, 320], [640, 480]] as const) {
           const { width: w, height: h } = game.instance.canvas;
           return { times: perFrame.sort((a, b) => a - b), buffer: `${w}×${h}`, lights: game.instance.world.lightSetup.count, state: game.state().phase };
         },
-        { runs: RUNS, frames: FRAMES, quality: QUALITY_PRESETS[name] },
+        { runs: RUNS, frames: FRAMES, quality },
       );
       const { times } = result;
       const median = times[Math.floor(times.length / 2)]!;
