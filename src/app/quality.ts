@@ -53,9 +53,9 @@ export const QUALITY_NAMES: readonly QualityName[] = ['low', 'medium', 'high'];
 
 /**
  * From bench/results/speed-accuracy.md: fully per-fragment lighting is as accurate as the seed's
- * split (worst 1/255, mean 0.000) and faster in five of its six scene groups (2x at 128x128: 26
- * interpolated vectors cost more triangle setup than forming to_light per fragment), so high and
- * medium use it. Low keeps Gouraud at half resolution: the cheapest on the game's maze, whose
+ * split (worst 1/255, mean 0.000), twice as fast at 128x128 and 1.35x at 640x480 with 5,000 objects (26
+ * interpolated floats a vertex cost more triangle setup than forming to_light per fragment), and
+ * within the run's noise of it in the other two groups, so high and medium use it. Low keeps Gouraud at half resolution: the cheapest on the game's maze, whose
  * walls and floor have few vertices (bench/mazeFrameTime.bench.ts).
  */
 export const QUALITY_PRESETS: Readonly<Record<QualityName, Readonly<RenderQuality>>> = {
