@@ -129,7 +129,8 @@ describe('the per-vertex (Gouraud) lit program', () => {
 
   it("evaluates lighting.glsl's light_reflection in the vertex stage, looped to light_count, plus the global ambient", () => {
     const vertex = PROGRAM_SOURCES.litPerVertex.vertex;
-    expect(vertex.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/lighting.glsl', 'src/shaders/litPerVertex.vert.glsl']);
+    expect(vertex.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/lighting.glsl', 'src/shaders/lightSum.glsl', 'src/shaders/litPerVertex.vert.glsl']);
+    expect(vertex.source).toMatch(/vertex_intensity = lit_intensity\(n, v, world_position\);/);
     expect(vertex.source).toContain(`#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}\n`);
     expect(vertex.source).toMatch(/for \(int i = 0; i < MAX_LIGHT_COUNT; \+\+i\) \{\s*(\/\/[^\n]*\s*)?if \(uint\(i\) >= light_count\) break;\s*int light = light_index\[i\];\s*intensity \+= light_color\[light\] \*\s*light_reflection\(/);
     expect(vertex.source).toMatch(/global_ambient \* ambient/);
@@ -151,7 +152,10 @@ describe('the fully per-fragment lit program', () => {
   it('interpolates the world position and the normal only, and forms to_light in the fragment stage', () => {
     const vertex = PROGRAM_SOURCES.litPerFragment.vertex.source;
     expect([...vertex.matchAll(/^out\s+vec3\s+(\w+);/gm)].map((match) => match[1])).toEqual(['world_position', 'normal']);
-    expect(PROGRAM_SOURCES.litPerFragment.fragment.source).toMatch(/light_position\[light\] - world_position/);
+    const fragment = PROGRAM_SOURCES.litPerFragment.fragment;
+    expect(fragment.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/lighting.glsl', 'src/shaders/lightSum.glsl', 'src/shaders/litPerFragment.frag.glsl']);
+    expect(fragment.source).toMatch(/light_position\[light\] - position/);
+    expect(fragment.source).toMatch(/lit_intensity\(n, v, world_position\)/);
   });
 });
 

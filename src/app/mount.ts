@@ -30,8 +30,8 @@ export interface GhostlightOptions {
   /** Cap on the device pixel ratio used for the drawing buffer; default 2. */
   maxPixelRatio?: number;
   /**
-   * Resolution scale, lighting mode and light budget; default QUALITY_PRESETS.high (full resolution,
-   * per-fragment lighting, all MAX_LIGHT_COUNT lights). Change it later with setQuality.
+   * The renderer's speed-for-accuracy options (src/app/quality.ts); default QUALITY_PRESETS.high.
+   * Change it later with setQuality.
    */
   quality?: RenderQualityOptions;
   /** Multisampling; default on for play, off in deterministic mode (one sample per pixel). */
@@ -69,10 +69,11 @@ export interface GhostlightInstance {
   /** The render quality in force (a frozen copy). */
   readonly quality: Readonly<RenderQuality>;
   /**
-   * Applies a render quality at once, compiling nothing: the lighting mode to the renderer, the
-   * light budget to this world and every world loadScene builds, the resolution scale to the
-   * drawing buffer (which resizes it, so a deterministic page shows the new size from the next
-   * step). A bad quality throws and changes nothing.
+   * Applies a render quality between frames: the lighting variant (built here if this renderer
+   * has not built it yet, never inside a frame), the per-object light budget and cut-off from the
+   * next frame, the resolution scale to the drawing buffer (which resizes it, so a deterministic
+   * page shows the new size from the next step), the tessellation from the next loadScene. A bad
+   * quality throws and changes nothing.
    */
   setQuality(quality: RenderQualityOptions): void;
   destroy(): void;

@@ -1,4 +1,4 @@
-// The renderer resource: the GL context, the programs built once at start-up, the uploaded meshes,
+// The renderer resource: the GL context, the programs built so far (never inside a frame), the uploaded meshes,
 // and where frames go (the canvas, or an off-screen target for the test instruments).
 
 import { MAX_LIGHT_COUNT } from '../lighting/limits';

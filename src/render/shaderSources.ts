@@ -9,6 +9,7 @@ import litVertex from '../shaders/lit.vert.glsl?raw';
 import litFragment from '../shaders/lit.frag.glsl?raw';
 import litPerVertexVertex from '../shaders/litPerVertex.vert.glsl?raw';
 import litPerVertexFragment from '../shaders/litPerVertex.frag.glsl?raw';
+import lightSumChunk from '../shaders/lightSum.glsl?raw';
 import litPerFragmentVertex from '../shaders/litPerFragment.vert.glsl?raw';
 import litPerFragmentFragment from '../shaders/litPerFragment.frag.glsl?raw';
 import emissiveVertex from '../shaders/emissive.vert.glsl?raw';
@@ -80,6 +81,7 @@ function compose(stage: ShaderStage, files: readonly ShaderPart[], floatPrecisio
 const part = (file: string, source: string): ShaderPart => ({ file: `src/shaders/${file}`, source });
 
 const LIGHTING = part('lighting.glsl', lightingChunk);
+const LIGHT_SUM = part('lightSum.glsl', lightSumChunk);
 const LIT_VERTEX = part('lit.vert.glsl', litVertex);
 
 function litVariants(precision: FragmentPrecision): Record<string, ProgramSource> {
@@ -93,13 +95,13 @@ function litVariants(precision: FragmentPrecision): Record<string, ProgramSource
     // Gouraud: the same formula, composed into the vertex stage instead.
     [name('vertex')]: {
       name: name('vertex'),
-      vertex: compose('vertex', [LIGHTING, part('litPerVertex.vert.glsl', litPerVertexVertex)]),
+      vertex: compose('vertex', [LIGHTING, LIGHT_SUM, part('litPerVertex.vert.glsl', litPerVertexVertex)]),
       fragment: compose('fragment', [part('litPerVertex.frag.glsl', litPerVertexFragment)], precision),
     },
     [name('fragment')]: {
       name: name('fragment'),
       vertex: compose('vertex', [part('litPerFragment.vert.glsl', litPerFragmentVertex)]),
-      fragment: compose('fragment', [LIGHTING, part('litPerFragment.frag.glsl', litPerFragmentFragment)], precision),
+      fragment: compose('fragment', [LIGHTING, LIGHT_SUM, part('litPerFragment.frag.glsl', litPerFragmentFragment)], precision),
     },
   };
 }
