@@ -111,14 +111,21 @@ function flushToGpu(value: number): number {
 }
 
 /**
- * Whether attFactor stays >= MIN_ATT_FACTOR for every d >= 0, with the float32 margin, as the GPU
- * evaluates it (the same cases as attFactorMinimum). Numbers only, no allocation: cheap enough to
- * recheck every light every frame. False for NaN.
+ * Whether attFactor stays >= MIN_ATT_FACTOR for every d >= 0, with the float32 margin, both as
+ * written (float64, as the CPU reference evaluates it) and as the GPU evaluates it (rounded to
+ * float32, subnormals flushed): flushing can turn an attenuation that reaches 0 at some huge d into a
+ * safe one on the GPU alone, e.g. (5e-324, -4.4e-162, 1), which reaches 0 at d = 4.5e161 in float64.
+ * Numbers only, no allocation: cheap enough to recheck every light every frame. False for NaN.
  */
 export function isAttenuationSafe(attenuation: ArrayLike<number>): boolean {
-  const x = flushToGpu(attenuation[0]!);
-  const y = flushToGpu(attenuation[1]!);
-  const z = flushToGpu(attenuation[2]!);
+  const x = attenuation[0]!;
+  const y = attenuation[1]!;
+  const z = attenuation[2]!;
+  return minimumIsSafe(x, y, z) && minimumIsSafe(flushToGpu(x), flushToGpu(y), flushToGpu(z));
+}
+
+/** The cases of attFactorMinimum, as a yes/no with the margin; false for NaN and for terms beyond float32. */
+function minimumIsSafe(x: number, y: number, z: number): boolean {
   if (!(x >= 0) || !(Math.abs(y) <= FLOAT32_MAX) || !(Math.abs(z) <= FLOAT32_MAX)) return false;
   if (y >= 0) return z >= MIN_ATT_FACTOR_ON_GPU;
   if (x === 0) return false;
@@ -148,10 +155,12 @@ export function checkAttenuation(where: string, value: unknown): Vec3 {
     const [gx, gy, gz] = attenuationOnGpu(attenuation);
     fail(where, 'attenuation', `${prefix} becomes (${gx}, ${gy}, ${gz}) in float32 on the GPU, which reaches 0 or below; ${expected}`);
   }
+  // Positive both ways but too close to 0 in one of them: name the closer one.
+  const closer = minimumIsSafe(x, y, z) ? onGpu : exact;
   fail(
     where,
     'attenuation',
-    `${prefix} comes within ${onGpu.minimum} of 0 at d = ${onGpu.at}; keep its minimum at least ${MIN_ATT_FACTOR} ` +
+    `${prefix} comes within ${closer.minimum} of 0 at d = ${closer.at}; keep its minimum at least ${MIN_ATT_FACTOR} ` +
       `and above ${ATT_FACTOR_RELATIVE_MARGIN} of its terms' size there, so float32 cannot round it to 0; ${expected}`,
   );
 }

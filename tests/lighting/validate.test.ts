@@ -12,6 +12,7 @@ import {
   checkShininess,
   checkVec3,
   describeEntity,
+  isAttenuationSafe,
 } from '../../src/lighting/validate';
 import { FLOAT32_MAX, UINT32_MAX } from '../../src/lighting/limits';
 
@@ -235,6 +236,18 @@ describe('checkAttenuation', () => {
     // (1e-46, -1e-24, 1): in float64 the minimum is hugely positive, but x rounds to 0 in float32
     // and attFactor = 1 - 1e-24·d then falls below 0 past d = 1e24.
     expect(errorOf(() => checkAttenuation(WHERE, [1e-46, -1e-24, 1]))).toMatch(/becomes \(0, -1\.0+\d*e-24, 1\) in float32 on the GPU/);
+  });
+
+  it('judges attenuation as written too: flushing to float32 must not make an unsafe one pass', () => {
+    // (5e-324, -4.445517498970155e-162, 1), found by the property below: on the GPU both x and y
+    // flush to 0, giving the safe (0, 0, 1), but in float64 (the CPU reference) y²/(4x) is 1 to
+    // within rounding, so attFactor reaches 0 at d = -y/(2x) = 4.5e161.
+    const written: [number, number, number] = [5e-324, -4.445517498970155e-162, 1];
+    const y = written[1];
+    expect(Math.fround(written[0])).toBe(0);
+    expect(1 - (y * y) / (4 * written[0])).toBeLessThanOrEqual(0);
+    expect(isAttenuationSafe(written)).toBe(false);
+    expect(errorOf(() => checkAttenuation(WHERE, written))).toMatch(/reaches -?\d.* at d = 4\.49\d+e\+161/);
   });
 
   it('refuses a tiny positive minimum below the smallest normal float32', () => {
