@@ -4,8 +4,12 @@
 // browser test here; most phone GPUs run it as IEEE binary16 (max 65504, 11-bit significand,
 // subnormals down to 2^-24). This file replays `shade` of model.ts with every input and every
 // arithmetic result rounded by a given function (toFloat32 or toFloat16), in two forms:
-// - 'safe': exactly the operations of src/shaders/lighting.glsl and lit.frag.glsl (safe_length /
-//   safe_normalize dividing by the largest component first, Horner att_factor, the specular fade);
+// - 'safe': exactly the operations of src/shaders/lighting.glsl, lightSum.glsl and lit.frag.glsl
+//   (vectors scaled by their largest component first: to_light by its reciprocal, sharing one
+//   inversesqrt between length and direction, the normal and to_camera by a division; Horner
+//   att_factor and one reciprocal of it; the specular fade; the material's colours applied after
+//   the sum over the lights). Every value at one precision: the shaders keep the geometry highp,
+//   so this is the worse case of a GPU that ran all of it at 16 bits;
 // - 'naive': the seed as written: length = sqrt(dot(v, v)), normalize = v / length,
 //   attFactor = x·d² + y·d + z. The guards that are not about range (phong^0 = 1, no specular
 //   where lambert <= 0, the fade) are kept, so the two forms differ only where range matters.
@@ -75,12 +79,20 @@ function arithmetic(round: Round) {
   const div3 = (v: V, k: number): V => [div(v[0], k), div(v[1], k), div(v[2], k)];
   const maxComponent = (v: V): number => Math.max(Math.max(Math.abs(v[0]), Math.abs(v[1])), Math.abs(v[2]));
 
-  // src/shaders/lighting.glsl's safe_length and safe_normalize.
+  // src/shaders/lighting.glsl's length_and_direction (|v| for to_light: v times the reciprocal of
+  // its largest component, one inversesqrt for the length) and safe_normalize (v divided by it).
   const safeLength = (v: V): number => {
     const m = maxComponent(v);
     if (!(m > 0)) return 0;
-    const s = div3(v, m);
-    return mul(m, round(Math.sqrt(dot(s, s))));
+    const s = scale3(v, round(1 / m));
+    const square = dot(s, s);
+    return mul(m, mul(square, round(1 / Math.sqrt(square))));
+  };
+  const safeDirection = (v: V): V => {
+    const m = maxComponent(v);
+    if (!(m > 0)) return [0, 0, 0];
+    const s = scale3(v, round(1 / m));
+    return scale3(s, round(1 / Math.sqrt(dot(s, s))));
   };
   const safeNormalize = (v: V): V => {
     const m = maxComponent(v);
@@ -92,7 +104,7 @@ function arithmetic(round: Round) {
   const naiveLength = (v: V): number => round(Math.sqrt(dot(v, v)));
   const naiveNormalize = (v: V): V => div3(v, naiveLength(v));
 
-  return { add, mul, div, dot, vec, sub3, add3, safeLength, safeNormalize, naiveLength, naiveNormalize };
+  return { add, mul, div, dot, vec, sub3, add3, safeLength, safeDirection, safeNormalize, naiveLength, naiveNormalize };
 }
 
 /**
@@ -113,33 +125,47 @@ export function shadeEmulated(input: ShadingInput, round: Round, form: EmulatedF
   const toCamera = op.sub3(op.vec(input.camera), point);
   const normalIn = op.vec(input.normal);
 
-  // Fragment stage (lit.frag.glsl's main and lighting.glsl's light_reflection).
+  // Fragment stage (lit.frag.glsl's main and lighting.glsl's light_weights).
   const material = input.material;
   const diffuse = op.vec(material.diffuse);
   const specular = op.vec(material.specular);
   const n = normalize(normalIn);
   const v = normalize(toCamera);
-  const intensity: V = [0, 0, 0];
+  const diffuseSum: V = [0, 0, 0];
+  const specularSum: V = [0, 0, 0];
   for (const light of input.lights) {
     const toLight = op.sub3(op.vec(light.position), point);
     const d = length(toLight);
-    const s = normalize(toLight);
+    const s = form === 'safe' ? op.safeDirection(toLight) : normalize(toLight);
     const lambert = Math.max(op.dot(n, s), 0);
     let specularValue = 0;
-    if (lambert > 0) {
+    if (form === 'safe') {
+      // lighting.glsl's phong_term and specular_term: h = s + v unscaled (|h| <= 2), phong^0 = 1
+      // by a select, the fade 0 where lambert is.
+      const h = op.add3(s, v);
+      const square = op.dot(h, h);
+      const phong = op.mul(Math.max(op.dot(n, h), 0), square > 0 ? round(1 / Math.sqrt(square)) : 0);
+      const power = material.shininess === 0 ? 1 : round(Math.pow(phong, material.shininess));
+      specularValue = op.mul(Math.min(op.mul(lambert, SPECULAR_FADE_SLOPE), 1), power);
+    } else if (lambert > 0) {
       const phong = Math.max(op.dot(n, normalize(op.add3(s, v))), 0);
       const power = material.shininess === 0 ? 1 : phong > 0 ? round(Math.pow(phong, material.shininess)) : 0;
       specularValue = op.mul(Math.min(op.mul(lambert, SPECULAR_FADE_SLOPE), 1), power);
     }
     const att = attFactor(op.vec(light.attenuation), d);
-    const diffuseWeight = op.div(lambert, att);
-    const specularWeight = op.div(specularValue, att);
+    // light_weights: one reciprocal of attFactor for both terms (the naive form divides twice).
+    const inverseAtt = form === 'safe' ? round(1 / att) : Number.NaN;
+    const diffuseWeight = form === 'safe' ? op.mul(lambert, inverseAtt) : op.div(lambert, att);
+    const specularWeight = form === 'safe' ? op.mul(specularValue, inverseAtt) : op.div(specularValue, att);
     const color = op.vec(light.color);
     for (let c = 0; c < 3; c++) {
-      const reflection = op.add(op.mul(diffuse[c]!, diffuseWeight), op.mul(specular[c]!, specularWeight));
-      intensity[c] = op.add(intensity[c]!, op.mul(color[c]!, reflection));
+      diffuseSum[c] = op.add(diffuseSum[c]!, op.mul(color[c]!, diffuseWeight));
+      specularSum[c] = op.add(specularSum[c]!, op.mul(color[c]!, specularWeight));
     }
   }
+  // The material's colours once, after the sum (lightSum.glsl and lit.frag.glsl).
+  const intensity: V = [0, 0, 0];
+  for (let c = 0; c < 3; c++) intensity[c] = op.add(op.mul(diffuse[c]!, diffuseSum[c]!), op.mul(specular[c]!, specularSum[c]!));
   const globalAmbient = op.vec(input.globalAmbient);
   const ambient = op.vec(material.ambient);
   for (let c = 0; c < 3; c++) intensity[c] = op.add(intensity[c]!, op.mul(globalAmbient[c]!, ambient[c]!));

@@ -1,7 +1,9 @@
 // The seed's lighting formula in float64: the reference every GPU frame is held to.
 //
-// It mirrors src/shaders/lighting.glsl term by term (the formula lives in exactly these two
-// places; a change to one is a change to both). With the seed's names:
+// It mirrors src/shaders/lighting.glsl term by term and guard by guard (the formula lives in
+// exactly these two places; a change to one is a change to both). The shaders order the arithmetic
+// for speed (reciprocals, the material's colours applied after the sum), which changes rounding
+// only: emulatedPrecision.ts replays their exact operations. With the seed's names:
 //
 //   d         = |to_light|                              distance from the shaded point to the light
 //   lambert   = max(n·S / (|n|·|S|), 0)                 S = to_light

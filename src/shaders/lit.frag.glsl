@@ -22,14 +22,16 @@ out vec4 frag_color;
 void main() {
   vec3 n = safe_normalize(normal);
   vec3 v = safe_normalize(to_camera);
-  vec3 intensity = vec3(0.0);
+  highp vec3 diffuse_sum = vec3(0.0);
+  highp vec3 specular_sum = vec3(0.0);
   for (int i = 0; i < MAX_LIGHT_COUNT; ++i) {
     // Slots past light_count hold nothing uploaded this frame and are never read.
     if (uint(i) >= light_count) break;
     int light = light_index[i];
-    intensity += light_color[light] *
-      light_reflection(n, v, to_light[i], light_attenuation[light], diffuse, specular, shininess);
+    highp vec2 weights = light_weights(n, v, to_light[i], light_attenuation[light], shininess);
+    diffuse_sum += light_color[light] * weights.x;
+    specular_sum += light_color[light] * weights.y;
   }
-  intensity += global_ambient * ambient;
+  vec3 intensity = diffuse * diffuse_sum + specular * specular_sum + global_ambient * ambient;
   frag_color = vec4(intensity, 1.0);
 }

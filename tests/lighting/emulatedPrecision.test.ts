@@ -87,11 +87,16 @@ function surface(d: number, attenuation: Vec3, color: Vec3, normalLength = 1): S
 const identity: Round = (x) => x;
 
 describe('shadeEmulated', () => {
-  it('with no rounding, the safe form is shade of model.ts to the last bit', () => {
+  it('with no rounding, the safe form is shade of model.ts to within float64 rounding (a few ulps)', () => {
+    // Not to the last bit: the shaders multiply by reciprocals and sum before applying the
+    // material, where model.ts divides and applies it per light; the same formula, rounded apart.
     for (const d of [0, 1e-6, 0.5, 3, 1e4, 1e19]) {
       for (const normalLength of [0, 1e-30, 1, 1e30]) {
         const input = surface(d, INVERSE_SQUARE, [0.8, 0.7, 0.6], normalLength);
-        expect(shadeEmulated(input, identity, 'safe'), `d ${d}, |n| ${normalLength}`).toEqual(shade(input));
+        const exact = shade(input);
+        shadeEmulated(input, identity, 'safe').forEach((value, c) =>
+          expect(Math.abs(value - exact[c]!), `d ${d}, |n| ${normalLength}, channel ${c}`).toBeLessThanOrEqual(8 * Number.EPSILON * Math.abs(exact[c]!)),
+        );
       }
     }
   });
