@@ -34,7 +34,7 @@ test('a shader compile error names the .glsl file and line', async ({ page }) =>
   await page.addInitScript(() => {
     const original = WebGL2RenderingContext.prototype.shaderSource;
     WebGL2RenderingContext.prototype.shaderSource = function (shader, source) {
-      original.call(this, shader, source.replace('light_reflection(n, v,', 'light_reflection(n, undeclared_vector,'));
+      original.call(this, shader, source.replace('light_weights(n, v,', 'light_weights(n, undeclared_vector,'));
     };
   });
   await page.goto('/');

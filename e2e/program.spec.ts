@@ -36,29 +36,44 @@ test("the lit program exposes the seed's nine uniforms with their types", async 
   await ghostlight.expectClean();
 });
 
-test('the per-vertex lit program is built at start-up with every one of the lit program\'s uniforms active', async ({ page }) => {
+test('the starting quality\'s variant is built at start-up, one program per light count, each with its uniforms active', async ({ page }) => {
   const ghostlight = await openGhostlight(page);
-  const { lit, litPerVertex, distinct } = await page.evaluate(() => {
+  const { seed, variants } = await page.evaluate(() => {
     const renderer = window.ghostlight!.world.renderer!;
     const gl = renderer.gl;
-    const activeUniforms = (program: WebGLProgram): Record<string, string> => {
-      const active: Record<string, string> = {};
+    const activeUniforms = (program: WebGLProgram): Record<string, number> => {
+      const active: Record<string, number> = {};
       for (let i = 0; i < gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS); i++) {
         const info = gl.getActiveUniform(program, i)!;
-        active[info.name.replace('[0]', '')] = `0x${info.type.toString(16)}[${info.size}]`;
+        active[info.name.replace('[0]', '')] = info.size;
       }
       return active;
     };
-    return {
-      lit: activeUniforms(renderer.programs.lit.program),
-      litPerVertex: activeUniforms(renderer.programs.litPerVertex.program),
-      distinct: renderer.programs.lit.program !== renderer.programs.litPerVertex.program,
-    };
+    const programs = renderer.programs as unknown as Record<string, { program: WebGLProgram } | undefined>;
+    const variants: (Record<string, number> | null)[] = [];
+    for (let slots = 0; slots <= 8; slots++) {
+      const built = programs[`litPerFragment.${slots}`];
+      variants.push(built ? activeUniforms(built.program) : null);
+    }
+    return { seed: activeUniforms(renderer.programs.lit.program), variants };
   });
-  expect(distinct).toBe(true);
   // The seed's nine, the matrices, ambient and light_index (which lights each object evaluates).
-  expect(Object.keys(lit)).toHaveLength(14);
-  // None optimised away: a term missing from the per-vertex sum would drop its uniform here.
-  expect(litPerVertex).toEqual(lit);
+  expect(Object.keys(seed)).toHaveLength(14);
+  const lightArrays = ['light_position', 'light_color', 'light_attenuation'];
+  variants.forEach((active, slots) => {
+    expect(active, `litPerFragment.${slots} built`).not.toBeNull();
+    if (slots === 0) {
+      // No light to read: the ambient term's uniforms (and whatever the compiler keeps of the rest,
+      // such as diffuse · 0, which IEEE arithmetic forbids it to fold), no light array.
+      expect(Object.keys(active!), 'litPerFragment.0').toEqual(expect.arrayContaining(['ambient', 'global_ambient', 'model', 'view_projection']));
+      for (const name of lightArrays) expect(active, 'litPerFragment.0').not.toHaveProperty(name);
+      return;
+    }
+    // None optimised away: a term missing from the sum would drop its uniform here. The count is
+    // the program's own, so no light_count or light_index; each light array holds `slots` lights.
+    const expected = Object.fromEntries(Object.keys(seed).filter((name) => name !== 'light_count' && name !== 'light_index')
+      .map((name) => [name, lightArrays.includes(name) ? slots : seed[name]]));
+    expect(active, `litPerFragment.${slots}`).toEqual(expected);
+  });
   await ghostlight.expectClean();
 });

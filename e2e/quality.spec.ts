@@ -109,7 +109,7 @@ test.describe('every preset on the room', () => {
     });
     await page.evaluate(() => {
       const { programs } = window.ghostlight!.world.renderer!;
-      (window as unknown as { programsAtStart: unknown[] }).programsAtStart = [programs.lit.program, programs.litPerVertex.program, programs.emissive.program];
+      (window as unknown as { programsAtStart: unknown[] }).programsAtStart = [programs.lit.program, programs['litPerFragment.8']!.program, programs.emissive.program];
     });
     // Back to a smaller buffer after a larger one too, and to per-vertex after per-fragment.
     for (const name of ['low', 'medium', 'high', 'low'] as const) {
@@ -145,11 +145,12 @@ test.describe('every preset on the room', () => {
       }
       expect(await ghostlight.glErrors(), `${name}: gl.getError()`).toEqual([]);
     }
-    // Switching compiled nothing: the programs are the ones built at start-up.
+    // Switching back compiled nothing again: the programs are the ones built at start-up (low's
+    // per-vertex variant was built by its first setQuality, between frames).
     expect(await page.evaluate(() => {
       const { programs } = window.ghostlight!.world.renderer!;
       const before = (window as unknown as { programsAtStart: unknown[] }).programsAtStart;
-      return [programs.lit.program, programs.litPerVertex.program, programs.emissive.program].every((p, k) => p === before[k]);
+      return [programs.lit.program, programs['litPerFragment.8']!.program, programs.emissive.program].every((p, k) => p === before[k]);
     })).toBe(true);
     await ghostlight.expectClean();
   });

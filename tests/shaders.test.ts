@@ -57,12 +57,12 @@ describe('shader validation (glslangValidator, GLSL ES 3.00)', () => {
   it('the validator really rejects a broken stage (the check can fail)', () => {
     const broken: ComposedShader = {
       ...PROGRAM_SOURCES.lit.fragment,
-      source: PROGRAM_SOURCES.lit.fragment.source.replace('light_reflection(n, v,', 'light_reflection(n, w,'),
+      source: PROGRAM_SOURCES.lit.fragment.source.replace('light_weights(n, v,', 'light_weights(n, w,'),
     };
     const result = runValidator([writeStage('broken', broken)]);
     expect(result.ok).toBe(false);
     // The log points back at the .glsl file and line a reader can open.
-    expect(describeShaderLog(broken, result.output)).toMatch(/src\/shaders\/lit\.frag\.glsl:\d+: \[.*light_reflection/);
+    expect(describeShaderLog(broken, result.output)).toMatch(/src\/shaders\/lit\.frag\.glsl:\d+: \[.*light_weights/);
   });
 });
 
@@ -114,71 +114,101 @@ describe("the lit program and the seed's table of nine uniforms", () => {
   });
 });
 
-describe('the per-vertex (Gouraud) lit program', () => {
-  const vertexUniforms = declaredUniforms(PROGRAM_SOURCES.litPerVertex.vertex);
-  const fragmentUniforms = declaredUniforms(PROGRAM_SOURCES.litPerVertex.fragment);
-  const litUniforms = new Map([...declaredUniforms(PROGRAM_SOURCES.lit.vertex), ...declaredUniforms(PROGRAM_SOURCES.lit.fragment)]);
+/** The preprocessed source (glslangValidator -E): macros such as FOR_EACH_LIGHT expanded. */
+function preprocessed(name: string, shader: ComposedShader): string {
+  return execFileSync(validator, ['-E', writeStage(`pre-${name}`, shader)], { encoding: 'utf8' });
+}
 
-  it("declares every one of the lit program's uniforms, with the same types, in the vertex stage", () => {
-    // The seed's nine, the three matrices, ambient, and light_index (the per-object light selection).
-    expect(litUniforms.size).toBe(14);
-    expect(Object.fromEntries(vertexUniforms)).toEqual(Object.fromEntries(litUniforms));
-    // The fragment stage only writes the interpolated colour.
-    expect(fragmentUniforms.size).toBe(0);
+/** The light slots a preprocessed stage reads, by the constant indices of light_color / light_position outside declarations. */
+function slotsRead(source: string, array: 'light_position' | 'light_color'): number[] {
+  const body = source.replace(/^\s*uniform\b.*$/gm, '');
+  return [...new Set([...body.matchAll(new RegExp(`${array}\\[(\\d+)\\]`, 'g'))].map((match) => Number(match[1])))].sort((a, b) => a - b);
+}
+
+const seedUniforms = new Map([...declaredUniforms(PROGRAM_SOURCES.lit.vertex), ...declaredUniforms(PROGRAM_SOURCES.lit.fragment)]);
+
+/** The lit program's uniforms for a variant with `slots` light slots: no light_count or light_index, arrays of its size. */
+function slotVariantUniforms(slots: number): Record<string, string> {
+  const expected: Record<string, string> = {};
+  for (const [name, type] of seedUniforms) {
+    if (name === 'light_count' || name === 'light_index') continue;
+    expected[name] = type.replace(`[${MAX_LIGHT_COUNT}]`, `[${Math.max(slots, 1)}]`);
+  }
+  return expected;
+}
+
+const SLOT_COUNTS = Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => slots);
+
+describe('the per-vertex (Gouraud) lit programs, one per light count', () => {
+  it("the seed's program has the seed's nine uniforms, the three matrices, ambient and light_index", () => {
+    expect(seedUniforms.size).toBe(14);
   });
 
-  it("evaluates lighting.glsl's light_reflection in the vertex stage, looped to light_count, plus the global ambient", () => {
-    const vertex = PROGRAM_SOURCES.litPerVertex.vertex;
-    expect(vertex.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/lighting.glsl', 'src/shaders/lightSum.glsl', 'src/shaders/litPerVertex.vert.glsl']);
-    expect(vertex.source).toMatch(/vertex_intensity = lit_intensity\(n, v, world_position\);/);
-    expect(vertex.source).toContain(`#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}\n`);
-    expect(vertex.source).toMatch(/for \(int i = 0; i < MAX_LIGHT_COUNT; \+\+i\) \{\s*(\/\/[^\n]*\s*)?if \(uint\(i\) >= light_count\) break;\s*int light = light_index\[i\];\s*intensity \+= light_color\[light\] \*\s*light_reflection\(/);
-    expect(vertex.source).toMatch(/global_ambient \* ambient/);
-    expect(PROGRAM_SOURCES.litPerVertex.fragment.source).not.toContain('light_reflection');
-  });
+  for (const slots of SLOT_COUNTS) {
+    it(`litPerVertex.${slots}: the lit uniforms in the vertex stage, and an unrolled sum over slots 0 to ${slots - 1}`, () => {
+      const program = PROGRAM_SOURCES[`litPerVertex.${slots}`]!;
+      expect(Object.fromEntries(declaredUniforms(program.vertex))).toEqual(slotVariantUniforms(slots));
+      // The fragment stage only writes the interpolated colour.
+      expect(declaredUniforms(program.fragment).size).toBe(0);
+      expect(program.vertex.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/lighting.glsl', 'src/shaders/lightSum.glsl', 'src/shaders/litPerVertex.vert.glsl']);
+      expect(program.vertex.source).toMatch(/vertex_intensity = lit_intensity\(n, v, world_position\);/);
+      const source = preprocessed(program.name, program.vertex);
+      // Every slot read at a constant index, each exactly once per array: no loop, no light_index.
+      expect(slotsRead(source, 'light_color')).toEqual(SLOT_COUNTS.slice(0, slots));
+      expect(slotsRead(source, 'light_position')).toEqual(SLOT_COUNTS.slice(0, slots));
+      expect(source).not.toMatch(/\bfor\s*\(/);
+      expect(source).toMatch(/global_ambient \* ambient/);
+      expect(program.fragment.source).not.toContain('light_weights');
+    });
+  }
 });
 
-describe('the fully per-fragment lit program', () => {
-  const vertexUniforms = declaredUniforms(PROGRAM_SOURCES.litPerFragment.vertex);
-  const fragmentUniforms = declaredUniforms(PROGRAM_SOURCES.litPerFragment.fragment);
-  const litUniforms = new Map([...declaredUniforms(PROGRAM_SOURCES.lit.vertex), ...declaredUniforms(PROGRAM_SOURCES.lit.fragment)]);
-
-  it('transforms in the vertex stage and does all the lighting, with every lit uniform, in the fragment stage', () => {
-    expect([...vertexUniforms.keys()].sort()).toEqual(['model', 'normal_matrix', 'view_projection']);
-    const lighting = new Map([...litUniforms].filter(([name]) => !vertexUniforms.has(name)));
-    expect(Object.fromEntries(fragmentUniforms)).toEqual(Object.fromEntries(lighting));
-  });
-
-  it('interpolates the world position and the normal only, and forms to_light in the fragment stage', () => {
-    const vertex = PROGRAM_SOURCES.litPerFragment.vertex.source;
-    expect([...vertex.matchAll(/^out\s+vec3\s+(\w+);/gm)].map((match) => match[1])).toEqual(['world_position', 'normal']);
-    const fragment = PROGRAM_SOURCES.litPerFragment.fragment;
-    expect(fragment.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/lighting.glsl', 'src/shaders/lightSum.glsl', 'src/shaders/litPerFragment.frag.glsl']);
-    expect(fragment.source).toMatch(/light_position\[light\] - position/);
-    expect(fragment.source).toMatch(/lit_intensity\(n, v, world_position\)/);
-  });
+describe('the fully per-fragment lit programs, one per light count', () => {
+  for (const slots of SLOT_COUNTS) {
+    it(`litPerFragment.${slots}: transforms in the vertex stage, and sums slots 0 to ${slots - 1} unrolled in the fragment stage`, () => {
+      const program = PROGRAM_SOURCES[`litPerFragment.${slots}`]!;
+      const vertexUniforms = declaredUniforms(program.vertex);
+      expect([...vertexUniforms.keys()].sort()).toEqual(['model', 'normal_matrix', 'view_projection']);
+      const lighting = Object.fromEntries(Object.entries(slotVariantUniforms(slots)).filter(([name]) => !vertexUniforms.has(name)));
+      expect(Object.fromEntries(declaredUniforms(program.fragment))).toEqual(lighting);
+      // Only the world position and the normal are interpolated; to_light is formed per fragment.
+      expect([...program.vertex.source.matchAll(/^out\s+vec3\s+(\w+);/gm)].map((match) => match[1])).toEqual(['world_position', 'normal']);
+      expect(program.fragment.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/lighting.glsl', 'src/shaders/lightSum.glsl', 'src/shaders/litPerFragment.frag.glsl']);
+      const source = preprocessed(program.name, program.fragment);
+      expect(slotsRead(source, 'light_position')).toEqual(SLOT_COUNTS.slice(0, slots));
+      expect(slotsRead(source, 'light_color')).toEqual(SLOT_COUNTS.slice(0, slots));
+      for (let slot = 0; slot < slots; slot++) expect(source).toMatch(new RegExp(`light_position\\[${slot}\\]\\s*-\\s*position`));
+      expect(source).not.toMatch(/\bfor\s*\(/);
+      expect(source).toMatch(/lit_intensity\(n, v, world_position\)/);
+    });
+  }
 });
 
 describe('the mediump variants', () => {
-  for (const name of ['lit', 'litPerVertex', 'litPerFragment'] as const) {
-    it(`${name}.mediump runs its fragment stage at mediump and is otherwise ${name}`, () => {
-      const highp = PROGRAM_SOURCES[name];
-      const mediump = PROGRAM_SOURCES[`${name}.mediump`];
-      expect(mediump.vertex.source).toBe(highp.vertex.source);
-      expect(mediump.fragment.source).toBe(highp.fragment.source.replace('precision highp float;', 'precision mediump float;'));
+  const names = ['lit', ...SLOT_COUNTS.flatMap((slots) => [`litPerVertex.${slots}`, `litPerFragment.${slots}`])];
+  it('each runs its fragment stage at mediump and is otherwise its highp program', () => {
+    for (const name of names) {
+      const highp = PROGRAM_SOURCES[name as keyof typeof PROGRAM_SOURCES]!;
+      const mediumpName = name === 'lit' ? 'lit.mediump' : name.replace('.', '.mediump.');
+      const mediump = PROGRAM_SOURCES[mediumpName as keyof typeof PROGRAM_SOURCES]!;
+      expect(mediump, mediumpName).toBeDefined();
+      expect(mediump.vertex.source, mediumpName).toBe(highp.vertex.source);
+      expect(mediump.fragment.source, mediumpName).toBe(highp.fragment.source.replace('precision highp float;', 'precision mediump float;'));
       expect(mediump.fragment.source).toContain('precision mediump float;\nprecision highp int;');
-    });
-  }
+    }
+  });
 
   it('keep distances and attenuation highp, where 16-bit floats overflow past 65504', () => {
+    const geometry = ['highp float largest_component(highp vec3 v)', 'highp float length_and_direction(highp vec3 v, out highp vec3 direction)',
+      'highp float att_factor(highp vec3 attenuation, highp float d)', 'highp vec2 light_weights('];
     const split = PROGRAM_SOURCES['lit.mediump'].fragment.source;
     for (const declaration of ['in highp vec3 to_light[MAX_LIGHT_COUNT];', 'in highp vec3 to_camera;', 'in highp vec3 normal;',
-      'uniform highp vec3 light_color[MAX_LIGHT_COUNT];', 'uniform highp vec3 light_attenuation[MAX_LIGHT_COUNT];',
-      'highp float safe_length(highp vec3 v)', 'highp float att_factor(highp vec3 attenuation, highp float d)']) {
+      'uniform highp vec3 light_color[MAX_LIGHT_COUNT];', 'uniform highp vec3 light_attenuation[MAX_LIGHT_COUNT];', ...geometry]) {
       expect(split).toContain(declaration);
     }
-    const full = PROGRAM_SOURCES['litPerFragment.mediump'].fragment.source;
-    for (const declaration of ['in highp vec3 world_position;', 'uniform highp vec3 light_position[MAX_LIGHT_COUNT];', 'uniform highp vec3 camera_position;']) {
+    const full = PROGRAM_SOURCES['litPerFragment.mediump.8']!.fragment.source;
+    for (const declaration of ['in highp vec3 world_position;', 'uniform highp vec3 light_position[LIGHT_ARRAY_SIZE];', 'uniform highp vec3 camera_position;',
+      'highp vec3 diffuse_sum', 'highp vec3 specular_sum', ...geometry]) {
       expect(full).toContain(declaration);
     }
   });

@@ -11,7 +11,7 @@ import { drainGlErrors } from '../render/context';
 import { uploadObjectTransform, uploadSceneUniforms } from '../render/drawUniforms';
 import { drawMesh } from '../render/gpuMesh';
 import { buildProgram, type LinkedProgram } from '../render/program';
-import { REQUIRED_UNIFORMS, targetHeight, targetWidth, type Renderer } from '../render/renderer';
+import { requiredUniforms, targetHeight, targetWidth, type Renderer } from '../render/renderer';
 import { createFloatTarget, deleteTarget, readFloatAttachment, type RenderTarget } from '../render/renderTarget';
 import { PROGRAM_SOURCES } from '../render/shaderSources';
 import { PROBE_BACKGROUND, PROBE_KIND } from './probeLabels';
@@ -151,7 +151,7 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
       let program = probePrograms.get(renderer);
       if (!program) {
         // Built on first use: only tests ever probe.
-        program = buildProgram(gl, PROGRAM_SOURCES.surfaceProbe, REQUIRED_UNIFORMS.surfaceProbe);
+        program = buildProgram(gl, PROGRAM_SOURCES.surfaceProbe, requiredUniforms('surfaceProbe'));
         probePrograms.set(renderer, program);
       }
       const probe = program;

@@ -2,22 +2,69 @@
 // draw). Shared by the render system and the surface probe, so both see identical inputs.
 
 import type { GhostlightWorld } from '../ecs/world';
-import { ALL_LIGHTS, type LightSelection } from './lightSelection';
+import type { LightSetup } from '../lighting/lightSetup';
+import { MAX_LIGHT_COUNT } from '../lighting/limits';
+import { ALL_LIGHTS, allLightsMask, type LightSelection } from './lightSelection';
 import type { LinkedProgram } from './program';
 
+/** What every lit program takes once per frame: the camera and the global ambient. */
+export function uploadFrameUniforms(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld): void {
+  const u = program.uniforms;
+  gl.uniformMatrix4fv(u.view_projection, false, world.view.viewProjection);
+  gl.uniform3fv(u.camera_position, world.view.cameraPosition);
+  gl.uniform3fv(u.global_ambient, world.globalAmbient);
+}
+
+/**
+ * The seed's Start3DDraw uploads for a program looped to light_count (the seed's `lit`, the surface
+ * probe): the frame's uniforms and the whole LightSetup, every object evaluating every light unless
+ * uploadLightSelection says otherwise.
+ */
 export function uploadSceneUniforms(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld): void {
   const u = program.uniforms;
   const setup = world.lightSetup;
-  gl.uniformMatrix4fv(u.view_projection, false, world.view.viewProjection);
-  gl.uniform3fv(u.camera_position, world.view.cameraPosition);
+  uploadFrameUniforms(gl, program, world);
   // The whole arrays go up every frame (the seed's choice); slots past light_count are never read.
   gl.uniform3fv(u.light_position, setup.position);
   gl.uniform3fv(u.light_color, setup.color);
   gl.uniform3fv(u.light_attenuation, setup.attenuation);
   gl.uniform1ui(u.light_count, setup.count);
-  // Every object evaluates every light unless the render system selects fewer for it.
   gl.uniform1iv(u.light_index, ALL_LIGHTS);
-  gl.uniform3fv(u.global_ambient, world.globalAmbient);
+}
+
+// Scratch for a selection's lights, packed into slots 0, 1, ...: no allocation per draw.
+const packedPosition = new Float32Array(MAX_LIGHT_COUNT * 3);
+const packedColor = new Float32Array(MAX_LIGHT_COUNT * 3);
+const packedAttenuation = new Float32Array(MAX_LIGHT_COUNT * 3);
+
+function pack(from: Float32Array, selection: LightSelection, into: Float32Array): Float32Array {
+  for (let i = 0; i < selection.count; i++) {
+    const slot = selection.indices[i]!;
+    into[i * 3] = from[slot * 3]!;
+    into[i * 3 + 1] = from[slot * 3 + 1]!;
+    into[i * 3 + 2] = from[slot * 3 + 2]!;
+  }
+  return into;
+}
+
+/**
+ * For a program with light slots (one per light count): the selected lights into its slots 0 to
+ * count - 1, in LightSetup order. A selection of the first `count` slots (every light, the common
+ * case) goes up straight from the LightSetup, without packing.
+ */
+export function uploadSelectedLights(gl: WebGL2RenderingContext, program: LinkedProgram, setup: LightSetup, selection: LightSelection): void {
+  const length = selection.count * 3;
+  if (length === 0) return;
+  const u = program.uniforms;
+  if (selection.mask === allLightsMask(selection.count)) {
+    gl.uniform3fv(u.light_position, setup.position, 0, length);
+    gl.uniform3fv(u.light_color, setup.color, 0, length);
+    gl.uniform3fv(u.light_attenuation, setup.attenuation, 0, length);
+    return;
+  }
+  gl.uniform3fv(u.light_position, pack(setup.position, selection, packedPosition), 0, length);
+  gl.uniform3fv(u.light_color, pack(setup.color, selection, packedColor), 0, length);
+  gl.uniform3fv(u.light_attenuation, pack(setup.attenuation, selection, packedAttenuation), 0, length);
 }
 
 export function uploadObjectTransform(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld, eid: number): void {
@@ -66,7 +113,7 @@ export function uploadObjectMaterial(gl: WebGL2RenderingContext, program: Linked
   gl.uniform1ui(u.shininess, shininess);
 }
 
-/** Which lights the next draws evaluate: light_count and light_index. */
+/** For a program looped to light_count: which lights the next draws evaluate (light_count and light_index). */
 export function uploadLightSelection(gl: WebGL2RenderingContext, program: LinkedProgram, selection: LightSelection): void {
   gl.uniform1ui(program.uniforms.light_count, selection.count);
   gl.uniform1iv(program.uniforms.light_index, selection.indices);

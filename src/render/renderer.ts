@@ -4,19 +4,18 @@
 import { MAX_LIGHT_COUNT } from '../lighting/limits';
 import { createContext } from './context';
 import { buildProgram, type LinkedProgram, type UniformName } from './program';
-import { litProgramName, PROGRAM_SOURCES, type LitProgramName } from './shaderSources';
+import { hasLightSlotVariants, litProgramName, PROGRAM_SOURCES, programSource, type LitProgramName, type ProgramName } from './shaderSources';
 import { deleteMesh, uploadGeometry, type GpuMesh } from './gpuMesh';
 import type { MeshLibrary } from './geometry';
 import type { RenderTarget } from './renderTarget';
 import type { FragmentPrecision, LightingMode } from '../app/quality';
 
 /**
- * The programs built so far. The seed's `lit`, the Gouraud `litPerVertex` and `emissive` are built
- * at start-up; another lit variant when a quality first asks for it (useLitVariant), never in a frame.
+ * The programs built so far. The seed's `lit` and `emissive` are built at start-up, with the starting
+ * quality's lit variant; another variant when a quality first asks for it (useLitVariant), never in a
+ * frame. A variant with light slots is built whole: every count from 0 to MAX_LIGHT_COUNT.
  */
-export type RendererPrograms = { readonly emissive: LinkedProgram; readonly lit: LinkedProgram; readonly litPerVertex: LinkedProgram } & Partial<
-  Record<LitProgramName, LinkedProgram>
->;
+export type RendererPrograms = { readonly emissive: LinkedProgram; readonly lit: LinkedProgram } & Partial<Record<LitProgramName, LinkedProgram>>;
 
 export interface Renderer {
   readonly gl: WebGL2RenderingContext;
@@ -50,35 +49,42 @@ export interface RendererOptions {
   precision?: FragmentPrecision;
 }
 
+/** The seed's nine uniforms, the three matrices, ambient, and light_index (the per-object selection). */
 const LIT_UNIFORMS = [
   'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'light_index', 'camera_position',
   'diffuse', 'specular', 'ambient', 'shininess', 'light_color', 'light_attenuation', 'global_ambient',
 ] as const satisfies readonly UniformName[];
 
-/** The uniforms each program must expose: all of them are set every frame or every draw. */
-export const REQUIRED_UNIFORMS = {
-  lit: LIT_UNIFORMS,
-  litPerVertex: LIT_UNIFORMS,
-  litPerFragment: LIT_UNIFORMS,
-  'lit.mediump': LIT_UNIFORMS,
-  'litPerVertex.mediump': LIT_UNIFORMS,
-  'litPerFragment.mediump': LIT_UNIFORMS,
-  emissive: ['model', 'view_projection', 'emission'],
-  surfaceProbe: ['model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'light_index', 'camera_position', 'probe_entity', 'probe_kind', 'probe_slot'],
-} as const satisfies Record<keyof typeof PROGRAM_SOURCES, readonly UniformName[]>;
+/** A variant with light slots has no light_count or light_index: the count is its own. */
+const SLOT_UNIFORMS = LIT_UNIFORMS.filter((name) => name !== 'light_count' && name !== 'light_index');
+/** With no slot only the ambient term is left: the normal, the camera and the other material colours drop out. */
+const UNLIT_SLOT_UNIFORMS = ['model', 'view_projection', 'ambient', 'global_ambient'] as const;
+
+const PROBE_UNIFORMS = [
+  'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'light_index', 'camera_position', 'probe_entity', 'probe_kind', 'probe_slot',
+] as const;
+
+/** The uniforms a program must expose: all of them are set every frame or every draw. */
+export function requiredUniforms(name: ProgramName): readonly UniformName[] {
+  if (name === 'emissive') return ['model', 'view_projection', 'emission'];
+  if (name === 'surfaceProbe') return PROBE_UNIFORMS;
+  const slots = /\.(\d+)$/.exec(name);
+  if (!slots) return LIT_UNIFORMS;
+  return slots[1] === '0' ? UNLIT_SLOT_UNIFORMS : SLOT_UNIFORMS;
+}
 
 export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptions): Renderer {
   const gl = createContext(canvas, { antialias: options.antialias });
-  // The seed's program, Gouraud and the emitters now; the quality's own variant just below.
+  // The seed's program and the emitters now; the quality's own variant just below.
   const built: LinkedProgram[] = [];
-  const build = (name: 'lit' | 'litPerVertex' | 'emissive'): LinkedProgram => {
-    const program = buildProgram(gl, PROGRAM_SOURCES[name], REQUIRED_UNIFORMS[name]);
+  const build = (name: 'lit' | 'emissive'): LinkedProgram => {
+    const program = buildProgram(gl, PROGRAM_SOURCES[name], requiredUniforms(name));
     built.push(program);
     return program;
   };
   let programs: Renderer['programs'];
   try {
-    programs = { lit: build('lit'), litPerVertex: build('litPerVertex'), emissive: build('emissive') };
+    programs = { lit: build('lit'), emissive: build('emissive') };
   } catch (error) {
     for (const program of built) gl.deleteProgram(program.program);
     throw error;
@@ -106,15 +112,35 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
  * fails to build throws and leaves the current one in use.
  */
 export function useLitVariant(renderer: Renderer, lighting: LightingMode, precision: FragmentPrecision): void {
-  const name = litProgramName(lighting, precision);
   const programs = renderer.programs as Partial<Record<LitProgramName, LinkedProgram>>;
-  programs[name] ??= buildProgram(renderer.gl, PROGRAM_SOURCES[name], REQUIRED_UNIFORMS[name]);
+  const names = hasLightSlotVariants(lighting)
+    ? Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => litProgramName(lighting, precision, slots))
+    : [litProgramName(lighting, precision)];
+  const built: LinkedProgram[] = [];
+  try {
+    for (const name of names) {
+      if (programs[name]) continue;
+      const program = buildProgram(renderer.gl, programSource(name), requiredUniforms(name));
+      built.push(program);
+      programs[name] = program;
+    }
+  } catch (error) {
+    // All or nothing: a variant missing one light count could not draw every object.
+    for (const program of built) {
+      renderer.gl.deleteProgram(program.program);
+      delete programs[program.name as LitProgramName];
+    }
+    throw error;
+  }
   Object.assign(renderer, { lighting, precision });
 }
 
-/** The lit program for the renderer's lighting mode and precision. */
-export function litProgram(renderer: Renderer): LinkedProgram {
-  return renderer.programs[litProgramName(renderer.lighting, renderer.precision)]!;
+/**
+ * The lit program for the renderer's lighting mode and precision that evaluates `slots` lights: for
+ * the seed's split, its one program whatever the count.
+ */
+export function litProgram(renderer: Renderer, slots: number): LinkedProgram {
+  return renderer.programs[litProgramName(renderer.lighting, renderer.precision, slots)]!;
 }
 
 /** Uploads geometry added to the library since the last call (normally only at scene start). */
@@ -145,5 +171,5 @@ function deleteMeshes(renderer: Renderer): void {
 export function destroyRenderer(renderer: Renderer): void {
   const { gl } = renderer;
   deleteMeshes(renderer);
-  for (const program of new Set(Object.values(renderer.programs))) gl.deleteProgram(program.program);
+  for (const program of new Set(Object.values(renderer.programs))) if (program) gl.deleteProgram(program.program);
 }

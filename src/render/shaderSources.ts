@@ -38,8 +38,14 @@ export interface ProgramSource {
 
 import type { FragmentPrecision, LightingMode } from '../app/quality';
 
-/** The lit variants: 'lit' is the seed's program (split, highp); the rest trade speed for accuracy. */
-export type LitProgramName = 'lit' | 'litPerVertex' | 'litPerFragment' | 'lit.mediump' | 'litPerVertex.mediump' | 'litPerFragment.mediump';
+/**
+ * The lit programs. 'lit' is the seed's (split, highp, looped to the uniform light_count). The Gouraud
+ * and fully per-fragment variants come in one program per number of lights an object evaluates
+ * ("litPerFragment.3": three), their sum unrolled with constant indices: on SwiftShader a loop with a
+ * run-time end, and an array read through a run-time index, cost every pixel of a quad the slow way
+ * (a loop to light_count through light_index measured 1.15 to 1.2 times the unrolled sum's frame time).
+ */
+export type LitProgramName = `${'lit'}${'' | '.mediump'}` | `${'litPerVertex' | 'litPerFragment'}${'' | '.mediump'}.${number}`;
 export type ProgramName = LitProgramName | 'emissive' | 'surfaceProbe';
 
 const LIT_BASE_NAMES: Readonly<Record<LightingMode, 'lit' | 'litPerVertex' | 'litPerFragment'>> = {
@@ -48,9 +54,23 @@ const LIT_BASE_NAMES: Readonly<Record<LightingMode, 'lit' | 'litPerVertex' | 'li
   fragment: 'litPerFragment',
 };
 
-export function litProgramName(lighting: LightingMode, precision: FragmentPrecision): LitProgramName {
+/** Whether the lighting mode's programs come one per light count (all but the seed's split). */
+export function hasLightSlotVariants(lighting: LightingMode): boolean {
+  return lighting !== 'split';
+}
+
+/**
+ * The lit program for a lighting mode and precision; for the variants with light slots, the one that
+ * evaluates `slots` lights (0 to MAX_LIGHT_COUNT). The seed's split takes any count (light_count).
+ */
+export function litProgramName(lighting: LightingMode, precision: FragmentPrecision, slots: number = MAX_LIGHT_COUNT): LitProgramName {
   const base = LIT_BASE_NAMES[lighting];
-  return precision === 'highp' ? base : `${base}.mediump`;
+  const withPrecision = precision === 'highp' ? base : (`${base}.mediump` as const);
+  if (!hasLightSlotVariants(lighting)) return withPrecision as LitProgramName;
+  if (!Number.isInteger(slots) || slots < 0 || slots > MAX_LIGHT_COUNT) {
+    throw new RangeError(`litProgramName: slots is ${slots}; expected a whole number from 0 to MAX_LIGHT_COUNT (${MAX_LIGHT_COUNT})`);
+  }
+  return `${withPrecision}.${slots}` as LitProgramName;
 }
 
 const PRELUDE_FILE = '(prelude)';
@@ -62,18 +82,25 @@ function glslFloat(value: number): string {
 
 // Vertex stages always run at highp (GLSL ES's default there). Integers stay highp everywhere: a
 // uniform used in both stages (light_count, light_index) must have one precision in both.
-function prelude(floatPrecision: FragmentPrecision): string {
-  return [
+// `slots`: for the variants with light slots, how many lights the program sums (LIGHT_SLOTS), the
+// size of its light arrays (LIGHT_ARRAY_SIZE: at least 1, GLSL has no empty arrays), and
+// FOR_EACH_LIGHT(ADD), which expands to ADD(0) ADD(1) ... ADD(LIGHT_SLOTS - 1).
+function prelude(floatPrecision: FragmentPrecision, slots: number | null): string {
+  const lines = [
     `precision ${floatPrecision} float;`,
     'precision highp int;',
     `#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}`,
     `#define SPECULAR_FADE_SLOPE ${glslFloat(SPECULAR_FADE_SLOPE)}`,
-    '',
-  ].join('\n');
+  ];
+  if (slots !== null) {
+    const each = Array.from({ length: slots }, (_, slot) => `ADD(${slot})`).join(' ');
+    lines.push(`#define LIGHT_SLOTS ${slots}`, `#define LIGHT_ARRAY_SIZE ${Math.max(slots, 1)}`, `#define FOR_EACH_LIGHT(ADD) ${each}`);
+  }
+  return [...lines, ''].join('\n');
 }
 
-function compose(stage: ShaderStage, files: readonly ShaderPart[], floatPrecision: FragmentPrecision = 'highp'): ComposedShader {
-  const parts = [{ file: PRELUDE_FILE, source: prelude(floatPrecision) }, ...files];
+function compose(stage: ShaderStage, files: readonly ShaderPart[], floatPrecision: FragmentPrecision = 'highp', slots: number | null = null): ComposedShader {
+  const parts = [{ file: PRELUDE_FILE, source: prelude(floatPrecision, slots) }, ...files];
   const body = parts.map((part, index) => `#line 1 ${index + 1}\n${part.source}`).join('\n');
   return { stage, parts, source: `#version 300 es\n${body}` };
 }
@@ -85,25 +112,30 @@ const LIGHT_SUM = part('lightSum.glsl', lightSumChunk);
 const LIT_VERTEX = part('lit.vert.glsl', litVertex);
 
 function litVariants(precision: FragmentPrecision): Record<string, ProgramSource> {
-  const name = (lighting: LightingMode): LitProgramName => litProgramName(lighting, precision);
-  return {
-    [name('split')]: {
-      name: name('split'),
+  const split = litProgramName('split', precision);
+  const variants: Record<string, ProgramSource> = {
+    [split]: {
+      name: split,
       vertex: compose('vertex', [LIT_VERTEX]),
       fragment: compose('fragment', [LIGHTING, part('lit.frag.glsl', litFragment)], precision),
     },
-    // Gouraud: the same formula, composed into the vertex stage instead.
-    [name('vertex')]: {
-      name: name('vertex'),
-      vertex: compose('vertex', [LIGHTING, LIGHT_SUM, part('litPerVertex.vert.glsl', litPerVertexVertex)]),
-      fragment: compose('fragment', [part('litPerVertex.frag.glsl', litPerVertexFragment)], precision),
-    },
-    [name('fragment')]: {
-      name: name('fragment'),
-      vertex: compose('vertex', [part('litPerFragment.vert.glsl', litPerFragmentVertex)]),
-      fragment: compose('fragment', [LIGHTING, LIGHT_SUM, part('litPerFragment.frag.glsl', litPerFragmentFragment)], precision),
-    },
   };
+  for (let slots = 0; slots <= MAX_LIGHT_COUNT; slots++) {
+    // Gouraud: the same sum, composed into the vertex stage instead.
+    const vertex = litProgramName('vertex', precision, slots);
+    variants[vertex] = {
+      name: vertex,
+      vertex: compose('vertex', [LIGHTING, LIGHT_SUM, part('litPerVertex.vert.glsl', litPerVertexVertex)], 'highp', slots),
+      fragment: compose('fragment', [part('litPerVertex.frag.glsl', litPerVertexFragment)], precision, slots),
+    };
+    const fragment = litProgramName('fragment', precision, slots);
+    variants[fragment] = {
+      name: fragment,
+      vertex: compose('vertex', [part('litPerFragment.vert.glsl', litPerFragmentVertex)], 'highp', slots),
+      fragment: compose('fragment', [LIGHTING, LIGHT_SUM, part('litPerFragment.frag.glsl', litPerFragmentFragment)], precision, slots),
+    };
+  }
+  return variants;
 }
 
 /** Every program the renderer can build; the shader validation test walks this same list. */
@@ -121,6 +153,13 @@ export const PROGRAM_SOURCES = {
     fragment: compose('fragment', [part('surfaceProbe.frag.glsl', surfaceProbeFragment)]),
   },
 } as Readonly<Record<ProgramName, ProgramSource>>;
+
+/** The source of a program by name; throws for a name PROGRAM_SOURCES does not have. */
+export function programSource(name: ProgramName): ProgramSource {
+  const source = PROGRAM_SOURCES[name];
+  if (!source) throw new RangeError(`programSource: no program "${name}"; the names are ${Object.keys(PROGRAM_SOURCES).join(', ')}`);
+  return source;
+}
 
 /**
  * Rewrites a compiler log's "0:12:" / "2:14:" locations as "src/shaders/lit.frag.glsl:14:", the

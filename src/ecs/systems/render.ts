@@ -2,17 +2,32 @@
 // ObjectMaterial and the lights it evaluates; then every visible emitter unlit. Objects wholly
 // outside the view frustum are skipped; drawing near to far lets the depth test reject hidden
 // fragments before they are shaded.
+//
+// The lit uniforms go up with each lit program's first draw of the frame: the seed's split is one
+// program looped to light_count, told each object's lights by light_index; the other variants have
+// a program per light count, so an object is drawn by the one of its count, with its lights packed
+// into that program's slots. Either way a program is given lights only when they differ from what
+// it already holds this frame: with every object evaluating every light, once a frame.
 
 import { drawMesh } from '../../render/gpuMesh';
-import { createMaterialCache, uploadLightSelection, uploadObjectMaterial, uploadObjectTransform } from '../../render/drawUniforms';
+import {
+  createMaterialCache, uploadFrameUniforms, uploadLightSelection, uploadObjectMaterial, uploadObjectTransform, uploadSceneUniforms, uploadSelectedLights,
+} from '../../render/drawUniforms';
 import { createFrustumPlanes, setFrustumPlanes, sphereOutsideFrustum } from '../../render/frustum';
-import { allLightsMask, createLightSelection, selectLights } from '../../render/lightSelection';
+import { createLightSelection, selectLights } from '../../render/lightSelection';
+import { MAX_LIGHT_COUNT } from '../../lighting/limits';
+import { hasLightSlotVariants } from '../../render/shaderSources';
+import type { LinkedProgram } from '../../render/program';
 import { litProgram } from '../../render/renderer';
 import type { GhostlightWorld } from '../world';
 
 // Scratch, grown as needed and reused, so a frame allocates nothing but a sort's view.
 const selection = createLightSelection();
-const material = createMaterialCache();
+// Per lit program of the frame (by light count; the seed's split uses entry 0 only): the lights it
+// holds (a selection mask, NOT_THIS_FRAME before its first draw) and its material.
+const NOT_THIS_FRAME = -1;
+const heldMask = new Int32Array(MAX_LIGHT_COUNT + 1);
+const materials = Array.from({ length: MAX_LIGHT_COUNT + 1 }, createMaterialCache);
 const centre = new Float64Array(3);
 const planes = createFrustumPlanes();
 let visible = new Int32Array(64);
@@ -63,12 +78,10 @@ export function renderSystem(world: GhostlightWorld): void {
   const { MeshRef, Emissive, TransformationMatrix } = world.components;
   setFrustumPlanes(planes, world.view.viewProjection);
 
-  // The same program start3DDraw left in use with the scene's uniforms (every light selected).
-  const lit = litProgram(renderer);
   const { lightSetup } = world;
-  let uploadedMask = allLightsMask(lightSetup.count);
-  // Another lit variant may be in use this frame, holding another material: start afresh.
-  material.valid = false;
+  const slotted = hasLightSlotVariants(renderer.lighting);
+  heldMask.fill(NOT_THIS_FRAME);
+  let current: LinkedProgram | null = null;
   const litCount = visibleNearestFirst(world, world.queries.litDrawables());
   for (let i = 0; i < litCount; i++) {
     const eid = visible[i]!;
@@ -77,13 +90,28 @@ export function renderSystem(world: GhostlightWorld): void {
     centre[1] = model[13]!;
     centre[2] = model[14]!;
     selectLights(lightSetup, centre, radiusOf[eid]!, renderer.lightBudget, renderer.lightCutoff, selection);
-    // Uploaded only when it differs from what the program holds: with a full budget, never.
-    if (selection.mask !== uploadedMask) {
-      uploadLightSelection(gl, lit, selection);
-      uploadedMask = selection.mask;
+    const entry = slotted ? selection.count : 0;
+    const lit = litProgram(renderer, selection.count);
+    if (lit !== current) {
+      gl.useProgram(lit.program);
+      current = lit;
+    }
+    if (heldMask[entry] === NOT_THIS_FRAME) {
+      if (slotted) {
+        uploadFrameUniforms(gl, lit, world);
+      } else {
+        uploadSceneUniforms(gl, lit, world);
+        heldMask[entry] = (1 << lightSetup.count) - 1;
+      }
+      materials[entry]!.valid = false;
+    }
+    if (selection.mask !== heldMask[entry]) {
+      if (slotted) uploadSelectedLights(gl, lit, lightSetup, selection);
+      else uploadLightSelection(gl, lit, selection);
+      heldMask[entry] = selection.mask;
     }
     uploadObjectTransform(gl, lit, world, eid);
-    uploadObjectMaterial(gl, lit, world, eid, material);
+    uploadObjectMaterial(gl, lit, world, eid, materials[entry]);
     drawMesh(gl, meshes[MeshRef.mesh[eid]!]!);
   }
 

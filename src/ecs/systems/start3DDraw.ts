@@ -1,8 +1,8 @@
-// The seed's Start3DDrawSystem: once per frame, bind where the frame goes, clear it, and upload the
-// scene's uniforms: view/projection, camera_position, the LightSetup, global_ambient.
+// The seed's Start3DDrawSystem: once per frame, bind where the frame goes and clear it. The scene's
+// uniforms (view/projection, camera_position, the LightSetup, global_ambient) go up to each lit
+// program with its first draw of the frame (render.ts), since a frame may draw with several.
 
-import { litProgram, syncMeshes, targetHeight, targetWidth } from '../../render/renderer';
-import { uploadSceneUniforms } from '../../render/drawUniforms';
+import { syncMeshes, targetHeight, targetWidth } from '../../render/renderer';
 import type { GhostlightWorld } from '../world';
 
 export function start3DDrawSystem(world: GhostlightWorld): void {
@@ -15,11 +15,4 @@ export function start3DDrawSystem(world: GhostlightWorld): void {
   const clear = world.clearColor;
   gl.clearColor(clear[0]!, clear[1]!, clear[2]!, 1);
   gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-
-  // The lit program (of the renderer's lighting mode) is left in use: the render system draws lit
-  // objects first. The emissive program's view_projection is set by the render system, only when
-  // there are emitters.
-  const lit = litProgram(renderer);
-  gl.useProgram(lit.program);
-  uploadSceneUniforms(gl, lit, world);
 }
