@@ -20,6 +20,11 @@ export interface ResultPoint {
   frameTime: { median: number; worst: number; frames: number };
   /** In 1/255 steps; over2 is a share 0..1 of the pixels more than 2/255 off; null when not measured. */
   error: { worst: number; mean: number; psnr: number; over2: number } | null;
+  /**
+   * How deep the sphere meshes' facets fall inside the true spheres, as a share of the radius
+   * (bench/meshError.ts): the surface error the pixel error cannot see. Absent: not known.
+   */
+  meshError?: number;
 }
 
 export interface BenchResults {
@@ -27,6 +32,11 @@ export interface BenchResults {
   machine: string;
   points: ResultPoint[];
   notes?: string[];
+  /**
+   * The mesh error of the scene as the reference draws it: a point whose meshes are coarser than
+   * this draws a different surface, so it is kept off the front (see paretoFront).
+   */
+  referenceMeshError?: number;
 }
 
 /** The renderer name of the peer that the ratio column compares against. */
@@ -37,12 +47,17 @@ const defaultError = (p: ResultPoint): number => p.error?.mean ?? Infinity;
 /**
  * The points that no other point beats on both median frame time and error (at least as good on
  * both, better on one). Points whose error is not a finite number are left out: an unmeasured
- * point would otherwise sit on the front by being fast alone. Identical points are all kept, so
- * two option sets that measure the same both show up as worth having. Sorted by frame time, then
- * error.
+ * point would otherwise sit on the front by being fast alone. So are points whose meshError is
+ * above `maxMeshError`: a coarser mesh is faster with no pixel error against a reference of its
+ * own surface, and would otherwise win by drawing a different scene. Identical points are all
+ * kept, so two option sets that measure the same both show up as worth having. Sorted by frame
+ * time, then error.
  */
-export function paretoFront(points: readonly ResultPoint[], error: (p: ResultPoint) => number = defaultError): ResultPoint[] {
+export function paretoFront(
+  points: readonly ResultPoint[], error: (p: ResultPoint) => number = defaultError, maxMeshError = Infinity,
+): ResultPoint[] {
   const measured = points
+    .filter((point) => !((point.meshError ?? 0) > maxMeshError))
     .map((point) => ({ point, time: point.frameTime.median, error: error(point) }))
     .filter((m) => Number.isFinite(m.time) && Number.isFinite(m.error));
   const front = measured.filter(
@@ -94,7 +109,7 @@ function fixed(value: number, digits: number): string {
  */
 export function markdownTable(results: BenchResults, filter?: (p: ResultPoint) => boolean): string {
   const points = filter ? results.points.filter(filter) : results.points.slice();
-  const front = new Set(paretoFront(points));
+  const front = new Set(paretoFront(points, defaultError, results.referenceMeshError));
   const peers = peerMedians(results.points);
   const optionKeys: string[] = [];
   for (const p of points) for (const key of Object.keys(p.options)) if (!optionKeys.includes(key)) optionKeys.push(key);
@@ -112,6 +127,7 @@ export function markdownTable(results: BenchResults, filter?: (p: ResultPoint) =
     'mean err',
     'PSNR dB',
     '>2/255 %',
+    'mesh err %',
     'front',
     `× ${PEER}`,
   ];
@@ -131,12 +147,13 @@ export function markdownTable(results: BenchResults, filter?: (p: ResultPoint) =
       e ? fixed(e.mean, 3) : '–',
       e ? fixed(e.psnr, 1) : '–',
       e ? fixed(e.over2 * 100, 2) : '–',
+      p.meshError !== undefined ? fixed(p.meshError * 100, 3) : '–',
       front.has(p) ? '★' : '',
       peer !== undefined ? `${fixed(p.frameTime.median / peer, 2)}×` : '–',
     ];
   });
   const line = (cells: string[]): string => `| ${cells.map(cell).join(' | ')} |`;
-  const numeric = new Set(['objects', 'lights', 'median ms', 'worst ms', 'worst err', 'mean err', 'PSNR dB', '>2/255 %', `× ${PEER}`]);
+  const numeric = new Set(['objects', 'lights', 'median ms', 'worst ms', 'worst err', 'mean err', 'PSNR dB', '>2/255 %', 'mesh err %', `× ${PEER}`]);
   const rule = `| ${header.map((h) => (numeric.has(h) ? '---:' : '---')).join(' | ')} |`;
   return [line(header), rule, ...rows.map(line)].join('\n') + '\n';
 }
@@ -380,7 +397,7 @@ export function svgPlot(results: BenchResults, options: PlotOptions): string {
   const points = options.filter ? results.points.filter(options.filter) : results.points.slice();
   const measured = points.filter((p) => p.error !== null && Number.isFinite(p.error.mean));
   const unmeasured = points.filter((p) => !measured.includes(p));
-  const front = paretoFront(points);
+  const front = paretoFront(points, defaultError, results.referenceMeshError);
   const frontSet = new Set(front);
 
   const fontSize = 11;

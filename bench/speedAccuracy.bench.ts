@@ -22,6 +22,9 @@ import { ghostlightBench, independentFlickerMask } from './ghostlightBench';
 import { threeBench, type BenchRunResult, type PixelFrame } from './pages/threeDriver';
 import { markdownTable, parseResults, PEER, stringifyResults, writeReport, type BenchResults, type ResultPoint } from './report';
 import { benchScene, FLICKER_BUDGET, type BenchScene } from './scenes/benchScene';
+import { sphereMeshError } from './meshError';
+import { TESSELLATIONS, type Tessellation } from '../src/app/quality';
+import { sphereGeometry } from '../src/render/geometry';
 
 /** Served by the Vite dev server to the page, which computes the reference there. */
 const ERROR_MEASURE_URL = '/e2e/support/errorMeasure.ts';
@@ -58,6 +61,9 @@ const groupKey = (size: { width: number; height: number }, objects: number): str
 const partialPath = (key: string): string => `${RESULTS}/${NAME}.partial-${key}.json`;
 const GROUP_KEYS = SIZES.flatMap((size) => OBJECT_COUNTS.map((objects) => groupKey(size, objects)));
 const FLICKER_KEY = 'flicker';
+
+/** The spheres' mesh error at each tessellation (the boxes are exact): the surface the pixel error cannot see. */
+const meshErrorOf = (tessellation: Tessellation): number => sphereMeshError(sphereGeometry(TESSELLATIONS[tessellation].rings, TESSELLATIONS[tessellation].segments));
 
 interface FlickerRow {
   renderer: string;
@@ -139,7 +145,7 @@ for (const size of SIZES) {
       const ghostlight = ghostlightBench(page);
       const three = threeBench(page);
       const points: ResultPoint[] = [];
-      // three.js is held to the reference of Ghostlight's default (the first set: split 100% b8, standard).
+      // three.js is held to the reference of the first set (split 100% b8, standard tessellation, every light).
       let standard: ReferenceImage | null = null;
       let machineText = '';
 
@@ -176,14 +182,15 @@ for (const size of SIZES) {
           const { width, height, rgb, kind } = measured.reference;
           standard = { width, height, rgb: Float64Array.from(rgb), kind: Uint8Array.from(kind) };
         }
-        points.push(point('ghostlight', set.label, optionColumns(set.quality), size, objects, result, measured.error));
+        points.push({ ...point('ghostlight', set.label, optionColumns(set.quality), size, objects, result, measured.error), meshError: meshErrorOf(set.quality.tessellation) });
       }
 
       await three.load(scene, size);
       const threeResult = await three.run(FRAMES);
       const threeFrame = await three.readPixels();
       if (!standard) throw new Error('no standard-tessellation reference: the option sets measured none');
-      points.push(point(PEER, 'three.js Phong', THREE_OPTIONS, size, objects, threeResult, errorOf(threeFrame, standard)));
+      // three.js's spheres have the standard sphere's vertices (the other diagonal of each quad, its mirror image: the same depth).
+      points.push({ ...point(PEER, 'three.js Phong', THREE_OPTIONS, size, objects, threeResult, errorOf(threeFrame, standard)), meshError: meshErrorOf('standard') });
 
       writePartial(groupKey(size, objects), { points }, machineText);
       console.log(`${size.width}×${size.height}, ${objects} objects, ${LIGHTS} lights, ${FRAMES} frames\n${markdownTable({ date: '', machine: '', points })}`);
@@ -279,19 +286,21 @@ test.afterAll(() => {
         `median = the ⌊n/2⌋-th of the sorted times, worst = the largest. Headless Chromium on SwiftShader (the CPU draws): other processes on the machine show in the times, the worst ones most.`,
       `Ghostlight is timed without its per-frame gl.getError() check (ghostlightBench's glErrorCheck: false; deterministic mode makes that round trip every step, three.js never does).`,
       `Scene: benchScene({ objects, lights: ${LIGHTS}, seed: ${SCENE_SEED} }), boxes and spheres under ${LIGHTS} point lights; each option set loads it afresh with setQuality before loadScene (so the tessellation applies). ` +
-        `${OPTION_SETS.length} option sets up to ${ALL_SETS_UP_TO} objects, ${FEW_OPTION_SETS.length} at 5,000 (${FEW_OPTION_SETS.map((s) => s.label).join(', ')}); "high" is the same quality as "split 100% b8", measured twice as a check on the noise.`,
+        `${OPTION_SETS.length} option sets up to ${ALL_SETS_UP_TO} objects, ${FEW_OPTION_SETS.length} at 5,000 (${FEW_OPTION_SETS.map((s) => s.label).join(', ')}); the presets are measured as the player meets them; where a preset is the same quality as a labelled set, the pair of rows measures one setting twice, a check on the noise.`,
       `Error: after the timed frames, one more step and the frame read back (readFrame) at the option set's own quality, against the float64 reference of the same scene ` +
         `(e2e/support/errorMeasure.ts): the surface probe and shading inputs taken after setQuality({ ...quality, resolutionScale: 1 }) and a step, i.e. full resolution, the same tessellation and every uploaded light (all ${LIGHTS}), so a light budget or cut-off shows as error; ` +
         `a frame drawn at a lower resolution scale is upscaled bilinearly to the reference first, as the browser stretches the canvas. The reference is the exact shading of the rasterised surface: ` +
-        `tessellation changes the surface itself, so the coarse/fine rows' error measures shading only, not how far the facets are from a true sphere. ` +
+        `tessellation changes the surface itself, so the coarse/fine rows' pixel error measures shading only; how far the facets fall inside the true spheres is the "mesh err %" column (bench/meshError.ts, exact, as a share of the radius: ` +
+        `coarse ${(meshErrorOf('coarse') * 100).toFixed(3)}%, standard ${(meshErrorOf('standard') * 100).toFixed(3)}%, fine ${(meshErrorOf('fine') * 100).toFixed(3)}%), and a row with a coarser mesh than the standard is kept off the front, since it draws a different scene. ` +
         `The reference is taken for every option set, in its page (the probe and the float64 shading never leave the browser).`,
-      `three.js (MeshPhongMaterial, bench/pages/three.ts) is measured against the reference of Ghostlight's default (standard tessellation, all lights). Its Phong differs from the seed's formula in ways bench/scenes/benchScene.ts lists ` +
+      `three.js (MeshPhongMaterial, bench/pages/three.ts) is measured against the reference of the first set (split 100% b8: standard tessellation, every light; every set with those has the same reference). Its Phong differs from the seed's formula in ways bench/scenes/benchScene.ts lists ` +
         `(specular weighted by n·l, Schlick Fresnel on the specular colour, the other diagonal of each sphere quad), so its error is partly model, not precision.`,
       `Flicker (${FLICKER_SIZE.width}×${FLICKER_SIZE.height}, ${FLICKER_OBJECTS} objects, quality high, ${flickerFrames ?? '–'} frames): four of the ${LIGHTS} lights are ghosts. "GhostSystem": the game's flicker, exactly ${FLICKER_BUDGET} on, a new pick every ${FLICKER_EVERY} frames, three.js mirroring it; ` +
         `"independent": ghost k on while ⌊frame / period_k⌋ is even, periods ${FLICKER_PERIODS.join(', ')} frames, Ghostlight through Light.enabled of the lights named ghost-light-N (loaded without the GhostSystem), three.js through light.visible, so the number on changes and three.js links a program per light count it meets. See the flicker table.`,
       ...(missing.length > 0 ? [`Incomplete run: no figures for ${missing.join(', ')}.`] : []),
     ],
     points,
+    referenceMeshError: meshErrorOf('standard'),
     flicker,
   };
   writeReport(results, RESULTS, NAME);

@@ -68,6 +68,18 @@ describe('paretoFront', () => {
     expect(paretoFront([fastUnmeasured])).toEqual([]);
   });
 
+  it('keeps points with a coarser mesh than the reference off the front, and lets them dominate nothing', () => {
+    const coarse = point('coarse', 1, 0, { meshError: 0.04 });
+    const standard = point('standard', 3, 0, { meshError: 0.01 });
+    const smaller = point('50%', 2, 5, { meshError: 0.01 });
+    const fine = point('fine', 6, 0, { meshError: 0.002 });
+    // By pixels alone the coarse mesh wins outright.
+    expect(labels(paretoFront([coarse, standard, smaller, fine]))).toEqual(['coarse']);
+    expect(labels(paretoFront([coarse, standard, smaller, fine], undefined, 0.01))).toEqual(['50%', 'standard']);
+    // A point whose mesh error is unknown counts as exact.
+    expect(labels(paretoFront([point('three.js', 2.5, 1)], undefined, 0.01))).toEqual(['three.js']);
+  });
+
   it('is the point itself for one point, and empty for none', () => {
     const only = point('only', 3, 7);
     expect(paretoFront([only])).toEqual([only]);
