@@ -45,12 +45,23 @@ export const PEER = 'three.js';
 const defaultError = (p: ResultPoint): number => p.error?.mean ?? Infinity;
 
 /**
+ * Errors that differ by less than ERROR_RESOLUTION steps (the table shows the mean to 3 decimals)
+ * count as equal: two exact renderings that differ in the fourth decimal of a step are equally
+ * exact, and the faster must win, not the one that rounded luckier.
+ */
+export const ERROR_RESOLUTION = 1e-3;
+
+function comparableError(error: number): number {
+  return Number.isFinite(error) ? Math.round(error / ERROR_RESOLUTION) * ERROR_RESOLUTION : error;
+}
+
+/**
  * The points that no other point beats on both median frame time and error (at least as good on
  * both, better on one). Points whose error is not a finite number are left out: an unmeasured
  * point would otherwise sit on the front by being fast alone. So are points whose meshError is
  * above `maxMeshError`: a coarser mesh is faster with no pixel error against a reference of its
- * own surface, and would otherwise win by drawing a different scene. Identical points are all
- * kept, so two option sets that measure the same both show up as worth having. Sorted by frame
+ * own surface, and would otherwise win by drawing a different scene. Errors are compared at
+ * ERROR_RESOLUTION. Identical points are all kept, so two option sets that measure the same both show up as worth having. Sorted by frame
  * time, then error.
  */
 export function paretoFront(
@@ -58,13 +69,30 @@ export function paretoFront(
 ): ResultPoint[] {
   const measured = points
     .filter((point) => !((point.meshError ?? 0) > maxMeshError))
-    .map((point) => ({ point, time: point.frameTime.median, error: error(point) }))
+    .map((point) => ({ point, time: point.frameTime.median, error: comparableError(error(point)) }))
     .filter((m) => Number.isFinite(m.time) && Number.isFinite(m.error));
   const front = measured.filter(
     (p) => !measured.some((q) => q.time <= p.time && q.error <= p.error && (q.time < p.time || q.error < p.error)),
   );
   front.sort((a, b) => a.time - b.time || a.error - b.error);
   return front.map((m) => m.point);
+}
+
+/** One row of the flicker case: a renderer under one kind of ghost-light flicker. */
+export interface FlickerRow {
+  renderer: string;
+  /** "GhostSystem" (exactly budget on) or "independent" (periods). */
+  flicker: string;
+  programLinksAtLoad: number;
+  programLinksDuringRun: number;
+  median: number;
+  worst: number;
+  worstOverMedian: number;
+  /** How many ghost lights shone, over the run's frames (min–max). */
+  ghostsOn: string;
+  /** Frames whose mask differs from the one before. */
+  switches: number;
+  frames: number;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -156,6 +184,20 @@ export function markdownTable(results: BenchResults, filter?: (p: ResultPoint) =
   const numeric = new Set(['objects', 'lights', 'median ms', 'worst ms', 'worst err', 'mean err', 'PSNR dB', '>2/255 %', 'mesh err %', `× ${PEER}`]);
   const rule = `| ${header.map((h) => (numeric.has(h) ? '---:' : '---')).join(' | ')} |`;
   return [line(header), rule, ...rows.map(line)].join('\n') + '\n';
+}
+
+/** The flicker case as a markdown table. */
+export function flickerTable(rows: readonly FlickerRow[]): string {
+  const lines = [
+    `| renderer | flicker | ghosts on | switches | links at load | links during run | median ms | worst ms | worst/median |`,
+    `| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |`,
+    ...rows.map(
+      (r) =>
+        `| ${r.renderer} | ${r.flicker} | ${r.ghostsOn} | ${r.switches} | ${r.programLinksAtLoad} | ${r.programLinksDuringRun} | ` +
+        `${r.median.toFixed(2)} | ${r.worst.toFixed(2)} | ${r.worstOverMedian.toFixed(2)} |`,
+    ),
+  ];
+  return lines.join('\n') + '\n';
 }
 
 // ---------------------------------------------------------------------------------------------

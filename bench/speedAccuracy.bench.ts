@@ -20,7 +20,7 @@ import { measureError, type ReferenceImage } from '../e2e/support/errorMeasure';
 import { FEW_OPTION_SETS, OPTION_SETS, optionColumns, type OptionSet } from './optionSets';
 import { ghostlightBench, independentFlickerMask } from './ghostlightBench';
 import { threeBench, type BenchRunResult, type PixelFrame } from './pages/threeDriver';
-import { markdownTable, parseResults, PEER, stringifyResults, writeReport, type BenchResults, type ResultPoint } from './report';
+import { flickerTable, markdownTable, parseResults, PEER, stringifyResults, writeReport, type BenchResults, type FlickerRow, type ResultPoint } from './report';
 import { benchScene, FLICKER_BUDGET, type BenchScene } from './scenes/benchScene';
 import { sphereMeshError } from './meshError';
 import { TESSELLATIONS, type Tessellation } from '../src/app/quality';
@@ -64,22 +64,6 @@ const FLICKER_KEY = 'flicker';
 
 /** The spheres' mesh error at each tessellation (the boxes are exact): the surface the pixel error cannot see. */
 const meshErrorOf = (tessellation: Tessellation): number => sphereMeshError(sphereGeometry(TESSELLATIONS[tessellation].rings, TESSELLATIONS[tessellation].segments));
-
-interface FlickerRow {
-  renderer: string;
-  /** "GhostSystem" (exactly budget on) or "independent" (periods). */
-  flicker: string;
-  programLinksAtLoad: number;
-  programLinksDuringRun: number;
-  median: number;
-  worst: number;
-  worstOverMedian: number;
-  /** How many ghost lights shone, over the run's frames (min–max). */
-  ghostsOn: string;
-  /** Frames whose mask differs from the one before. */
-  switches: number;
-  frames: number;
-}
 
 interface Partial {
   date: string;
@@ -250,19 +234,6 @@ test(`flicker at ${FLICKER_SIZE.width}×${FLICKER_SIZE.height}, ${FLICKER_OBJECT
   writePartial(FLICKER_KEY, { flicker: rows }, machineText, FLICKER_FRAMES);
   console.log(flickerTable(rows));
 });
-
-function flickerTable(rows: readonly FlickerRow[]): string {
-  const lines = [
-    `| renderer | flicker | ghosts on | switches | links at load | links during run | median ms | worst ms | worst/median |`,
-    `| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |`,
-    ...rows.map(
-      (r) =>
-        `| ${r.renderer} | ${r.flicker} | ${r.ghostsOn} | ${r.switches} | ${r.programLinksAtLoad} | ${r.programLinksDuringRun} | ` +
-        `${r.median.toFixed(2)} | ${r.worst.toFixed(2)} | ${r.worstOverMedian.toFixed(2)} |`,
-    ),
-  ];
-  return lines.join('\n') + '\n';
-}
 
 // After the last group (and after a failed one too: whatever finished is reported). The partial
 // files go only once every group is in, so that a worker restarted after a failure, which runs this

@@ -11,6 +11,7 @@ import {
   linearTicks,
   logTicks,
   markdownTable,
+  ERROR_RESOLUTION,
   paretoFront,
   parseResults,
   placeLabels,
@@ -78,6 +79,15 @@ describe('paretoFront', () => {
     expect(labels(paretoFront([coarse, standard, smaller, fine], undefined, 0.01))).toEqual(['50%', 'standard']);
     // A point whose mesh error is unknown counts as exact.
     expect(labels(paretoFront([point('three.js', 2.5, 1)], undefined, 0.01))).toEqual(['three.js']);
+  });
+
+  it('counts errors within ERROR_RESOLUTION as equal, so the faster of two exact renderings wins', () => {
+    const fast = point('fast', 1, 0.0004);
+    const slow = point('slow', 2, 0.0001);
+    expect(ERROR_RESOLUTION).toBe(1e-3);
+    expect(labels(paretoFront([slow, fast]))).toEqual(['fast']);
+    // A real difference still counts.
+    expect(labels(paretoFront([slow, point('fast but worse', 1, 0.002)]))).toEqual(['fast but worse', 'slow']);
   });
 
   it('is the point itself for one point, and empty for none', () => {
