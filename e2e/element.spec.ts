@@ -58,7 +58,7 @@ test('two elements become ready independently, each with its own canvas and opti
     flags: [true, true, { width: 160, height: 120 }, null, true],
     display: 'block',
     canvases: [true, true, true, true],
-    bufferSize: [120, 90], // 160×120 at the default quality (medium, 75 %)
+    bufferSize: [160, 120], // 160×120 at the default quality (high, 100 %)
     oneMoved: true,
     twoUntouched: true,
     screens: ['playing', 'playing'],
@@ -337,10 +337,10 @@ test('an element with no height of its own gets display: block and a 240 px min-
     };
     return { plain: box(plain), styled: box(styled) };
   });
-  // Buffers at the default quality (medium, 75 %) of the 480 px wide page and of the 200×100 box.
+  // Buffers at the default quality (high, 100 %) of the 480 px wide page and of the 200×100 box.
   expect(result).toEqual({
-    plain: { display: 'block', minHeight: '240px', height: 240, buffer: [Math.round(464 * 0.75), 180] },
-    styled: { display: 'inline-block', minHeight: '', height: 100, buffer: [150, 75] },
+    plain: { display: 'block', minHeight: '240px', height: 240, buffer: [464, 240] },
+    styled: { display: 'inline-block', minHeight: '', height: 100, buffer: [200, 100] },
   });
   expect(problems).toEqual([]);
 });

@@ -151,12 +151,12 @@ test('settings: the quality preset is applied at once and kept across a reload',
   expect(await game.menu()).toBe('settings');
   await game.page.selectOption('[data-setting="quality"]', 'low');
   await game.step(1);
-  expect(await page.evaluate(() => window.ghostlightGame!.instance.quality)).toMatchObject({ lighting: 'vertex', lightBudget: 4, resolutionScale: 0.5 });
+  expect(await page.evaluate(() => window.ghostlightGame!.instance.quality)).toMatchObject({ lighting: 'fragment', lightBudget: 8, resolutionScale: 0.5 });
   expect(JSON.parse((await page.evaluate(() => localStorage.getItem('ghostlight.settings')))!)).toMatchObject({ quality: 'low' });
   await page.reload();
   await page.waitForFunction(() => document.body.dataset.ghostlight === 'ready');
   expect(await page.evaluate(() => window.ghostlightGame!.settings.quality)).toBe('low');
-  expect(await page.evaluate(() => window.ghostlightGame!.instance.quality.lighting)).toBe('vertex');
+  expect(await page.evaluate(() => window.ghostlightGame!.instance.quality.resolutionScale)).toBe(0.5);
   await game.expectClean();
 });
 
@@ -283,12 +283,12 @@ test('the canvas fills the page and follows its size, at the device pixel ratio 
     const canvas = window.ghostlightGame!.instance.canvas;
     return { width: canvas.width, height: canvas.height, cssWidth: canvas.clientWidth, cssHeight: canvas.clientHeight };
   });
-  // CSS size × min(3, 2) × the default preset's 75 % resolution scale.
-  expect(await canvasSize()).toEqual({ width: 600, height: 450, cssWidth: 400, cssHeight: 300 });
+  // CSS size × min(3, 2) × the default preset's (high) 100 % resolution scale.
+  expect(await canvasSize()).toEqual({ width: 800, height: 600, cssWidth: 400, cssHeight: 300 });
   await page.setViewportSize({ width: 500, height: 260 });
-  await page.waitForFunction(() => window.ghostlightGame!.instance.canvas.width === 750);
-  expect(await canvasSize()).toEqual({ width: 750, height: 390, cssWidth: 500, cssHeight: 260 });
+  await page.waitForFunction(() => window.ghostlightGame!.instance.canvas.width === 1000);
+  expect(await canvasSize()).toEqual({ width: 1000, height: 520, cssWidth: 500, cssHeight: 260 });
   await page.evaluate(() => window.ghostlightGame!.step(1));
-  expect(await page.evaluate(() => window.ghostlightGame!.instance.world.view.aspect)).toBeCloseTo(750 / 390, 6);
+  expect(await page.evaluate(() => window.ghostlightGame!.instance.world.view.aspect)).toBeCloseTo(1000 / 520, 6);
   await context.close();
 });

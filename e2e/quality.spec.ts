@@ -111,7 +111,7 @@ test.describe('every preset on the room', () => {
       const { programs } = window.ghostlight!.world.renderer!;
       (window as unknown as { programsAtStart: unknown[] }).programsAtStart = [programs.lit.program, programs['litPerFragment.8']!.program, programs.emissive.program];
     });
-    // Back to a smaller buffer after a larger one too, and to per-vertex after per-fragment.
+    // Back to a smaller buffer after a larger one too.
     for (const name of ['low', 'medium', 'high', 'low'] as const) {
       const preset = QUALITY_PRESETS[name];
       await setQuality(page, preset);
@@ -145,8 +145,7 @@ test.describe('every preset on the room', () => {
       }
       expect(await ghostlight.glErrors(), `${name}: gl.getError()`).toEqual([]);
     }
-    // Switching back compiled nothing again: the programs are the ones built at start-up (low's
-    // per-vertex variant was built by its first setQuality, between frames).
+    // Switching compiled nothing: every preset lights per fragment, with the programs built at start-up.
     expect(await page.evaluate(() => {
       const { programs } = window.ghostlight!.world.renderer!;
       const before = (window as unknown as { programsAtStart: unknown[] }).programsAtStart;

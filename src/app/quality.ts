@@ -52,19 +52,25 @@ export type QualityName = 'low' | 'medium' | 'high';
 export const QUALITY_NAMES: readonly QualityName[] = ['low', 'medium', 'high'];
 
 /**
- * From bench/results/speed-accuracy.md: fully per-fragment lighting is as accurate as the seed's
- * split (worst 1/255, mean 0.000), twice as fast at 128x128 and 1.35x at 640x480 with 5,000 objects (26
- * interpolated floats a vertex cost more triangle setup than forming to_light per fragment), and
- * within the run's noise of it in the other two groups, so high and medium use it. Low keeps Gouraud at half resolution: the cheapest on the game's maze, whose
- * walls and floor have few vertices (bench/mazeFrameTime.bench.ts).
+ * Chosen from the Pareto fronts of bench/results/speed-accuracy.md (100 frames a point, 6 groups):
+ * fully per-fragment lighting at full resolution is on every front, at 1/255 worst error (the
+ * seed's split is as accurate and 1.5 to 2 times slower, its 26 interpolated floats a vertex
+ * costing more than forming to_light per fragment); at 75 % it is on four of the six fronts; at
+ * 50 % it is on two, and at most 0.3 ms off the fastest row in a third. Gouraud at 50 % with 4
+ * lights, the previous low, was on none: on the benchmark's object-heavy scene its vertex work
+ * outweighs the pixels it saves.
  */
 export const QUALITY_PRESETS: Readonly<Record<QualityName, Readonly<RenderQuality>>> = {
-  low: { resolutionScale: 0.5, lighting: 'vertex', lightBudget: 4, ...QUALITY_DEFAULTS },
+  low: { resolutionScale: 0.5, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
   medium: { resolutionScale: 0.75, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
   high: { resolutionScale: 1, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
 };
 
-export const DEFAULT_QUALITY: QualityName = 'medium';
+/**
+ * The quality a game or an embed starts with when none is asked for or saved: the one preset within
+ * 1/255 of the float64 reference (a smaller buffer, upscaled, is up to 200/255 off at edges).
+ */
+export const DEFAULT_QUALITY: QualityName = 'high';
 
 /**
  * Checks a RenderQuality from outside (mount options, setQuality) and returns a frozen copy, so a

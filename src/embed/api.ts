@@ -28,7 +28,7 @@ export interface GhostlightMountOptions {
   level?: string;
   /** Seed of the game's random generator: a whole number from 0 to 4294967295. */
   seed?: number;
-  /** Quality preset; default the player's saved setting, else medium. */
+  /** Quality preset; default the player's saved setting, else high. */
   quality?: QualityName;
   /** Sound off; default false (true in deterministic mode). */
   muted?: boolean;
