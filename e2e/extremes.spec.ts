@@ -4,6 +4,7 @@
 
 import { expect, test } from '@playwright/test';
 import type { Vec3 } from '../src/lighting/model';
+import { SCENE_LIGHT_LIMIT } from '../src/lighting/limits';
 import type { EntityDescription, GeometryDescription, SceneDescription } from '../src/scene/description';
 import { PROBE_KIND } from '../src/app/probeLabels';
 import { openGhostlight, type GhostlightPage } from './support/ghostlightPage';
@@ -65,7 +66,8 @@ async function renderAndCheck(ghostlight: GhostlightPage, label: string, descrip
   const inputs = await ghostlight.shadingInputs();
   const probe = await ghostlight.probeSurface();
   const frame = await ghostlight.readFrame();
-  const comparison = compareToReference(frame, probe, inputs);
+  // Each object against the lights it was given (all of them, in a scene of up to eight).
+  const comparison = compareToReference(frame, probe, inputs, { selected: true });
   console.log(describeComparison(label, comparison));
   expect(comparison.compared, `${label}: pixels covered by the surface`).toBeGreaterThan(1000);
   expect(comparison.worst, describeComparison(label, comparison)).toBeLessThanOrEqual(WORST_ALLOWED);
@@ -212,9 +214,11 @@ test.describe('numerical extremes on the GPU', () => {
     const { frame } = await renderAndCheck(ghostlight, 'eight lights at one spot', scene({}, Array.from({ length: 8 }, () => spot)));
     const centre = (HEIGHT / 2) * WIDTH + WIDTH / 2;
     expect(frame.rgba.slice(centre * 4, centre * 4 + 3), 'clamped to white under the spot').toEqual([255, 255, 255]);
+    // The scene holds all hundred; each object is drawn with eight of them (MAX_LIGHT_COUNT).
     const { inputs } = await renderAndCheck(ghostlight, 'a hundred lights at one spot', scene({}, Array.from({ length: 100 }, () => spot)));
-    expect(inputs.lights.length).toBe(8);
-    expect(inputs.droppedLights).toBe(92);
+    expect(inputs.lights.length).toBe(100);
+    expect(inputs.droppedLights).toBe(0);
+    expect(Object.values(inputs.selections).every((selected) => selected.length === 8)).toBe(true);
   });
 
   test("the seed's over-saturation example: diffuse (0.9, 0.1, 0.1) under ten lights' worth shows white", async () => {
@@ -225,10 +229,11 @@ test.describe('numerical extremes on the GPU', () => {
     // I = 8 · 1.25 · (0.9, 0.1, 0.1) + ambient = (9, 1, 1) + ambient: every channel clamps to 255.
     const { frame, comparison } = await renderAndCheck(ghostlight, 'ten lights of energy on red', scene(red, Array.from({ length: 8 }, () => above([1.25, 1.25, 1.25]))));
     expectUniform(frame, comparison.referenceBytes, [255, 255, 255], 0, 'over-saturated red');
-    // Ten separate full lights: only eight are uploaded, so (7.2, 0.8, 0.8) + ambient shows as
+    // Ten separate full lights: one draw evaluates eight, so (7.2, 0.8, 0.8) + ambient shows as
     // (255, round(0.805 · 255) = 205, 205): pink, not white. The seed's example needs ten.
     const ten = await renderAndCheck(ghostlight, 'ten separate full lights on red', scene(red, Array.from({ length: 10 }, () => above([1, 1, 1]))));
-    expect(ten.inputs.droppedLights).toBe(2);
+    expect(ten.inputs.lights.length).toBe(10);
+    expect(Object.values(ten.inputs.selections).every((selected) => selected.length === 8)).toBe(true);
     expectUniform(ten.frame, ten.comparison.referenceBytes, [255, 205, 205], 1, 'eight of ten lights on red');
   });
 
@@ -248,7 +253,7 @@ test.describe('numerical extremes on the GPU', () => {
     const three = scene({}, [OVERHEAD, { position: [-1, 0.5, 0.5], color: [0.9, 0.2, 0.2] }, { position: [1, 0.3, -1], color: [0.2, 0.2, 0.9], attenuation: [1, 1, 1] }]);
     const { frame } = await renderAndCheck(ghostlight, 'three lights', three);
     for (const nan of [false, true]) {
-      expect(await ghostlight.poisonUnusedLightSlots(nan)).toBe(5);
+      expect(await ghostlight.poisonUnusedLightSlots(nan)).toBe(SCENE_LIGHT_LIMIT - 3);
       const poisoned = await ghostlight.readFrame();
       const differing = poisoned.rgba.filter((value, index) => value !== frame.rgba[index]).length;
       expect(differing, `pixels changed by ${nan ? 'NaN' : 'blinding'} lights in the unused slots`).toBe(0);

@@ -5,10 +5,12 @@
 
 import { redraw } from '../ecs/pipeline';
 import type { GhostlightWorld } from '../ecs/world';
-import { MAX_LIGHT_COUNT } from '../lighting/limits';
+import { SCENE_LIGHT_LIMIT } from '../lighting/limits';
 import type { ReferenceLight, ReferenceMaterial, Vec3 } from '../lighting/model';
 import { drainGlErrors } from '../render/context';
-import { uploadObjectTransform, uploadSceneUniforms } from '../render/drawUniforms';
+import { uploadFrameUniforms, uploadObjectTransform, uploadSelectedLights } from '../render/drawUniforms';
+import { boundingSphere } from '../render/boundingSphere';
+import { createLightSelection, selectLights } from '../render/lightSelection';
 import { drawMesh } from '../render/gpuMesh';
 import { buildProgram, type LinkedProgram } from '../render/program';
 import { requiredUniforms, targetHeight, targetWidth, type Renderer } from '../render/renderer';
@@ -50,6 +52,12 @@ export interface ShadingInputsReadback {
   /** Each lit entity's Transformation: position, rotation (quaternion x, y, z, w) and scale. */
   transformations: Record<number, { position: Vec3; rotation: [number, number, number, number]; scale: Vec3 }>;
   droppedLights: number;
+  /**
+   * Per lit entity, the `lights` (by index) it evaluates this frame: at most MAX_LIGHT_COUNT of
+   * them, chosen as the render system chooses (render/lightSelection.ts, at its bounding sphere,
+   * with the quality's light budget and cut-off).
+   */
+  selections: Record<number, number[]>;
 }
 
 export interface Instruments {
@@ -92,6 +100,9 @@ function withTarget<T>(renderer: Renderer, colorCount: number, use: (target: Ren
   }
 }
 
+const probeSelection = createLightSelection();
+const selection = createLightSelection();
+
 function drawProbePass(world: GhostlightWorld, renderer: Renderer, probe: LinkedProgram, target: RenderTarget, slot: number): void {
   const { gl } = renderer;
   gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
@@ -101,8 +112,13 @@ function drawProbePass(world: GhostlightWorld, renderer: Renderer, probe: Linked
   gl.clearBufferfv(gl.COLOR, 2, [0, 0, 0, 0]);
   gl.clearBufferfi(gl.DEPTH_STENCIL, 0, 1, 0);
   gl.useProgram(probe.program);
-  uploadSceneUniforms(gl, probe, world);
-  gl.uniform1i(probe.uniforms.probe_slot, slot);
+  uploadFrameUniforms(gl, probe, world);
+  // The pass's light alone, in slot 0: a scene may hold more lights than one draw can.
+  probeSelection.count = slot >= 0 ? 1 : 0;
+  probeSelection.indices[0] = Math.max(slot, 0);
+  probeSelection.leading = slot === 0;
+  uploadSelectedLights(gl, probe, world.lightSetup, probeSelection);
+  gl.uniform1i(probe.uniforms.probe_slot, slot >= 0 ? 0 : -1);
   const { MeshRef } = world.components;
   // Emitters are drawn too, so they hide what they hide in the real frame.
   for (const [entities, kind] of [
@@ -186,7 +202,17 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
       const materials: Record<number, ReferenceMaterial> = {};
       const names: Record<number, string> = {};
       const transformations: ShadingInputsReadback['transformations'] = {};
+      const selections: Record<number, number[]> = {};
+      const renderer = world.renderer;
+      const centre = [0, 0, 0];
       for (const eid of world.queries.litDrawables()) {
+        if (renderer) {
+          const radius = boundingSphere(world, eid, centre);
+          selectLights(setup, centre, radius, renderer.lightBudget, renderer.lightCutoff, selection);
+          selections[eid] = Array.from(selection.indices.subarray(0, selection.count));
+        } else {
+          selections[eid] = lights.map((_, index) => index);
+        }
         const rotation = Transformation.rotation[eid]!;
         transformations[eid] = {
           position: vec3Of(Transformation.position[eid]!),
@@ -216,20 +242,21 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
         names,
         transformations,
         droppedLights: setup.dropped,
+        selections,
       };
     },
 
     poisonUnusedLightSlots(nan = false) {
       const setup = currentWorld().lightSetup;
       const camera = currentWorld().view.cameraPosition;
-      for (let slot = setup.count; slot < MAX_LIGHT_COUNT; slot++) {
+      for (let slot = setup.count; slot < SCENE_LIGHT_LIMIT; slot++) {
         for (let k = 0; k < 3; k++) {
           setup.position[slot * 3 + k] = nan ? Number.NaN : camera[k]!;
           setup.color[slot * 3 + k] = nan ? Number.NaN : 1000;
           setup.attenuation[slot * 3 + k] = nan ? Number.NaN : k === 2 ? 1 : 0;
         }
       }
-      return MAX_LIGHT_COUNT - setup.count;
+      return SCENE_LIGHT_LIMIT - setup.count;
     },
 
     glErrors() {

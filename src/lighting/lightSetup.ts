@@ -1,16 +1,17 @@
-// The seed's LightSetup resource: the lights uploaded this frame, packed as the shaders read them.
-// When more lights are enabled than its capacity (MAX_LIGHT_COUNT, or a lower light budget chosen
-// for speed: each evaluated light costs a full pass of the loop per fragment), the ones that reach
-// the camera most strongly are kept, and the rest are counted in `dropped` so a scene can tell it
-// is over budget.
+// The seed's LightSetup resource: the scene's lights this frame, packed as the shaders read them.
+// The seed uploaded all of it to every object, so a scene could hold no more than MAX_LIGHT_COUNT
+// lights; here it holds up to SCENE_LIGHT_LIMIT and each draw gets the MAX_LIGHT_COUNT (or fewer)
+// that reach its object most strongly (render/lightSelection.ts). When more lights are enabled than
+// its capacity (SCENE_LIGHT_LIMIT, or a lower budget a scene sets), the ones that reach the camera
+// most strongly are kept, and the rest are counted in `dropped` so a scene can tell it is over budget.
 
-import { MAX_LIGHT_COUNT } from './limits';
+import { SCENE_LIGHT_LIMIT } from './limits';
 import { GhostlightInputError } from './validate';
 
 export interface LightSetup {
   /** The seed's light_count: how many slots below hold a light this frame. */
   count: number;
-  /** light_position, light_color, light_attenuation: MAX_LIGHT_COUNT vec3s each, as uploaded. */
+  /** light_position, light_color, light_attenuation: SCENE_LIGHT_LIMIT vec3s each, as uploaded. */
   readonly position: Float32Array;
   readonly color: Float32Array;
   readonly attenuation: Float32Array;
@@ -21,7 +22,7 @@ export interface LightSetup {
   /** Enabled lights this frame that did not fit in `capacity`. */
   dropped: number;
   /**
-   * The light budget: at most this many slots are filled (1 to MAX_LIGHT_COUNT). Change it with
+   * The light budget: at most this many slots are filled (1 to SCENE_LIGHT_LIMIT). Change it with
    * setLightCapacity, which checks it; clearLightSetup keeps it.
    */
   readonly capacity: number;
@@ -30,13 +31,13 @@ export interface LightSetup {
 export function createLightSetup(): LightSetup {
   return {
     count: 0,
-    position: new Float32Array(MAX_LIGHT_COUNT * 3),
-    color: new Float32Array(MAX_LIGHT_COUNT * 3),
-    attenuation: new Float32Array(MAX_LIGHT_COUNT * 3),
-    source: new Int32Array(MAX_LIGHT_COUNT).fill(-1),
-    influence: new Float64Array(MAX_LIGHT_COUNT),
+    position: new Float32Array(SCENE_LIGHT_LIMIT * 3),
+    color: new Float32Array(SCENE_LIGHT_LIMIT * 3),
+    attenuation: new Float32Array(SCENE_LIGHT_LIMIT * 3),
+    source: new Int32Array(SCENE_LIGHT_LIMIT).fill(-1),
+    influence: new Float64Array(SCENE_LIGHT_LIMIT),
     dropped: 0,
-    capacity: MAX_LIGHT_COUNT,
+    capacity: SCENE_LIGHT_LIMIT,
   };
 }
 
@@ -46,10 +47,10 @@ export function createLightSetup(): LightSetup {
  * read the setup then).
  */
 export function setLightCapacity(setup: LightSetup, capacity: unknown): void {
-  if (typeof capacity !== 'number' || !Number.isInteger(capacity) || capacity < 1 || capacity > MAX_LIGHT_COUNT) {
+  if (typeof capacity !== 'number' || !Number.isInteger(capacity) || capacity < 1 || capacity > SCENE_LIGHT_LIMIT) {
     const shown = typeof capacity === 'number' ? String(capacity) : JSON.stringify(capacity) ?? String(capacity);
     throw new GhostlightInputError(
-      `setLightCapacity: capacity is ${shown}; expected a whole number of lights from 1 to ${MAX_LIGHT_COUNT} (MAX_LIGHT_COUNT)`,
+      `setLightCapacity: capacity is ${shown}; expected a whole number of lights from 1 to ${SCENE_LIGHT_LIMIT} (SCENE_LIGHT_LIMIT)`,
     );
   }
   (setup as { capacity: number }).capacity = capacity;
@@ -68,19 +69,27 @@ function clearSlot(setup: LightSetup, slot: number): void {
 }
 
 export function clearLightSetup(setup: LightSetup): void {
+  // Only the slots in use: a slot past count is never read, and offerLight writes a slot whole
+  // before it counts it (so a scene of few lights does not clear the whole SCENE_LIGHT_LIMIT).
+  const used = Math.max(setup.count, 0);
+  setup.position.fill(0, 0, used * 3);
+  setup.color.fill(0, 0, used * 3);
+  setup.attenuation.fill(0, 0, used * 3);
+  setup.source.fill(-1, 0, used);
+  setup.influence.fill(0, 0, used);
   setup.count = 0;
   setup.dropped = 0;
-  setup.position.fill(0);
-  setup.color.fill(0);
-  setup.attenuation.fill(0);
-  setup.source.fill(-1);
-  setup.influence.fill(0);
 }
 
+// Element by element: typed-array copyWithin costs more than these few numbers, and a scene of a
+// few hundred lights shifts slots tens of thousands of times a frame while sorting them in.
 function copySlot(setup: LightSetup, from: number, to: number): void {
-  setup.position.copyWithin(to * 3, from * 3, from * 3 + 3);
-  setup.color.copyWithin(to * 3, from * 3, from * 3 + 3);
-  setup.attenuation.copyWithin(to * 3, from * 3, from * 3 + 3);
+  const { position, color, attenuation } = setup;
+  for (let k = 0; k < 3; k++) {
+    position[to * 3 + k] = position[from * 3 + k]!;
+    color[to * 3 + k] = color[from * 3 + k]!;
+    attenuation[to * 3 + k] = attenuation[from * 3 + k]!;
+  }
   setup.source[to] = setup.source[from]!;
   setup.influence[to] = setup.influence[from]!;
 }

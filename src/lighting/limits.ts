@@ -1,8 +1,17 @@
 // The fixed sizes the shaders are compiled with, and the ranges inputs are held to so that no
 // product in the shaders can overflow float32; the one place they are written down.
 
-/** The seed's MAX_LIGHT_COUNT: the static loop end of both shader stages (emitted as a #define). */
+/**
+ * The seed's MAX_LIGHT_COUNT: the most lights one draw evaluates (the static loop end of the
+ * seed's shader stages, emitted as a #define, and the largest light-count variant).
+ */
 export const MAX_LIGHT_COUNT = 8;
+
+/**
+ * The most lights a scene holds at once (the LightSetup's size): each object evaluates at most
+ * MAX_LIGHT_COUNT of them, those that reach it most strongly (render/lightSelection.ts).
+ */
+export const SCENE_LIGHT_LIMIT = 256;
 
 /** Largest finite float32; a value rounds to Infinity once uploaded when Math.fround(value) does. */
 export const FLOAT32_MAX = 3.4028234663852886e38;

@@ -1,34 +1,23 @@
-// Uploading uniforms: the scene's (once per frame, the seed's Start3DDraw) and each object's (per
-// draw). Shared by the render system and the surface probe, so both see identical inputs.
+// Uploading uniforms: the frame's (with each lit program's first draw of a frame), each object's
+// lights (when they differ from what its program holds) and each object's transform and material.
+// Shared by the render system and the surface probe, so both see identical inputs.
 
 import type { GhostlightWorld } from '../ecs/world';
 import type { LightSetup } from '../lighting/lightSetup';
 import { MAX_LIGHT_COUNT } from '../lighting/limits';
-import { ALL_LIGHTS, allLightsMask, type LightSelection } from './lightSelection';
+import { ALL_LIGHTS, type LightSelection } from './lightSelection';
 import type { LinkedProgram } from './program';
 
-/** What every lit program takes once per frame: the camera and the global ambient. */
+/**
+ * What every lit program takes once per frame: the camera and the global ambient, and for the
+ * seed's split (looped to light_count through light_index) the identity light_index, since each
+ * draw's lights arrive packed into slots 0, 1, ... (a program without light_index ignores it).
+ */
 export function uploadFrameUniforms(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld): void {
   const u = program.uniforms;
   gl.uniformMatrix4fv(u.view_projection, false, world.view.viewProjection);
   gl.uniform3fv(u.camera_position, world.view.cameraPosition);
   gl.uniform3fv(u.global_ambient, world.globalAmbient);
-}
-
-/**
- * The seed's Start3DDraw uploads for a program looped to light_count (the seed's `lit`, the surface
- * probe): the frame's uniforms and the whole LightSetup, every object evaluating every light unless
- * uploadLightSelection says otherwise.
- */
-export function uploadSceneUniforms(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld): void {
-  const u = program.uniforms;
-  const setup = world.lightSetup;
-  uploadFrameUniforms(gl, program, world);
-  // The whole arrays go up every frame (the seed's choice); slots past light_count are never read.
-  gl.uniform3fv(u.light_position, setup.position);
-  gl.uniform3fv(u.light_color, setup.color);
-  gl.uniform3fv(u.light_attenuation, setup.attenuation);
-  gl.uniform1ui(u.light_count, setup.count);
   gl.uniform1iv(u.light_index, ALL_LIGHTS);
 }
 
@@ -48,15 +37,17 @@ function pack(from: Float32Array, selection: LightSelection, into: Float32Array)
 }
 
 /**
- * For a program with light slots (one per light count): the selected lights into its slots 0 to
- * count - 1, in LightSetup order. A selection of the first `count` slots (every light, the common
- * case) goes up straight from the LightSetup, without packing.
+ * The selected lights into the program's slots 0 to count - 1, in LightSetup order, and for the
+ * seed's split its light_count. A selection of the first `count` slots (every light of a small
+ * scene, the common case) goes up straight from the LightSetup, without packing. The seed uploaded
+ * the whole LightSetup instead, which capped a scene at MAX_LIGHT_COUNT lights.
  */
 export function uploadSelectedLights(gl: WebGL2RenderingContext, program: LinkedProgram, setup: LightSetup, selection: LightSelection): void {
+  const u = program.uniforms;
+  gl.uniform1ui(u.light_count, selection.count);
   const length = selection.count * 3;
   if (length === 0) return;
-  const u = program.uniforms;
-  if (selection.mask === allLightsMask(selection.count)) {
+  if (selection.leading) {
     gl.uniform3fv(u.light_position, setup.position, 0, length);
     gl.uniform3fv(u.light_color, setup.color, 0, length);
     gl.uniform3fv(u.light_attenuation, setup.attenuation, 0, length);
@@ -111,10 +102,4 @@ export function uploadObjectMaterial(gl: WebGL2RenderingContext, program: Linked
   gl.uniform3fv(u.specular, specular);
   gl.uniform3fv(u.ambient, ambient);
   gl.uniform1ui(u.shininess, shininess);
-}
-
-/** For a program looped to light_count: which lights the next draws evaluate (light_count and light_index). */
-export function uploadLightSelection(gl: WebGL2RenderingContext, program: LinkedProgram, selection: LightSelection): void {
-  gl.uniform1ui(program.uniforms.light_count, selection.count);
-  gl.uniform1iv(program.uniforms.light_index, selection.indices);
 }

@@ -1,34 +1,46 @@
-// Which of the frame's uploaded lights each object evaluates. With a light budget below the number
-// of lights, or a cut-off, a light is judged by the most it can add anywhere on the object: its
-// brightest channel over attFactor at the object's nearest point (its bounding sphere's), the
-// same measure the LightSetup uses at the camera. The strongest `budget` lights at or above the
-// cut-off are kept, in slot order (so the shader sums them in the order the full set would).
+// Which of the scene's lights each object evaluates: at most MAX_LIGHT_COUNT (or the quality's
+// lower light budget) of the LightSetup's up to SCENE_LIGHT_LIMIT. A light is judged by the most it
+// can add anywhere on the object: its brightest channel over attFactor at the object's nearest
+// point (its bounding sphere's), the same measure the LightSetup uses at the camera. The strongest
+// `budget` lights at or above the cut-off are kept and listed in slot order (so the shader sums
+// them in the order the full set would). A light whose strength is under the cut-off has passed
+// its reach, where 1/attFactor times its brightest channel drops under the threshold: past that it
+// costs the object nothing on the GPU.
 
 import type { LightSetup } from '../lighting/lightSetup';
-import { MAX_LIGHT_COUNT } from '../lighting/limits';
+import { MAX_LIGHT_COUNT, SCENE_LIGHT_LIMIT } from '../lighting/limits';
 
 export interface LightSelection {
-  /** How many lights the object evaluates: the light_count it draws with. */
+  /** How many lights the object evaluates: the light count of the program it draws with. */
   count: number;
-  /** The slots it evaluates, ascending: its light_index. */
+  /** The LightSetup slots it evaluates, ascending; entries past `count` are 0. */
   readonly indices: Int32Array;
-  /** Bit i set when slot i is selected: one number to compare with what was uploaded last. */
-  mask: number;
+  /** Whether the selection is the first `count` slots in order (every light of a small scene). */
+  leading: boolean;
 }
 
 export function createLightSelection(): LightSelection {
-  return { count: 0, indices: new Int32Array(MAX_LIGHT_COUNT), mask: 0 };
+  return { count: 0, indices: new Int32Array(MAX_LIGHT_COUNT), leading: true };
 }
 
-/** Every slot in order: what the frame's scene uniforms upload, and what a full budget selects. */
+/** Every slot a draw can hold, in order: what the seed's light_index says when lights are packed. */
 export const ALL_LIGHTS: Readonly<Int32Array> = Int32Array.from({ length: MAX_LIGHT_COUNT }, (_, slot) => slot);
 
-export function allLightsMask(count: number): number {
-  return (1 << count) - 1;
+export function sameSelection(a: LightSelection, b: LightSelection): boolean {
+  if (a.count !== b.count) return false;
+  for (let i = 0; i < a.count; i++) if (a.indices[i] !== b.indices[i]) return false;
+  return true;
 }
 
-// Scratch for the strengths, so a selection allocates nothing.
-const strength = new Float64Array(MAX_LIGHT_COUNT);
+export function copySelection(from: LightSelection, to: LightSelection): void {
+  to.count = from.count;
+  to.indices.set(from.indices);
+  to.leading = from.leading;
+}
+
+// Scratch for the strongest lights found so far, strongest first: a selection allocates nothing.
+const keptSlot = new Int32Array(MAX_LIGHT_COUNT);
+const keptStrength = new Float64Array(MAX_LIGHT_COUNT);
 
 /**
  * The most light `slot` can add, per unit of material colour, to any point within `radius` of
@@ -48,35 +60,47 @@ export function lightStrengthAt(setup: LightSetup, slot: number, centre: ArrayLi
 export function selectLights(
   setup: LightSetup, centre: ArrayLike<number>, radius: number, budget: number, cutoff: number, out: LightSelection,
 ): LightSelection {
-  const count = setup.count;
-  if (budget >= count && cutoff <= 0) {
-    // Everything: the common case, with no strength to compute.
+  const count = Math.min(setup.count, SCENE_LIGHT_LIMIT);
+  const most = Math.min(budget, MAX_LIGHT_COUNT);
+  if (count <= most && cutoff <= 0) {
+    // Everything: the common case of a small scene, with no strength to compute.
     out.count = count;
     out.indices.set(ALL_LIGHTS);
-    out.mask = allLightsMask(count);
+    out.indices.fill(0, count);
+    out.leading = true;
     return out;
   }
-  let mask = 0;
+  // The strongest `most` at or above the cut-off, by insertion into a list of at most eight; a light
+  // as strong as one already kept goes after it, so ties keep the earlier slot.
   let kept = 0;
   for (let slot = 0; slot < count; slot++) {
-    strength[slot] = lightStrengthAt(setup, slot, centre, radius);
-    if (strength[slot]! >= cutoff && strength[slot]! > 0) {
-      mask |= 1 << slot;
-      kept++;
+    const strength = lightStrengthAt(setup, slot, centre, radius);
+    if (!(strength >= cutoff && strength > 0)) continue;
+    if (kept === most && !(strength > keptStrength[kept - 1]!)) continue;
+    let at = Math.min(kept, most - 1);
+    while (at > 0 && keptStrength[at - 1]! < strength) {
+      keptStrength[at] = keptStrength[at - 1]!;
+      keptSlot[at] = keptSlot[at - 1]!;
+      at--;
     }
+    keptStrength[at] = strength;
+    keptSlot[at] = slot;
+    if (kept < most) kept++;
   }
-  // Over budget: drop the weakest kept light until it fits (ties drop the later slot).
-  while (kept > budget) {
-    let weakest = -1;
-    for (let slot = 0; slot < count; slot++) {
-      if ((mask & (1 << slot)) !== 0 && (weakest < 0 || strength[slot]! <= strength[weakest]!)) weakest = slot;
+  // Slot order, by insertion (at most eight).
+  out.count = kept;
+  let leading = true;
+  for (let i = 0; i < kept; i++) {
+    const slot = keptSlot[i]!;
+    let at = i;
+    while (at > 0 && out.indices[at - 1]! > slot) {
+      out.indices[at] = out.indices[at - 1]!;
+      at--;
     }
-    mask &= ~(1 << weakest);
-    kept--;
+    out.indices[at] = slot;
   }
-  out.count = 0;
-  for (let slot = 0; slot < count; slot++) if ((mask & (1 << slot)) !== 0) out.indices[out.count++] = slot;
-  for (let i = out.count; i < MAX_LIGHT_COUNT; i++) out.indices[i] = 0;
-  out.mask = mask;
+  for (let i = 0; i < kept; i++) if (out.indices[i] !== i) leading = false;
+  out.indices.fill(0, kept);
+  out.leading = leading;
   return out;
 }

@@ -7,7 +7,8 @@ import { createNamedEntity, setLight, setTransformation } from '../../src/ecs/en
 import { runFrame } from '../../src/ecs/pipeline';
 import { updateLightSetupSystem } from '../../src/ecs/systems/updateLightSetup';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
-import { MAX_LIGHT_COUNT } from '../../src/lighting/limits';
+import { MAX_LIGHT_COUNT, SCENE_LIGHT_LIMIT } from '../../src/lighting/limits';
+import { setLightCapacity } from '../../src/lighting/lightSetup';
 import { GhostlightInputError } from '../../src/lighting/validate';
 import { DT } from './helpers';
 
@@ -146,6 +147,7 @@ describe('UpdateLightSetup: every frame', () => {
 
   it('measures influence from this frame’s camera position', () => {
     const world = createGhostlightWorld({ seed: 1 });
+    setLightCapacity(world.lightSetup, MAX_LIGHT_COUNT);
     const eids: number[] = [];
     // Nine equal lights on a line: which eight are kept depends only on where the camera is.
     for (let i = 0; i < 9; i++) eids.push(lamp(world, `row${i}`, [i * 2, 0, 0], [1, 1, 1], [1, 0, 1]));
@@ -159,9 +161,18 @@ describe('UpdateLightSetup: every frame', () => {
   });
 });
 
-describe('UpdateLightSetup: more lights than MAX_LIGHT_COUNT', () => {
+describe('UpdateLightSetup: more lights than the LightSetup\'s capacity (here 8)', () => {
+  it('holds every enabled light, up to SCENE_LIGHT_LIMIT, at its default capacity', () => {
+    const world = createGhostlightWorld({ seed: 1 });
+    for (let i = 0; i < 70; i++) lamp(world, `l${i}`, [i + 1, 0, 0], [1, 1, 1], [1, 0, 1]);
+    updateLightSetupSystem(world);
+    expect([world.lightSetup.count, world.lightSetup.dropped]).toEqual([70, 0]);
+    expect(world.lightSetup.capacity).toBe(SCENE_LIGHT_LIMIT);
+  });
+
   it('keeps the 8 most influential at the camera and counts the rest as dropped', () => {
     const world = createGhostlightWorld({ seed: 1 });
+    setLightCapacity(world.lightSetup, MAX_LIGHT_COUNT);
     const camera: V3 = [2, 1, -3];
     vec3.set(world.view.cameraPosition, ...camera);
     // Distances and colours chosen so that influences are all distinct; created in a scrambled order.
@@ -196,6 +207,7 @@ describe('UpdateLightSetup: more lights than MAX_LIGHT_COUNT', () => {
 
   it('drops nothing at exactly 8, one at 9, and none again once one is switched off', () => {
     const world = createGhostlightWorld({ seed: 1 });
+    setLightCapacity(world.lightSetup, MAX_LIGHT_COUNT);
     const eids: number[] = [];
     for (let i = 0; i < 9; i++) eids.push(lamp(world, `n${i}`, [i + 1, 0, 0], [1, 1, 1], [1, 0, 1], i < 8));
     updateLightSetupSystem(world);
@@ -213,6 +225,7 @@ describe('UpdateLightSetup: more lights than MAX_LIGHT_COUNT', () => {
 
   it('a bright far light beats a dim near one', () => {
     const world = createGhostlightWorld({ seed: 1 });
+    setLightCapacity(world.lightSetup, MAX_LIGHT_COUNT);
     for (let i = 0; i < 8; i++) lamp(world, `mid${i}`, [0, 0, 3], [0.5, 0.5, 0.5], [0, 0, 1]);
     const dimNear = lamp(world, 'dim-near', [0, 0, 0.5], [0.1, 0.1, 0.1], [0, 0, 1]);
     const brightFar = lamp(world, 'bright-far', [0, 0, 30], [4, 4, 4], [0, 0, 1]);

@@ -3,18 +3,17 @@
 // outside the view frustum are skipped; drawing near to far lets the depth test reject hidden
 // fragments before they are shaded.
 //
-// The lit uniforms go up with each lit program's first draw of the frame: the seed's split is one
-// program looped to light_count, told each object's lights by light_index; the other variants have
-// a program per light count, so an object is drawn by the one of its count, with its lights packed
-// into that program's slots. Either way a program is given lights only when they differ from what
-// it already holds this frame: with every object evaluating every light, once a frame.
+// The lit uniforms go up with each lit program's first draw of the frame. Each object gets the
+// lights that reach it most strongly (at most MAX_LIGHT_COUNT of the scene's), packed into slots 0,
+// 1, ... of the program it draws with: the seed's split is one program looped to light_count; the
+// other variants have a program per light count. A program is given lights only when they differ
+// from what it already holds this frame: in a scene of at most eight lights, once a frame.
 
+import { boundingSphere } from '../../render/boundingSphere';
 import { drawMesh } from '../../render/gpuMesh';
-import {
-  createMaterialCache, uploadFrameUniforms, uploadLightSelection, uploadObjectMaterial, uploadObjectTransform, uploadSceneUniforms, uploadSelectedLights,
-} from '../../render/drawUniforms';
+import { createMaterialCache, uploadFrameUniforms, uploadObjectMaterial, uploadObjectTransform, uploadSelectedLights } from '../../render/drawUniforms';
 import { createFrustumPlanes, setFrustumPlanes, sphereOutsideFrustum } from '../../render/frustum';
-import { createLightSelection, selectLights } from '../../render/lightSelection';
+import { copySelection, createLightSelection, sameSelection, selectLights } from '../../render/lightSelection';
 import { MAX_LIGHT_COUNT } from '../../lighting/limits';
 import { hasLightSlotVariants } from '../../render/shaderSources';
 import type { LinkedProgram } from '../../render/program';
@@ -23,10 +22,10 @@ import type { GhostlightWorld } from '../world';
 
 // Scratch, grown as needed and reused, so a frame allocates nothing but a sort's view.
 const selection = createLightSelection();
-// Per lit program of the frame (by light count; the seed's split uses entry 0 only): the lights it
-// holds (a selection mask, NOT_THIS_FRAME before its first draw) and its material.
-const NOT_THIS_FRAME = -1;
-const heldMask = new Int32Array(MAX_LIGHT_COUNT + 1);
+// Per lit program of the frame (by light count; the seed's split uses entry 0 only): whether it has
+// had its frame uniforms, the lights it holds, and its material.
+const framed = new Uint8Array(MAX_LIGHT_COUNT + 1);
+const held = Array.from({ length: MAX_LIGHT_COUNT + 1 }, createLightSelection);
 const materials = Array.from({ length: MAX_LIGHT_COUNT + 1 }, createMaterialCache);
 const centre = new Float64Array(3);
 const planes = createFrustumPlanes();
@@ -34,22 +33,12 @@ let visible = new Int32Array(64);
 let depthOf = new Float64Array(64);
 let radiusOf = new Float64Array(64);
 
-/** The entity's bounding sphere: its mesh's, moved and scaled like it (rotation keeps a sphere). */
-function boundingSphere(world: GhostlightWorld, eid: number): number {
-  const model = world.components.TransformationMatrix.model[eid]!;
-  const scale = world.components.Transformation.scale[eid]!;
-  centre[0] = model[12]!;
-  centre[1] = model[13]!;
-  centre[2] = model[14]!;
-  return world.meshes.radius[world.components.MeshRef.mesh[eid]!]! * Math.max(Math.abs(scale[0]!), Math.abs(scale[1]!), Math.abs(scale[2]!));
-}
-
 /** The drawables the camera can see, nearest first; their count (the entities are in `visible`). */
 function visibleNearestFirst(world: GhostlightWorld, drawables: readonly number[]): number {
   const camera = world.view.cameraPosition;
   let count = 0;
   for (const eid of drawables) {
-    const radius = boundingSphere(world, eid);
+    const radius = boundingSphere(world, eid, centre);
     if (sphereOutsideFrustum(planes, centre[0]!, centre[1]!, centre[2]!, radius)) continue;
     if (count === visible.length) visible = grow(visible, new Int32Array(count * 2));
     if (eid >= depthOf.length) {
@@ -80,7 +69,7 @@ export function renderSystem(world: GhostlightWorld): void {
 
   const { lightSetup } = world;
   const slotted = hasLightSlotVariants(renderer.lighting);
-  heldMask.fill(NOT_THIS_FRAME);
+  framed.fill(0);
   let current: LinkedProgram | null = null;
   const litCount = visibleNearestFirst(world, world.queries.litDrawables());
   for (let i = 0; i < litCount; i++) {
@@ -96,19 +85,15 @@ export function renderSystem(world: GhostlightWorld): void {
       gl.useProgram(lit.program);
       current = lit;
     }
-    if (heldMask[entry] === NOT_THIS_FRAME) {
-      if (slotted) {
-        uploadFrameUniforms(gl, lit, world);
-      } else {
-        uploadSceneUniforms(gl, lit, world);
-        heldMask[entry] = (1 << lightSetup.count) - 1;
-      }
+    const firstDraw = framed[entry] === 0;
+    if (firstDraw) {
+      uploadFrameUniforms(gl, lit, world);
+      framed[entry] = 1;
       materials[entry]!.valid = false;
     }
-    if (selection.mask !== heldMask[entry]) {
-      if (slotted) uploadSelectedLights(gl, lit, lightSetup, selection);
-      else uploadLightSelection(gl, lit, selection);
-      heldMask[entry] = selection.mask;
+    if (firstDraw || !sameSelection(selection, held[entry]!)) {
+      uploadSelectedLights(gl, lit, lightSetup, selection);
+      copySelection(selection, held[entry]!);
     }
     uploadObjectTransform(gl, lit, world, eid);
     uploadObjectMaterial(gl, lit, world, eid, materials[entry]);

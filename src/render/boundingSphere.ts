@@ -1,0 +1,15 @@
+// An entity's bounding sphere in world space: its mesh's (centred on the mesh's origin), moved and
+// scaled like the entity (a rotation keeps a sphere). Culling and light selection both judge an
+// object by it, the render system and the instruments alike.
+
+import type { GhostlightWorld } from '../ecs/world';
+
+/** Writes the centre into `centre` and returns the radius. */
+export function boundingSphere(world: GhostlightWorld, eid: number, centre: Float64Array | number[]): number {
+  const model = world.components.TransformationMatrix.model[eid]!;
+  const scale = world.components.Transformation.scale[eid]!;
+  centre[0] = model[12]!;
+  centre[1] = model[13]!;
+  centre[2] = model[14]!;
+  return world.meshes.radius[world.components.MeshRef.mesh[eid]!]! * Math.max(Math.abs(scale[0]!), Math.abs(scale[1]!), Math.abs(scale[2]!));
+}
