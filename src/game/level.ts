@@ -1,7 +1,7 @@
 // A level: the maze grid parsed from a text file in public/levels/ (format: public/levels/README.md),
 // and the parser that refuses any file the game could not play, saying where and why.
 
-import { MAX_LIGHT_COUNT } from '../lighting/limits';
+import { SCENE_LIGHT_LIMIT } from '../lighting/limits';
 import { GhostlightInputError } from '../lighting/validate';
 import { isWalkable, tileAt } from './levelGrid';
 
@@ -20,6 +20,11 @@ export interface LevelSettings {
   frightenedSeconds: number;
   /** How many ghost lights the GhostSystem lets shine at once. */
   ghostLights: number;
+  /**
+   * The d² term of each lamp's attenuation (lamp-falloff): (falloff, 0.25, 1). Higher is a shorter
+   * reach, for levels with many lamps, each of which then lights only the corridor it stands in.
+   */
+  lampFalloff: number;
 }
 
 export interface Level {
@@ -61,6 +66,7 @@ export const DEFAULT_LEVEL_SETTINGS: Readonly<LevelSettings> = Object.freeze({
   ghostSpeed: 3.2,
   frightenedSeconds: 6,
   ghostLights: 2,
+  lampFalloff: 0.3,
 });
 
 export class LevelError extends GhostlightInputError {
@@ -100,6 +106,7 @@ const NUMBER_KEYS: Readonly<Record<string, NumberKey>> = {
   'ghost-speed': { field: 'ghostSpeed', min: 1, max: 12, whole: false, meaning: 'tiles per second' },
   'frightened-seconds': { field: 'frightenedSeconds', min: 0, max: 30, whole: false, meaning: 'seconds' },
   'ghost-lights': { field: 'ghostLights', min: 0, max: 4, whole: true, meaning: 'ghost lights shining at once' },
+  'lamp-falloff': { field: 'lampFalloff', min: 0, max: 100, whole: false, meaning: "the d² term of a lamp's attenuation" },
 };
 const KEYS = ['name', ...Object.keys(NUMBER_KEYS)];
 /** Longest name: enough for a title, short enough to show on one line. */
@@ -224,7 +231,7 @@ export function parseLevel(text: string, file: string): Level {
   if (ghostStarts.length === 0) fail(first.number, 1, `no ghost house; expected 1 to ${MAX_GHOSTS} G tiles (one ghost starts on each)`);
   if (pelletCount === 0) fail(first.number, 1, 'no pellets; expected at least one . for the player to eat');
 
-  const lightBudget = MAX_LIGHT_COUNT - PLAYER_LIGHT_COUNT - settings.ghostLights;
+  const lightBudget = SCENE_LIGHT_LIMIT - PLAYER_LIGHT_COUNT - settings.ghostLights;
   const lamps = lampCells.map((cell, index) => {
     if (index === lightBudget) {
       fail(
@@ -232,7 +239,7 @@ export function parseLevel(text: string, file: string): Level {
         cell.column + 1,
         `lamp ${index + 1} is over the light budget: ${PLAYER_LIGHT_COUNT} player light + ${settings.ghostLights} ghost lights + ` +
           `${lampCells.length} lamps = ${PLAYER_LIGHT_COUNT + settings.ghostLights + lampCells.length}; expected at most ` +
-          `${MAX_LIGHT_COUNT} lights (MAX_LIGHT_COUNT), so at most ${lightBudget} lamps with ghost-lights: ${settings.ghostLights}`,
+          `${SCENE_LIGHT_LIMIT} lights (SCENE_LIGHT_LIMIT), so at most ${lightBudget} lamps with ghost-lights: ${settings.ghostLights}`,
       );
     }
     // North, east, south, west: the order the format promises.

@@ -9,7 +9,7 @@ import { PLAYER_LIGHT } from '../scene/room';
 import { sphereGeometry } from '../render/geometry';
 import { createMazeGrid, tileCentreX, tileCentreZ, type MazeGrid } from './grid';
 import type { Level } from './level';
-import { floorGeometry, wallGeometry } from './mazeGeometry';
+import { mazeChunks } from './mazeGeometry';
 
 export const PLAYER_HEIGHT = 0.7;
 export const PLAYER_RADIUS = 0.25;
@@ -25,7 +25,9 @@ const PELLET_MATERIAL = { diffuse: [0.95, 0.85, 0.55] as Vec3, specular: [0.6, 0
 const POWER_EMISSION: Vec3 = [0.55, 0.95, 1];
 const PLAYER_EMISSION: Vec3 = [0.55, 0.3, 1];
 const LAMP_EMISSION: Vec3 = [1, 0.8, 0.5];
-export const LAMP_LIGHT = { color: [0.9, 0.62, 0.35] as Vec3, attenuation: [0.3, 0.25, 1] as Vec3 };
+export const LAMP_COLOR: Vec3 = [0.9, 0.62, 0.35];
+/** A lamp's attenuation: the level's lamp-falloff as the d² term (0.3 unless the header says). */
+export const lampAttenuation = (falloff: number): Vec3 => [falloff, 0.25, 1];
 export const GHOST_LIGHT_ATTENUATION: Vec3 = [0.25, 0.3, 1];
 
 /** The ghosts' light colours, in house order; more ghosts than colours reuse them. */
@@ -53,8 +55,9 @@ export function mazeScene(level: Level, grid: MazeGrid = createMazeGrid(level)):
   const at = (column: number, row: number, height: number): Vec3 => [tileCentreX(grid, column), height, tileCentreZ(grid, row)];
   const pellet = pelletGeometry();
   const entities: EntityDescription[] = [
-    { name: 'maze-walls', mesh: wallGeometry(grid), position: [0, 0, 0], material: WALL_MATERIAL },
-    { name: 'maze-floor', mesh: floorGeometry(grid), position: [0, 0, 0], material: FLOOR_MATERIAL },
+    ...mazeChunks(grid).map(({ name, mesh, position }): EntityDescription => ({
+      name, mesh, position, material: name.startsWith('maze-walls') ? WALL_MATERIAL : FLOOR_MATERIAL,
+    })),
   ];
   level.tiles.forEach((tile, index) => {
     const column = index % level.width;
@@ -65,13 +68,14 @@ export function mazeScene(level: Level, grid: MazeGrid = createMazeGrid(level)):
       entities.push({ name: pickupName(column, row), mesh: 'sphere', position: at(column, row, PELLET_HEIGHT + 0.05), scale: 0.2, emissive: POWER_EMISSION });
     }
   });
+  const lampLight = { color: LAMP_COLOR, attenuation: lampAttenuation(level.settings.lampFalloff) };
   level.lamps.forEach(({ cell, facing }, index) => {
     // On the wall's face toward the open cell, a little out from it, so it lights the corridor.
     const wall = at(cell.column, cell.row, LAMP_HEIGHT);
     const open = at(facing.column, facing.row, LAMP_HEIGHT);
     const reach = 0.5 + 0.08;
     const position: Vec3 = [wall[0] + (open[0] - wall[0]) * reach, LAMP_HEIGHT, wall[2] + (open[2] - wall[2]) * reach];
-    entities.push({ name: `lamp-${index + 1}`, mesh: 'sphere', position, scale: 0.08, emissive: LAMP_EMISSION, light: LAMP_LIGHT });
+    entities.push({ name: `lamp-${index + 1}`, mesh: 'sphere', position, scale: 0.08, emissive: LAMP_EMISSION, light: lampLight });
   });
   level.ghostStarts.forEach((cell, index) => {
     entities.push({

@@ -82,7 +82,7 @@ describe('the bundled levels', () => {
     for (const level of parsed) expect(level.settings.ghostSpeed).toBeLessThan(level.settings.playerSpeed);
   });
 
-  it('fit the light budget, with a power orb near each corner', () => {
+  it('fit in one draw\'s lights (so every object gets all of them), with a power orb near each corner', () => {
     for (const level of parsed) {
       expect(PLAYER_LIGHT_COUNT + level.lamps.length + level.settings.ghostLights).toBeLessThanOrEqual(MAX_LIGHT_COUNT);
       expect(level.powerCount).toBe(4);
@@ -148,7 +148,7 @@ describe('a level that parses', () => {
       powerCount: 0,
       settings: { ...DEFAULT_LEVEL_SETTINGS },
     });
-    expect(DEFAULT_LEVEL_SETTINGS).toEqual({ playerSpeed: 4, ghostSpeed: 3.2, frightenedSeconds: 6, ghostLights: 2 });
+    expect(DEFAULT_LEVEL_SETTINGS).toEqual({ playerSpeed: 4, ghostSpeed: 3.2, frightenedSeconds: 6, ghostLights: 2, lampFalloff: 0.3 });
   });
 
   it("is the README's example, so the documentation cannot drift from the parser", () => {
@@ -169,13 +169,14 @@ describe('a level that parses', () => {
       'ghost-speed: 12',
       'frightened-seconds: 0',
       'ghost-lights: 4',
+      'lamp-falloff: 2.5',
       '---',
       '',
       SMALLEST,
     );
     const level = parseLevel(text, FILE);
     expect(level.name).toBe('The Crypt');
-    expect(level.settings).toEqual({ playerSpeed: 5.5, ghostSpeed: 12, frightenedSeconds: 0, ghostLights: 4 });
+    expect(level.settings).toEqual({ playerSpeed: 5.5, ghostSpeed: 12, frightenedSeconds: 0, ghostLights: 4, lampFalloff: 2.5 });
     expect(level.height).toBe(3);
   });
 
@@ -347,15 +348,24 @@ describe('a bad level file is refused with its exact message', () => {
     expect(messageOf(lines('#P.G#', '#####'))).toBe('levels/bad.txt:2:1: the maze is 2 rows high; expected 3 to 40 rows');
   });
 
-  it('more lamps than the light budget leaves, pointing at the first lamp over it', () => {
-    expect(messageOf(lines('#LLLLLL#', '#P.G...#', '########'))).toBe(
-      'levels/bad.txt:1:7: lamp 6 is over the light budget: 1 player light + 2 ghost lights + 6 lamps = 9; ' +
-        'expected at most 8 lights (MAX_LIGHT_COUNT), so at most 5 lamps with ghost-lights: 2',
+  it('more lamps than the scene\'s light limit leaves, pointing at the first lamp over it', () => {
+    // 40 wide: seven rows of 37 lamps, each between two open corridors (joined at the east end),
+    // 259 lamps in all.
+    const lampRow = `#${'L'.repeat(37)}.#`;
+    const open = `#${'.'.repeat(38)}#`;
+    const grid = ['#'.repeat(40), lampRow, `#P.G${'.'.repeat(35)}#`];
+    for (let k = 1; k < 7; k++) grid.push(lampRow, open);
+    grid.push('#'.repeat(40));
+    // 1 + 2 + 253 = 256: lamp 254, the 32nd of the seventh lamp row (file line 14), is the first over.
+    expect(messageOf(lines(...grid))).toBe(
+      'levels/bad.txt:14:33: lamp 254 is over the light budget: 1 player light + 2 ghost lights + 259 lamps = 262; ' +
+        'expected at most 256 lights (SCENE_LIGHT_LIMIT), so at most 253 lamps with ghost-lights: 2',
     );
-    expect(messageOf(lines('ghost-lights: 4', '---', '#LLLL#', '#P.G.#', '######'))).toBe(
-      'levels/bad.txt:3:5: lamp 4 is over the light budget: 1 player light + 4 ghost lights + 4 lamps = 9; ' +
-        'expected at most 8 lights (MAX_LIGHT_COUNT), so at most 3 lamps with ghost-lights: 4',
-    );
+  });
+
+  it('takes more lamps than one draw can evaluate: 64, with 8 ghosts (e2e/levels/sixtyFourLamps.txt)', () => {
+    const level = parseLevel(readFileSync(new URL('../../e2e/levels/sixtyFourLamps.txt', import.meta.url), 'utf8'), 'e2e/levels/sixtyFourLamps.txt');
+    expect([level.lamps.length, level.ghostStarts.length, level.settings.ghostLights, level.settings.lampFalloff]).toEqual([64, 8, 2, 8]);
   });
 
   it('a lamp with no open neighbour', () => {
@@ -387,7 +397,7 @@ describe('a bad level file is refused with its exact message', () => {
 
     it('an unknown key', () => {
       expect(messageOf(withHeader('name: A', '  speed: 4'))).toBe(
-        'levels/bad.txt:2:3: unknown key "speed"; expected one of name, player-speed, ghost-speed, frightened-seconds, ghost-lights',
+        'levels/bad.txt:2:3: unknown key "speed"; expected one of name, player-speed, ghost-speed, frightened-seconds, ghost-lights, lamp-falloff',
       );
     });
 
