@@ -44,8 +44,18 @@ export const kindAt = (probe: SurfaceProbeReadback, pixel: number): number => pr
 
 export const entityAt = (probe: SurfaceProbeReadback, pixel: number): number => probe.toCameraAndEntity[pixel * 4 + 3]!;
 
+/**
+ * Which lights the reference sums: every light of the scene (so that a light budget, a cut-off or
+ * a light left out of an object's selection shows as error), or with `selected` only the lights
+ * each entity was given (inputs.selections), which holds the shading of those lights to the
+ * reference while the lights dropped are measured apart.
+ */
+export interface ReferenceOptions {
+  selected?: boolean;
+}
+
 /** The reference's unclamped intensity where a lit object was drawn; null elsewhere. */
-export function referenceAt(probe: SurfaceProbeReadback, inputs: ShadingInputsReadback, pixel: number): Vec3 | null {
+export function referenceAt(probe: SurfaceProbeReadback, inputs: ShadingInputsReadback, pixel: number, options: ReferenceOptions = {}): Vec3 | null {
   if (kindAt(probe, pixel) !== PROBE_KIND.lit) return null;
   const entity = entityAt(probe, pixel);
   const material = inputs.materials[entity];
@@ -53,10 +63,19 @@ export function referenceAt(probe: SurfaceProbeReadback, inputs: ShadingInputsRe
   if (probe.toLight.length !== inputs.lights.length) {
     throw new Error(`probe read ${probe.toLight.length} to_light slots for ${inputs.lights.length} uploaded lights`);
   }
+  let slots: readonly number[] | undefined;
+  if (options.selected) {
+    slots = inputs.selections[entity];
+    if (!slots) throw new Error(`no light selection for entity ${entity} in the shading inputs`);
+  }
+  const shaded = slots ?? inputs.lights.map((_, slot) => slot);
   return shadeFragment({
     normal: vectorAt(probe.normal, pixel),
     toCamera: vectorAt(probe.toCameraAndEntity, pixel),
-    lights: inputs.lights.map((light, slot) => ({ toLight: vectorAt(probe.toLight[slot]!, pixel), color: light.color, attenuation: light.attenuation })),
+    lights: shaded.map((slot) => {
+      const light = inputs.lights[slot]!;
+      return { toLight: vectorAt(probe.toLight[slot]!, pixel), color: light.color, attenuation: light.attenuation };
+    }),
     material,
     globalAmbient: inputs.globalAmbient,
   });
@@ -73,13 +92,13 @@ export function unlitColorAt(probe: SurfaceProbeReadback, inputs: ShadingInputsR
 }
 
 /** The float64 reference of a whole frame: lit pixels shaded, emitters and background their colours. */
-export function referenceImage(probe: SurfaceProbeReadback, inputs: ShadingInputsReadback): ReferenceImage {
+export function referenceImage(probe: SurfaceProbeReadback, inputs: ShadingInputsReadback, options: ReferenceOptions = {}): ReferenceImage {
   const pixels = probe.width * probe.height;
   const rgb = new Float64Array(pixels * 3);
   const kind = new Uint8Array(pixels);
   for (let pixel = 0; pixel < pixels; pixel++) {
     kind[pixel] = kindAt(probe, pixel);
-    const colour = referenceAt(probe, inputs, pixel) ?? unlitColorAt(probe, inputs, pixel);
+    const colour = referenceAt(probe, inputs, pixel, options) ?? unlitColorAt(probe, inputs, pixel);
     rgb[pixel * 3] = colour[0];
     rgb[pixel * 3 + 1] = colour[1];
     rgb[pixel * 3 + 2] = colour[2];

@@ -7,7 +7,7 @@ import { expect } from '@playwright/test';
 import { safeLength, toDisplayByte, type Vec3 } from '../../src/lighting/model';
 import { PROBE_KIND } from '../../src/app/probeLabels';
 import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/app/instruments';
-import { entityAt, kindAt, referenceAt, unlitColorAt, vectorAt } from './errorMeasure';
+import { entityAt, kindAt, referenceAt, unlitColorAt, vectorAt, type ReferenceOptions } from './errorMeasure';
 
 // The per-pixel reference lives in errorMeasure.ts (free of Playwright, so Node scripts share it);
 // re-exported here for the tests that import it from this file.
@@ -55,7 +55,9 @@ export function worstVertexStageError(probe: SurfaceProbeReadback, inputs: Shadi
   return worst;
 }
 
-export function compareToReference(frame: PixelReadback, probe: SurfaceProbeReadback, inputs: ShadingInputsReadback): PixelComparison {
+export function compareToReference(
+  frame: PixelReadback, probe: SurfaceProbeReadback, inputs: ShadingInputsReadback, options: ReferenceOptions = {},
+): PixelComparison {
   if (frame.width !== probe.width || frame.height !== probe.height) {
     throw new Error(`frame ${frame.width}×${frame.height} and probe ${probe.width}×${probe.height} differ in size`);
   }
@@ -69,7 +71,7 @@ export function compareToReference(frame: PixelReadback, probe: SurfaceProbeRead
   let unlitCompared = 0;
   let unlitWorst = 0;
   for (let pixel = 0; pixel < pixels; pixel++) {
-    const intensity = referenceAt(probe, inputs, pixel);
+    const intensity = referenceAt(probe, inputs, pixel, options);
     if (!intensity) {
       const expected = unlitColorAt(probe, inputs, pixel);
       unlitCompared++;

@@ -111,6 +111,7 @@ describe('referenceImage', () => {
     clearColor: [0.01, 0.02, 0.03],
     transformations: {},
     droppedLights: 0,
+    selections: { 5: [0] },
   };
   const probe: SurfaceProbeReadback = {
     width: 3,
@@ -149,6 +150,17 @@ describe('referenceImage', () => {
     // The blue channel has no ambient: two identical lights give exactly twice one.
     expect(referenceImage(twoSlots, twoLights).rgb[2]).toBeCloseTo(2 * one, 14);
     expect(() => referenceImage(probe, twoLights)).toThrow('probe read 1 to_light slots for 2 uploaded lights');
+  });
+
+  it('with `selected`, sums only the lights the entity was given, so a dropped light is not error', () => {
+    const twoLights: ShadingInputsReadback = { ...inputs, lights: [...inputs.lights, { position: [0, 0, 2], color: [1, 1, 1], attenuation: [1, 0, 1] }] };
+    const twoSlots: SurfaceProbeReadback = { ...probe, toLight: [probe.toLight[0]!, probe.toLight[0]!] };
+    const one = referenceImage(probe, inputs).rgb[2]!;
+    const onlyTheFirst = { ...twoLights, selections: { 5: [0] } };
+    expect(referenceImage(twoSlots, onlyTheFirst, { selected: true }).rgb[2]).toBeCloseTo(one, 14);
+    // Without `selected` every light counts, the dropped one as error.
+    expect(referenceImage(twoSlots, onlyTheFirst).rgb[2]).toBeCloseTo(2 * one, 14);
+    expect(() => referenceImage(twoSlots, { ...twoLights, selections: {} }, { selected: true })).toThrow('no light selection for entity 5');
   });
 
   it('measures a frame of its display bytes as exact', () => {
