@@ -70,7 +70,8 @@ export function runFrame(world: GhostlightWorld, delta: number, steps: readonly 
   refuseIfStopped(world);
   world.time.delta = delta;
   try {
-    for (const step of steps) step.run(world);
+    // Indexed, not for…of: the frame loop allocates no iterator.
+    for (let i = 0; i < steps.length; i++) steps[i]!.run(world);
   } catch (error) {
     world.failure = error instanceof Error ? error : new Error(String(error));
     throw error;

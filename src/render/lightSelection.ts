@@ -48,7 +48,12 @@ const keptStrength = new Float64Array(MAX_LIGHT_COUNT);
  */
 export function lightStrengthAt(setup: LightSetup, slot: number, centre: ArrayLike<number>, radius: number): number {
   const p = setup.position;
-  const distance = Math.hypot(p[slot * 3]! - centre[0]!, p[slot * 3 + 1]! - centre[1]!, p[slot * 3 + 2]! - centre[2]!);
+  const dx = p[slot * 3]! - centre[0]!;
+  const dy = p[slot * 3 + 1]! - centre[1]!;
+  const dz = p[slot * 3 + 2]! - centre[2]!;
+  // Not Math.hypot, which allocates for its arguments on every call (V8); coordinates are within
+  // ±1e20, so the squares stay far inside float64.
+  const distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
   const c = setup.color;
   const brightest = Math.max(c[slot * 3]!, c[slot * 3 + 1]!, c[slot * 3 + 2]!);
   const a = setup.attenuation;

@@ -131,7 +131,10 @@ function closestApproach(p0: vec3, p1: vec3, g0: vec3, g1: vec3): number {
   const dz = bz - az;
   const lengthSquared = dx * dx + dz * dz;
   const t = lengthSquared > 0 ? Math.min(1, Math.max(0, -(ax * dx + az * dz) / lengthSquared)) : 0;
-  return Math.hypot(ax + dx * t, az + dz * t);
+  const x = ax + dx * t;
+  const z = az + dz * t;
+  // Not Math.hypot, which allocates for its arguments on every call (V8).
+  return Math.sqrt(x * x + z * z);
 }
 
 function checkGhostContacts(world: GhostlightWorld, maze: Maze): void {

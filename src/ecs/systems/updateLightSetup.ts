@@ -27,7 +27,12 @@ export function updateLightSetupSystem(world: GhostlightWorld): void {
     const position = Transformation.position[eid]!;
     const color = Light.color[eid]!;
     const attenuation = Light.attenuation[eid]!;
-    const d = Math.hypot(position[0]! - camera[0]!, position[1]! - camera[1]!, position[2]! - camera[2]!);
+    const dx = position[0]! - camera[0]!;
+    const dy = position[1]! - camera[1]!;
+    const dz = position[2]! - camera[2]!;
+    // Not Math.hypot, which allocates for its arguments on every call (V8); coordinates are within
+    // ±1e20, so the squares stay far inside float64.
+    const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
     const influence = Math.max(color[0]!, color[1]!, color[2]!) / attFactor(attenuation, d);
     offerLight(setup, eid, influence, position, color, attenuation);
   }
