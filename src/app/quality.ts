@@ -54,7 +54,7 @@ export const QUALITY_NAMES: readonly QualityName[] = ['low', 'medium', 'high'];
 /**
  * Chosen from the Pareto fronts of bench/results/speed-accuracy.md (100 frames a point, 6 groups):
  * fully per-fragment lighting at full resolution is on every front, at 1/255 worst error (the
- * seed's split is as accurate and 1.5 to 2 times slower, its 26 interpolated floats a vertex
+ * seed's split is as accurate and 1.4 to 1.9 times slower, its 26 interpolated floats a vertex
  * costing more than forming to_light per fragment); at 75 % it is on four of the six fronts; at
  * 50 % it is on two, and at most 0.3 ms off the fastest row in a third. Gouraud at 50 % with 4
  * lights, the previous low, was on none: on the benchmark's object-heavy scene its vertex work
@@ -68,7 +68,7 @@ export const QUALITY_PRESETS: Readonly<Record<QualityName, Readonly<RenderQualit
 
 /**
  * The quality a game or an embed starts with when none is asked for or saved: the one preset within
- * 1/255 of the float64 reference (a smaller buffer, upscaled, is up to 200/255 off at edges).
+ * 1/255 of the float64 reference (a smaller buffer, upscaled, is up to 219/255 off at edges).
  */
 export const DEFAULT_QUALITY: QualityName = 'high';
 

@@ -24,6 +24,12 @@ export interface Renderer {
   /** Which lit variant the draw systems use (set through useLitVariant, which builds it first). */
   readonly lighting: LightingMode;
   readonly precision: FragmentPrecision;
+  /**
+   * The lit programs of that variant by the number of lights a draw evaluates (0 to
+   * MAX_LIGHT_COUNT; the seed's split is the same program at every count), looked up per draw
+   * without building a name.
+   */
+  readonly litBySlots: readonly LinkedProgram[];
   /** Lights each object evaluates at most, and the contribution below which one is skipped (lightSelection.ts). */
   lightBudget: number;
   lightCutoff: number;
@@ -90,7 +96,7 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
     throw error;
   }
   const renderer: Renderer = {
-    gl, canvas, programs, lighting: 'split', precision: 'highp', lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0,
+    gl, canvas, programs, lighting: 'split', precision: 'highp', litBySlots: [], lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0,
     meshes: [], meshLibrary: null, target: null, checkErrors: options.checkErrors,
   };
   try {
@@ -132,7 +138,9 @@ export function useLitVariant(renderer: Renderer, lighting: LightingMode, precis
     }
     throw error;
   }
-  Object.assign(renderer, { lighting, precision });
+  const bySlots = names.map((name) => programs[name]!);
+  const litBySlots = Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => bySlots[Math.min(slots, bySlots.length - 1)]!);
+  Object.assign(renderer, { lighting, precision, litBySlots });
 }
 
 /**
@@ -140,7 +148,7 @@ export function useLitVariant(renderer: Renderer, lighting: LightingMode, precis
  * the seed's split, its one program whatever the count.
  */
 export function litProgram(renderer: Renderer, slots: number): LinkedProgram {
-  return renderer.programs[litProgramName(renderer.lighting, renderer.precision, slots)]!;
+  return renderer.litBySlots[slots]!;
 }
 
 /** Uploads geometry added to the library since the last call (normally only at scene start). */

@@ -42,8 +42,10 @@ import type { FragmentPrecision, LightingMode } from '../app/quality';
  * The lit programs. 'lit' is the seed's (split, highp, looped to the uniform light_count). The Gouraud
  * and fully per-fragment variants come in one program per number of lights an object evaluates
  * ("litPerFragment.3": three), their sum unrolled with constant indices: on SwiftShader a loop with a
- * run-time end, and an array read through a run-time index, cost every pixel of a quad the slow way
- * (a loop to light_count through light_index measured 1.15 to 1.2 times the unrolled sum's frame time).
+ * run-time end, and an array read through a run-time index, cost more. In a one-off side-by-side
+ * run before the change (640x480, 1,000 objects, against three.js in the same run, 3 runs each;
+ * the looped form no longer exists to benchmark), the loop to light_count through light_index gave
+ * 1.07 to 1.19 times three.js's frame, the unrolled sum 0.83 to 0.90.
  */
 export type LitProgramName = `${'lit'}${'' | '.mediump'}` | `${'litPerVertex' | 'litPerFragment'}${'' | '.mediump'}.${number}`;
 export type ProgramName = LitProgramName | 'emissive' | 'surfaceProbe';

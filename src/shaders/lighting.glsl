@@ -6,8 +6,8 @@
 // NaN (the emulated study in tests/lighting/emulatedPrecision.test.ts shows where). The [0, 1]
 // terms (lambert, phong, the material products) are what mediump is allowed to round.
 
-// Written for SwiftShader, where every operation costs the same on every pixel of a quad: no
-// branch (a branch runs both ways there; a select picks between two values already computed), one
+// Written for SwiftShader, which shades a quad's pixels together: no branch (pixels that disagree
+// make it run both ways; a select picks between two values already computed), one
 // reciprocal for a division that repeats, and to_light's length and direction from one scaling.
 
 // The largest |component| of v: dividing by it keeps every square in [0, 3], so d² never overflows

@@ -22,16 +22,16 @@ import type { GhostlightWorld } from '../world';
 
 // Scratch, grown as needed and reused, so a frame allocates nothing but a sort's view.
 const selection = createLightSelection();
-// Per lit program of the frame (by light count; the seed's split uses entry 0 only): whether it has
-// had its frame uniforms, the lights it holds, and its material.
-const framed = new Uint8Array(MAX_LIGHT_COUNT + 1);
+// Per lit program of the frame (by light count; the seed's split uses entry 0 only): the lights it
+// holds (count NOT_THIS_FRAME until its first draw of the frame, which also uploads the frame's
+// uniforms), and its material.
+const NOT_THIS_FRAME = -1;
 const held = Array.from({ length: MAX_LIGHT_COUNT + 1 }, createLightSelection);
 const materials = Array.from({ length: MAX_LIGHT_COUNT + 1 }, createMaterialCache);
 const centre = new Float64Array(3);
 const planes = createFrustumPlanes();
 let visible = new Int32Array(64);
 let depthOf = new Float64Array(64);
-let radiusOf = new Float64Array(64);
 
 /** The drawables the camera can see, nearest first; their count (the entities are in `visible`). */
 function visibleNearestFirst(world: GhostlightWorld, drawables: readonly number[]): number {
@@ -41,13 +41,9 @@ function visibleNearestFirst(world: GhostlightWorld, drawables: readonly number[
     const radius = boundingSphere(world, eid, centre);
     if (sphereOutsideFrustum(planes, centre[0]!, centre[1]!, centre[2]!, radius)) continue;
     if (count === visible.length) visible = grow(visible, new Int32Array(count * 2));
-    if (eid >= depthOf.length) {
-      depthOf = grow(depthOf, new Float64Array(Math.max(eid + 1, depthOf.length * 2)));
-      radiusOf = grow(radiusOf, new Float64Array(depthOf.length));
-    }
+    if (eid >= depthOf.length) depthOf = grow(depthOf, new Float64Array(Math.max(eid + 1, depthOf.length * 2)));
     visible[count++] = eid;
     depthOf[eid] = (centre[0]! - camera[0]!) ** 2 + (centre[1]! - camera[1]!) ** 2 + (centre[2]! - camera[2]!) ** 2;
-    radiusOf[eid] = radius;
   }
   visible.subarray(0, count).sort(byDepth);
   return count;
@@ -69,29 +65,26 @@ export function renderSystem(world: GhostlightWorld): void {
 
   const { lightSetup } = world;
   const slotted = hasLightSlotVariants(renderer.lighting);
-  framed.fill(0);
+  for (let entry = 0; entry < held.length; entry++) held[entry]!.count = NOT_THIS_FRAME;
   let current: LinkedProgram | null = null;
   const litCount = visibleNearestFirst(world, world.queries.litDrawables());
   for (let i = 0; i < litCount; i++) {
     const eid = visible[i]!;
-    const model = TransformationMatrix.model[eid]!;
-    centre[0] = model[12]!;
-    centre[1] = model[13]!;
-    centre[2] = model[14]!;
-    selectLights(lightSetup, centre, radiusOf[eid]!, renderer.lightBudget, renderer.lightCutoff, selection);
+    // The same sphere culling judged it by (recomputed: a few reads, cheaper than keeping it per entity).
+    const radius = boundingSphere(world, eid, centre);
+    selectLights(lightSetup, centre, radius, renderer.lightBudget, renderer.lightCutoff, selection);
     const entry = slotted ? selection.count : 0;
     const lit = litProgram(renderer, selection.count);
     if (lit !== current) {
       gl.useProgram(lit.program);
       current = lit;
     }
-    const firstDraw = framed[entry] === 0;
-    if (firstDraw) {
+    if (held[entry]!.count === NOT_THIS_FRAME) {
       uploadFrameUniforms(gl, lit, world);
-      framed[entry] = 1;
       materials[entry]!.valid = false;
     }
-    if (firstDraw || !sameSelection(selection, held[entry]!)) {
+    // A held count of NOT_THIS_FRAME matches no selection, so the first draw uploads its lights.
+    if (!sameSelection(selection, held[entry]!)) {
       uploadSelectedLights(gl, lit, lightSetup, selection);
       copySelection(selection, held[entry]!);
     }
