@@ -44,6 +44,17 @@ export interface Renderer {
    * it is on in deterministic (test) mode and off for play.
    */
   checkErrors: boolean;
+  /** What the last frame drew: filled by the render system, read by the benchmarks and tests. */
+  readonly frameStats: FrameStats;
+}
+
+export interface FrameStats {
+  /** draw calls, lit and emissive */
+  drawCalls: number;
+  /** objects drawn (after culling), lit and emissive */
+  objectsDrawn: number;
+  /** lights evaluated, summed over the lit objects drawn (each object's selected lights) */
+  lightsEvaluated: number;
 }
 
 export interface RendererOptions {
@@ -98,6 +109,7 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
   const renderer: Renderer = {
     gl, canvas, programs, lighting: 'split', precision: 'highp', litBySlots: [], lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0,
     meshes: [], meshLibrary: null, target: null, checkErrors: options.checkErrors,
+    frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0 },
   };
   try {
     useLitVariant(renderer, options.lighting ?? 'split', options.precision ?? 'highp');

@@ -65,14 +65,19 @@ export function renderSystem(world: GhostlightWorld): void {
 
   const { lightSetup } = world;
   const slotted = hasLightSlotVariants(renderer.lighting);
+  const stats = renderer.frameStats;
   for (let entry = 0; entry < held.length; entry++) held[entry]!.count = NOT_THIS_FRAME;
   let current: LinkedProgram | null = null;
   const litCount = visibleNearestFirst(world, world.queries.litDrawables());
+  stats.drawCalls = litCount;
+  stats.objectsDrawn = litCount;
+  stats.lightsEvaluated = 0;
   for (let i = 0; i < litCount; i++) {
     const eid = visible[i]!;
     // The same sphere culling judged it by (recomputed: a few reads, cheaper than keeping it per entity).
     const radius = boundingSphere(world, eid, centre);
     selectLights(lightSetup, centre, radius, renderer.lightBudget, renderer.lightCutoff, selection);
+    stats.lightsEvaluated += selection.count;
     const entry = slotted ? selection.count : 0;
     const lit = litProgram(renderer, selection.count);
     if (lit !== current) {
@@ -94,6 +99,8 @@ export function renderSystem(world: GhostlightWorld): void {
   }
 
   const emitterCount = visibleNearestFirst(world, world.queries.emissiveDrawables());
+  stats.drawCalls += emitterCount;
+  stats.objectsDrawn += emitterCount;
   if (emitterCount === 0) return;
   const emissive = programs.emissive;
   gl.useProgram(emissive.program);
