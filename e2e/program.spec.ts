@@ -3,6 +3,7 @@
 
 import { expect, test } from '@playwright/test';
 import { openGhostlight } from './support/ghostlightPage';
+import { FRAME_BLOCK_OFFSETS } from '../src/render/frameBlock';
 
 test("the lit program exposes the seed's nine uniforms with their types", async ({ page }) => {
   const ghostlight = await openGhostlight(page);
@@ -36,43 +37,67 @@ test("the lit program exposes the seed's nine uniforms with their types", async 
   await ghostlight.expectClean();
 });
 
-test('the starting quality\'s variant is built at start-up, one program per light count, each with its uniforms active', async ({ page }) => {
+test("the starting quality's variant is built at start-up, one instanced program per light count, each reading all its inputs", async ({ page }) => {
   const ghostlight = await openGhostlight(page);
-  const { seed, variants } = await page.evaluate(() => {
+  const { variants, frameOffsets, frameSize } = await page.evaluate(() => {
     const renderer = window.ghostlight!.world.renderer!;
     const gl = renderer.gl;
-    const activeUniforms = (program: WebGLProgram): Record<string, number> => {
-      const active: Record<string, number> = {};
-      for (let i = 0; i < gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS); i++) {
-        const info = gl.getActiveUniform(program, i)!;
-        active[info.name.replace('[0]', '')] = info.size;
+    const types: Record<number, string> = { [gl.FLOAT_VEC3]: 'vec3', [gl.FLOAT_VEC4]: 'vec4', [gl.UNSIGNED_INT]: 'uint', [gl.FLOAT_MAT4]: 'mat4', [gl.FLOAT_MAT3]: 'mat3' };
+    // An array's name ends in [0], even an array of one.
+    const typed = (info: WebGLActiveInfo): string => `${types[info.type] ?? info.type}${info.name.endsWith('[0]') ? `[${info.size}]` : ''}`;
+    // What the driver kept after linking: attributes, and uniforms by the block they are in.
+    const inputs = (program: WebGLProgram): Record<string, string> => {
+      const found: Record<string, string> = {};
+      for (let i = 0; i < gl.getProgramParameter(program, gl.ACTIVE_ATTRIBUTES); i++) {
+        const info = gl.getActiveAttrib(program, i)!;
+        if (!info.name.startsWith('vertex_')) found[info.name] = `attribute ${typed(info)}`;
       }
-      return active;
+      const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS) as number;
+      const indices = Array.from({ length: count }, (_, i) => i);
+      const blocks = gl.getActiveUniforms(program, indices, gl.UNIFORM_BLOCK_INDEX) as number[];
+      for (const i of indices) {
+        const info = gl.getActiveUniform(program, i)!;
+        const block = blocks[i]! < 0 ? 'uniform' : gl.getActiveUniformBlockName(program, blocks[i]!);
+        found[info.name.replace('[0]', '')] = `${block} ${typed(info)}`;
+      }
+      return found;
     };
     const programs = renderer.programs as unknown as Record<string, { program: WebGLProgram } | undefined>;
-    const variants: (Record<string, number> | null)[] = [];
+    const variants: (Record<string, string> | null)[] = [];
     for (let slots = 0; slots <= 8; slots++) {
       const built = programs[`litPerFragment.${slots}`];
-      variants.push(built ? activeUniforms(built.program) : null);
+      variants.push(built ? inputs(built.program) : null);
     }
-    return { seed: activeUniforms(renderer.programs.lit.program), variants };
+    // The Frame block's layout as the driver laid it out, against the offsets the renderer writes at.
+    const program = programs['litPerFragment.8']!.program;
+    const names = ['view_projection', 'camera_position', 'global_ambient'];
+    const indices = gl.getUniformIndices(program, names)!;
+    const offsets = gl.getActiveUniforms(program, indices, gl.UNIFORM_OFFSET) as number[];
+    const frameIndex = gl.getUniformBlockIndex(program, 'Frame');
+    return {
+      variants,
+      frameOffsets: Object.fromEntries(names.map((name, i) => [name, offsets[i]])),
+      frameSize: gl.getActiveUniformBlockParameter(program, frameIndex, gl.UNIFORM_BLOCK_DATA_SIZE) as number,
+    };
   });
-  // The seed's nine, the matrices, ambient and light_index (which lights each object evaluates).
-  expect(Object.keys(seed)).toHaveLength(14);
-  const lightArrays = ['light_position', 'light_color', 'light_attenuation'];
+  expect(frameOffsets).toEqual(FRAME_BLOCK_OFFSETS);
+  expect(frameSize).toBeLessThanOrEqual(96);
   variants.forEach((active, slots) => {
     expect(active, `litPerFragment.${slots} built`).not.toBeNull();
+    // None optimised away: a term missing from the sum would drop its input here. The count is the
+    // program's own, so no light_count or light_index; each light array holds `slots` lights.
+    const expected: Record<string, string> = {
+      model: 'attribute mat4', normal_matrix: 'attribute mat3', diffuse: 'attribute vec3', specular: 'attribute vec3', ambient: 'attribute vec3',
+      shininess: 'attribute uint', view_projection: 'Frame mat4', camera_position: 'Frame vec3', global_ambient: 'Frame vec3',
+    };
+    for (const name of ['light_position', 'light_color', 'light_attenuation']) if (slots > 0) expected[name] = `Lights vec4[${slots}]`;
     if (slots === 0) {
-      // No light to read: the ambient term's uniforms (and whatever the compiler keeps of the rest,
+      // No light to read: the ambient term's inputs (and whatever the compiler keeps of the rest,
       // such as diffuse · 0, which IEEE arithmetic forbids it to fold), no light array.
-      expect(Object.keys(active!), 'litPerFragment.0').toEqual(expect.arrayContaining(['ambient', 'global_ambient', 'model', 'view_projection']));
-      for (const name of lightArrays) expect(active, 'litPerFragment.0').not.toHaveProperty(name);
+      expect(active, 'litPerFragment.0').toMatchObject({ ambient: expected.ambient, global_ambient: expected.global_ambient, model: expected.model });
+      for (const name of ['light_position', 'light_color', 'light_attenuation']) expect(active, 'litPerFragment.0').not.toHaveProperty(name);
       return;
     }
-    // None optimised away: a term missing from the sum would drop its uniform here. The count is
-    // the program's own, so no light_count or light_index; each light array holds `slots` lights.
-    const expected = Object.fromEntries(Object.keys(seed).filter((name) => name !== 'light_count' && name !== 'light_index')
-      .map((name) => [name, lightArrays.includes(name) ? slots : seed[name]]));
     expect(active, `litPerFragment.${slots}`).toEqual(expected);
   });
   await ghostlight.expectClean();

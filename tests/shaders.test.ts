@@ -119,21 +119,52 @@ function preprocessed(name: string, shader: ComposedShader): string {
   return execFileSync(validator, ['-E', writeStage(`pre-${name}`, shader)], { encoding: 'utf8' });
 }
 
-/** The light slots a preprocessed stage reads, by the constant indices of light_color / light_position outside declarations. */
+/** The light slots a preprocessed stage reads, by the constant indices of light_color / light_position outside declarations (blocks too). */
 function slotsRead(source: string, array: 'light_position' | 'light_color'): number[] {
-  const body = source.replace(/^\s*uniform\b.*$/gm, '');
+  const body = source.replace(/layout\s*\(\s*std140\s*\)\s*uniform\s+\w+\s*\{[^}]*\}\s*;/g, '').replace(/^\s*uniform\b.*$/gm, '');
   return [...new Set([...body.matchAll(new RegExp(`${array}\\[(\\d+)\\]`, 'g'))].map((match) => Number(match[1])))].sort((a, b) => a - b);
 }
 
 const seedUniforms = new Map([...declaredUniforms(PROGRAM_SOURCES.lit.vertex), ...declaredUniforms(PROGRAM_SOURCES.lit.fragment)]);
 
-/** The lit program's uniforms for a variant with `slots` light slots: no light_count or light_index, arrays of its size. */
-function slotVariantUniforms(slots: number): Record<string, string> {
-  const expected: Record<string, string> = {};
-  for (const [name, type] of seedUniforms) {
-    if (name === 'light_count' || name === 'light_index') continue;
-    expected[name] = type.replace(`[${MAX_LIGHT_COUNT}]`, `[${Math.max(slots, 1)}]`);
+/**
+ * What a preprocessed stage reads by name: plain uniforms ("uniform vec3"), uniform block members
+ * ("Frame vec3", "Lights vec4[8]") and, in a vertex stage, attributes ("attribute mat4").
+ */
+function declaredInputs(shader: ComposedShader): Map<string, string> {
+  const source = preprocessed(`inputs-${shader.stage}`, shader);
+  const inputs = new Map<string, string>();
+  const member = /^\s*(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+(\w+)\s*(?:\[\s*(\d+)\s*\])?\s*;/gm;
+  const typed = (type: string, size: string | undefined): string => (size ? `${type}[${size}]` : type);
+  for (const [, block, body] of source.matchAll(/^\s*layout\s*\(\s*std140\s*\)\s*uniform\s+(\w+)\s*\{([^}]*)\}\s*;/gm)) {
+    for (const [, type, name, size] of body!.matchAll(member)) inputs.set(name!, `${block} ${typed(type!, size)}`);
   }
+  for (const [, type, name, size] of declaredUniformMatches(source)) inputs.set(name!, `uniform ${typed(type!, size)}`);
+  if (shader.stage === 'vertex') {
+    for (const [, type, name] of source.matchAll(/^\s*in\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+(\w+)\s*;/gm)) {
+      if (!name!.startsWith('vertex_')) inputs.set(name!, `attribute ${type}`);
+    }
+  }
+  return inputs;
+}
+
+function declaredUniformMatches(source: string): RegExpMatchArray[] {
+  return [...source.matchAll(/^\s*uniform\s+(?:(?:highp|mediump|lowp)\s+)?(\w+)\s+(\w+)\s*(?:\[\s*(\d+)\s*\])?\s*;/gm)];
+}
+
+/**
+ * The seed's lit inputs as an instanced variant with `slots` light slots reads them: the object's
+ * matrices and material per instance, the camera and ambient from the Frame block, the lights from
+ * the Lights block as vec4s (std140's stride for a vec3 array), no light_count or light_index.
+ */
+function slotVariantInputs(slots: number): Record<string, string> {
+  const expected: Record<string, string> = {
+    model: 'attribute mat4', normal_matrix: 'attribute mat3', diffuse: 'attribute vec3', specular: 'attribute vec3', ambient: 'attribute vec3',
+    shininess: 'attribute uint', view_projection: 'Frame mat4', camera_position: 'Frame vec3', global_ambient: 'Frame vec3',
+  };
+  if (slots > 0) for (const name of ['light_position', 'light_color', 'light_attenuation']) expected[name] = `Lights vec4[${slots}]`;
+  // Every name is the seed's (or one of its three matrices and ambient).
+  for (const name of Object.keys(expected)) expect(seedUniforms.has(name), name).toBe(true);
   return expected;
 }
 
@@ -145,19 +176,20 @@ describe('the per-vertex (Gouraud) lit programs, one per light count', () => {
   });
 
   for (const slots of SLOT_COUNTS) {
-    it(`litPerVertex.${slots}: the lit uniforms in the vertex stage, and an unrolled sum over slots 0 to ${slots - 1}`, () => {
+    it(`litPerVertex.${slots}: the lit inputs in the vertex stage, and an unrolled sum over slots 0 to ${slots - 1}`, () => {
       const program = PROGRAM_SOURCES[`litPerVertex.${slots}`]!;
-      expect(Object.fromEntries(declaredUniforms(program.vertex))).toEqual(slotVariantUniforms(slots));
+      expect(Object.fromEntries(declaredInputs(program.vertex))).toEqual(slotVariantInputs(slots));
       // The fragment stage only writes the interpolated colour.
-      expect(declaredUniforms(program.fragment).size).toBe(0);
-      expect(program.vertex.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/lighting.glsl', 'src/shaders/lightSum.glsl', 'src/shaders/litPerVertex.vert.glsl']);
-      expect(program.vertex.source).toMatch(/vertex_intensity = lit_intensity\(n, v, world_position\);/);
+      expect(declaredInputs(program.fragment).size).toBe(0);
+      expect(program.vertex.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/frame.glsl', 'src/shaders/instance.glsl', 'src/shaders/lighting.glsl',
+        'src/shaders/lightSum.glsl', 'src/shaders/litPerVertex.vert.glsl']);
+      expect(program.vertex.source).toMatch(/vertex_intensity = lit_intensity\(n, v, world_position, diffuse, specular, ambient, shininess\);/);
       const source = preprocessed(program.name, program.vertex);
       // Every slot read at a constant index, each exactly once per array: no loop, no light_index.
       expect(slotsRead(source, 'light_color')).toEqual(SLOT_COUNTS.slice(0, slots));
       expect(slotsRead(source, 'light_position')).toEqual(SLOT_COUNTS.slice(0, slots));
       expect(source).not.toMatch(/\bfor\s*\(/);
-      expect(source).toMatch(/global_ambient \* ambient/);
+      expect(source).toMatch(/global_ambient \* material_a/);
       expect(program.fragment.source).not.toContain('light_weights');
     });
   }
@@ -167,19 +199,24 @@ describe('the fully per-fragment lit programs, one per light count', () => {
   for (const slots of SLOT_COUNTS) {
     it(`litPerFragment.${slots}: transforms in the vertex stage, and sums slots 0 to ${slots - 1} unrolled in the fragment stage`, () => {
       const program = PROGRAM_SOURCES[`litPerFragment.${slots}`]!;
-      const vertexUniforms = declaredUniforms(program.vertex);
-      expect([...vertexUniforms.keys()].sort()).toEqual(['model', 'normal_matrix', 'view_projection']);
-      const lighting = Object.fromEntries(Object.entries(slotVariantUniforms(slots)).filter(([name]) => !vertexUniforms.has(name)));
-      expect(Object.fromEntries(declaredUniforms(program.fragment))).toEqual(lighting);
-      // Only the world position and the normal are interpolated; to_light is formed per fragment.
+      const vertexInputs = declaredInputs(program.vertex);
+      const fragmentInputs = declaredInputs(program.fragment);
+      const expected = slotVariantInputs(slots);
+      // The vertex stage: the instance's record and the Frame block (whose camera and ambient it does not read), no lights.
+      expect(Object.fromEntries(vertexInputs)).toEqual(Object.fromEntries(Object.entries(expected).filter(([, kind]) => !kind.startsWith('Lights'))));
+      expect(Object.fromEntries(fragmentInputs)).toEqual(Object.fromEntries(Object.entries(expected).filter(([, kind]) => !kind.startsWith('attribute'))));
+      // Only the world position and the normal are interpolated (the material is flat); to_light is formed per fragment.
       expect([...program.vertex.source.matchAll(/^out\s+vec3\s+(\w+);/gm)].map((match) => match[1])).toEqual(['world_position', 'normal']);
-      expect(program.fragment.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/lighting.glsl', 'src/shaders/lightSum.glsl', 'src/shaders/litPerFragment.frag.glsl']);
+      expect([...program.vertex.source.matchAll(/^flat out\s+\w+\s+(\w+);/gm)].map((match) => match[1]))
+        .toEqual(['material_diffuse', 'material_specular', 'material_ambient', 'material_shininess']);
+      expect(program.fragment.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/frame.glsl', 'src/shaders/lighting.glsl', 'src/shaders/lightSum.glsl',
+        'src/shaders/litPerFragment.frag.glsl']);
       const source = preprocessed(program.name, program.fragment);
       expect(slotsRead(source, 'light_position')).toEqual(SLOT_COUNTS.slice(0, slots));
       expect(slotsRead(source, 'light_color')).toEqual(SLOT_COUNTS.slice(0, slots));
-      for (let slot = 0; slot < slots; slot++) expect(source).toMatch(new RegExp(`light_position\\[${slot}\\]\\s*-\\s*position`));
+      for (let slot = 0; slot < slots; slot++) expect(source).toMatch(new RegExp(`light_position\\[${slot}\\]\\s*\\.\\s*xyz\\s*-\\s*position`));
       expect(source).not.toMatch(/\bfor\s*\(/);
-      expect(source).toMatch(/lit_intensity\(n, v, world_position\)/);
+      expect(source).toMatch(/lit_intensity\(n, v, world_position, material_diffuse, material_specular, material_ambient, material_shininess\)/);
     });
   }
 });
@@ -207,7 +244,7 @@ describe('the mediump variants', () => {
       expect(split).toContain(declaration);
     }
     const full = PROGRAM_SOURCES['litPerFragment.mediump.8']!.fragment.source;
-    for (const declaration of ['in highp vec3 world_position;', 'uniform highp vec3 light_position[LIGHT_ARRAY_SIZE];', 'uniform highp vec3 camera_position;',
+    for (const declaration of ['in highp vec3 world_position;', 'highp vec4 light_position[LIGHT_ARRAY_SIZE];', 'highp vec3 camera_position;',
       'highp vec3 diffuse_sum', 'highp vec3 specular_sum', ...geometry]) {
       expect(full).toContain(declaration);
     }

@@ -13,7 +13,7 @@ import { boundingSphere } from '../render/boundingSphere';
 import { createLightSelection, selectLights } from '../render/lightSelection';
 import { drawMesh } from '../render/gpuMesh';
 import { buildProgram, type LinkedProgram } from '../render/program';
-import { requiredUniforms, targetHeight, targetWidth, type Renderer } from '../render/renderer';
+import { requiredInterface, targetHeight, targetWidth, type Renderer } from '../render/renderer';
 import { createFloatTarget, deleteTarget, readFloatAttachment, type RenderTarget } from '../render/renderTarget';
 import { PROGRAM_SOURCES } from '../render/shaderSources';
 import { PROBE_BACKGROUND, PROBE_KIND } from './probeLabels';
@@ -167,7 +167,7 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
       let program = probePrograms.get(renderer);
       if (!program) {
         // Built on first use: only tests ever probe.
-        program = buildProgram(gl, PROGRAM_SOURCES.surfaceProbe, requiredUniforms('surfaceProbe'));
+        program = buildProgram(gl, PROGRAM_SOURCES.surfaceProbe, requiredInterface('surfaceProbe'));
         probePrograms.set(renderer, program);
       }
       const probe = program;

@@ -2,14 +2,18 @@
 // .glsl file and line. Also finds the program's uniform locations and insists on the ones the
 // renderer will set, so a misspelt name fails at start-up instead of drawing black.
 
+import { ATTRIBUTE_LOCATIONS, UNIFORM_BLOCK_BINDINGS, type UniformBlockName } from './bindings';
 import { describeShaderLog, type ComposedShader, type ProgramSource } from './shaderSources';
 
 export class ShaderBuildError extends Error {
   override name = 'ShaderBuildError';
 }
 
-/** Attribute slots shared by every program, so one vertex array object serves them all. */
-export const ATTRIBUTE_LOCATIONS = { vertex_position: 0, vertex_normal: 1 } as const;
+/** What a program must expose once linked: uniforms, and uniform blocks (each bound to its point). */
+export interface ProgramInterface {
+  readonly uniforms: readonly UniformName[];
+  readonly blocks: readonly UniformBlockName[];
+}
 
 /** Every uniform name the renderer sets, in any program. */
 const ALL_UNIFORMS = [
@@ -44,7 +48,7 @@ function compileStage(gl: WebGL2RenderingContext, programName: string, shader: C
 export function buildProgram(
   gl: WebGL2RenderingContext,
   source: ProgramSource,
-  requiredUniforms: readonly UniformName[],
+  required: ProgramInterface,
 ): LinkedProgram {
   const vertex = compileStage(gl, source.name, source.vertex);
   let fragment: WebGLShader;
@@ -73,7 +77,12 @@ export function buildProgram(
   }
   const uniforms = {} as Record<UniformName, WebGLUniformLocation | null>;
   for (const name of ALL_UNIFORMS) uniforms[name] = gl.getUniformLocation(program, name);
-  const missing = requiredUniforms.filter((name) => uniforms[name] === null);
+  const missing: string[] = required.uniforms.filter((name) => uniforms[name] === null);
+  for (const block of required.blocks) {
+    const index = gl.getUniformBlockIndex(program, block);
+    if (index === gl.INVALID_INDEX) missing.push(`block ${block}`);
+    else gl.uniformBlockBinding(program, index, UNIFORM_BLOCK_BINDINGS[block]);
+  }
   if (missing.length > 0) {
     gl.deleteProgram(program);
     throw new ShaderBuildError(

@@ -3,10 +3,13 @@
 
 import { MAX_LIGHT_COUNT } from '../lighting/limits';
 import { createContext } from './context';
-import { buildProgram, type LinkedProgram, type UniformName } from './program';
+import { buildProgram, type LinkedProgram, type ProgramInterface, type UniformName } from './program';
 import { hasLightSlotVariants, litProgramName, PROGRAM_SOURCES, programSource, type LitProgramName, type ProgramName } from './shaderSources';
 import { deleteMesh, uploadGeometry, type GpuMesh } from './gpuMesh';
 import type { MeshLibrary } from './geometry';
+import { createFrameBlock, deleteFrameBlock, type FrameBlock } from './frameBlock';
+import { createInstanceStream, deleteInstanceStream, type InstanceStream } from './instanceStream';
+import { createLightSets, deleteLightSets, type LightSets } from './lightSets';
 import type { RenderTarget } from './renderTarget';
 import type { FragmentPrecision, LightingMode } from '../app/quality';
 
@@ -44,6 +47,10 @@ export interface Renderer {
    * it is on in deterministic (test) mode and off for play.
    */
   checkErrors: boolean;
+  /** The instanced draws' GPU data: per-object records, the frame's light sets, the Frame block. */
+  readonly instances: InstanceStream;
+  readonly lightSets: LightSets;
+  readonly frameBlock: FrameBlock;
   /** What the last frame drew: filled by the render system, read by the benchmarks and tests. */
   readonly frameStats: FrameStats;
 }
@@ -72,22 +79,25 @@ const LIT_UNIFORMS = [
   'diffuse', 'specular', 'ambient', 'shininess', 'light_color', 'light_attenuation', 'global_ambient',
 ] as const satisfies readonly UniformName[];
 
-/** A variant with light slots has no light_count or light_index: the count is its own. */
-const SLOT_UNIFORMS = LIT_UNIFORMS.filter((name) => name !== 'light_count' && name !== 'light_index');
-/** With no slot only the ambient term is left: the normal, the camera and the other material colours drop out. */
-const UNLIT_SLOT_UNIFORMS = ['model', 'view_projection', 'ambient', 'global_ambient'] as const;
+/**
+ * The instanced variants (one per light count) read no plain uniform: the object's matrices and
+ * material come per instance, the camera and ambient from the Frame block, the lights from the
+ * Lights block (none with no slot).
+ */
+const SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Lights'] };
+const UNLIT_SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame'] };
 
 const PROBE_UNIFORMS = [
   'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'light_index', 'camera_position', 'probe_entity', 'probe_kind', 'probe_slot',
 ] as const;
 
-/** The uniforms a program must expose: all of them are set every frame or every draw. */
-export function requiredUniforms(name: ProgramName): readonly UniformName[] {
-  if (name === 'emissive') return ['model', 'view_projection', 'emission'];
-  if (name === 'surfaceProbe') return PROBE_UNIFORMS;
+/** The uniforms and blocks a program must expose: all of them are set every frame or every draw. */
+export function requiredInterface(name: ProgramName): ProgramInterface {
+  if (name === 'emissive') return UNLIT_SLOT_INTERFACE;
+  if (name === 'surfaceProbe') return { uniforms: PROBE_UNIFORMS, blocks: [] };
   const slots = /\.(\d+)$/.exec(name);
-  if (!slots) return LIT_UNIFORMS;
-  return slots[1] === '0' ? UNLIT_SLOT_UNIFORMS : SLOT_UNIFORMS;
+  if (!slots) return { uniforms: LIT_UNIFORMS, blocks: [] };
+  return slots[1] === '0' ? UNLIT_SLOT_INTERFACE : SLOT_INTERFACE;
 }
 
 export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptions): Renderer {
@@ -95,7 +105,7 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
   // The seed's program and the emitters now; the quality's own variant just below.
   const built: LinkedProgram[] = [];
   const build = (name: 'lit' | 'emissive'): LinkedProgram => {
-    const program = buildProgram(gl, PROGRAM_SOURCES[name], requiredUniforms(name));
+    const program = buildProgram(gl, PROGRAM_SOURCES[name], requiredInterface(name));
     built.push(program);
     return program;
   };
@@ -109,6 +119,7 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
   const renderer: Renderer = {
     gl, canvas, programs, lighting: 'split', precision: 'highp', litBySlots: [], lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0,
     meshes: [], meshLibrary: null, target: null, checkErrors: options.checkErrors,
+    instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
     frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0 },
   };
   try {
@@ -138,7 +149,7 @@ export function useLitVariant(renderer: Renderer, lighting: LightingMode, precis
   try {
     for (const name of names) {
       if (programs[name]) continue;
-      const program = buildProgram(renderer.gl, programSource(name), requiredUniforms(name));
+      const program = buildProgram(renderer.gl, programSource(name), requiredInterface(name));
       built.push(program);
       programs[name] = program;
     }
@@ -192,4 +203,7 @@ export function destroyRenderer(renderer: Renderer): void {
   const { gl } = renderer;
   deleteMeshes(renderer);
   for (const program of new Set(Object.values(renderer.programs))) if (program) gl.deleteProgram(program.program);
+  deleteInstanceStream(gl, renderer.instances);
+  deleteLightSets(gl, renderer.lightSets);
+  deleteFrameBlock(gl, renderer.frameBlock);
 }

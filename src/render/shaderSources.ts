@@ -4,6 +4,8 @@
 // mapped back to the file and line it came from (see describeShaderLog).
 
 import { MAX_LIGHT_COUNT, SPECULAR_FADE_SLOPE } from '../lighting/limits';
+import frameChunk from '../shaders/frame.glsl?raw';
+import instanceChunk from '../shaders/instance.glsl?raw';
 import lightingChunk from '../shaders/lighting.glsl?raw';
 import litVertex from '../shaders/lit.vert.glsl?raw';
 import litFragment from '../shaders/lit.frag.glsl?raw';
@@ -109,6 +111,8 @@ function compose(stage: ShaderStage, files: readonly ShaderPart[], floatPrecisio
 
 const part = (file: string, source: string): ShaderPart => ({ file: `src/shaders/${file}`, source });
 
+const FRAME = part('frame.glsl', frameChunk);
+const INSTANCE = part('instance.glsl', instanceChunk);
 const LIGHTING = part('lighting.glsl', lightingChunk);
 const LIGHT_SUM = part('lightSum.glsl', lightSumChunk);
 const LIT_VERTEX = part('lit.vert.glsl', litVertex);
@@ -127,14 +131,14 @@ function litVariants(precision: FragmentPrecision): Record<string, ProgramSource
     const vertex = litProgramName('vertex', precision, slots);
     variants[vertex] = {
       name: vertex,
-      vertex: compose('vertex', [LIGHTING, LIGHT_SUM, part('litPerVertex.vert.glsl', litPerVertexVertex)], 'highp', slots),
+      vertex: compose('vertex', [FRAME, INSTANCE, LIGHTING, LIGHT_SUM, part('litPerVertex.vert.glsl', litPerVertexVertex)], 'highp', slots),
       fragment: compose('fragment', [part('litPerVertex.frag.glsl', litPerVertexFragment)], precision, slots),
     };
     const fragment = litProgramName('fragment', precision, slots);
     variants[fragment] = {
       name: fragment,
-      vertex: compose('vertex', [part('litPerFragment.vert.glsl', litPerFragmentVertex)], 'highp', slots),
-      fragment: compose('fragment', [LIGHTING, LIGHT_SUM, part('litPerFragment.frag.glsl', litPerFragmentFragment)], precision, slots),
+      vertex: compose('vertex', [FRAME, INSTANCE, part('litPerFragment.vert.glsl', litPerFragmentVertex)], 'highp', slots),
+      fragment: compose('fragment', [FRAME, LIGHTING, LIGHT_SUM, part('litPerFragment.frag.glsl', litPerFragmentFragment)], precision, slots),
     };
   }
   return variants;
@@ -146,7 +150,7 @@ export const PROGRAM_SOURCES = {
   ...litVariants('mediump'),
   emissive: {
     name: 'emissive',
-    vertex: compose('vertex', [part('emissive.vert.glsl', emissiveVertex)]),
+    vertex: compose('vertex', [FRAME, part('emissive.vert.glsl', emissiveVertex)]),
     fragment: compose('fragment', [part('emissive.frag.glsl', emissiveFragment)]),
   },
   surfaceProbe: {

@@ -1,9 +1,9 @@
 // Unlit stage: an emitter shows its own colour, whatever the lights around it.
 
-uniform vec3 emission;
+flat in vec3 emitted;
 
 out vec4 frag_color;
 
 void main() {
-  frag_color = vec4(emission, 1.0);
+  frag_color = vec4(emitted, 1.0);
 }

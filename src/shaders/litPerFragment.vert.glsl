@@ -1,20 +1,26 @@
 // The fully per-fragment variant's vertex stage: only the world position and the normal are
 // interpolated (two vectors, against the seed's MAX_LIGHT_COUNT + 2), and the fragment stage forms
-// to_light and to_camera from the interpolated position itself.
+// to_light and to_camera from the interpolated position itself. The instance's material passes
+// through unchanged (flat: one value per triangle, nothing to interpolate). Follows frame.glsl and
+// instance.glsl.
 
 in vec3 vertex_position;
 in vec3 vertex_normal;
 
-uniform mat4 model;
-uniform mat3 normal_matrix;
-uniform mat4 view_projection;
-
 out vec3 world_position;
 out vec3 normal;
+flat out vec3 material_diffuse;
+flat out vec3 material_specular;
+flat out vec3 material_ambient;
+flat out uint material_shininess;
 
 void main() {
   vec4 position = model * vec4(vertex_position, 1.0);
   world_position = position.xyz;
   normal = normal_matrix * vertex_normal;
+  material_diffuse = diffuse;
+  material_specular = specular;
+  material_ambient = ambient;
+  material_shininess = shininess;
   gl_Position = view_projection * position;
 }

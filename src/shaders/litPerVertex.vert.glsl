@@ -1,14 +1,10 @@
 // The seed's formula evaluated per vertex (Gouraud shading): lightSum.glsl's sum at this vertex,
 // from its world position, normal and to_camera. Only the colour is interpolated, so a highlight or
 // a close light's falloff between vertices is lost: that is the price of the cheaper fragment stage.
+// Follows frame.glsl, instance.glsl, lighting.glsl and lightSum.glsl.
 
 in vec3 vertex_position;
 in vec3 vertex_normal;
-
-uniform mat4 model;
-uniform mat3 normal_matrix;
-uniform mat4 view_projection;
-uniform vec3 camera_position;
 
 // Unclamped, like the per-fragment sum: the RGBA8 framebuffer clamps after interpolation, so an
 // over-saturated vertex still shades its neighbours as the sum says.
@@ -18,6 +14,6 @@ void main() {
   vec3 world_position = (model * vec4(vertex_position, 1.0)).xyz;
   vec3 n = safe_normalize(normal_matrix * vertex_normal);
   vec3 v = safe_normalize(camera_position - world_position);
-  vertex_intensity = lit_intensity(n, v, world_position);
+  vertex_intensity = lit_intensity(n, v, world_position, diffuse, specular, ambient, shininess);
   gl_Position = view_projection * vec4(world_position, 1.0);
 }

@@ -1,33 +1,33 @@
-// Render: every lit object the camera can see, nearest first, with its model matrix, its
-// ObjectMaterial and the lights it evaluates; then every visible emitter unlit. Objects wholly
-// outside the view frustum are skipped; drawing near to far lets the depth test reject hidden
-// fragments before they are shaded.
+// Render: every lit object the camera can see, then every visible emitter unlit. Objects wholly
+// outside the view frustum are skipped, and objects are drawn near to far, so the depth test
+// rejects hidden fragments before they are shaded.
 //
-// The lit uniforms go up with each lit program's first draw of the frame. Each object gets the
-// lights that reach it most strongly (at most MAX_LIGHT_COUNT of the scene's), packed into slots 0,
-// 1, ... of the program it draws with: the seed's split is one program looped to light_count; the
-// other variants have a program per light count. A program is given lights only when they differ
-// from what it already holds this frame: in a scene of at most eight lights, once a frame.
+// Each object is lit by the lights that reach it most strongly (at most MAX_LIGHT_COUNT of the
+// scene's; render/lightSelection.ts). The variants with a program per light count draw instanced:
+// objects with the same lights and the same mesh are one batch, one draw call, their matrices and
+// materials per instance (render/instanceStream.ts: uploaded only where they changed), their lights
+// one range of a uniform buffer (render/lightSets.ts), the camera and ambient the Frame block; all
+// uploaded once per frame. The seed's split keeps the seed's way: one draw per object, its uniforms
+// set per draw (and its lights only when they differ from what the program holds).
 
 import { boundingSphere } from '../../render/boundingSphere';
-import { drawMesh } from '../../render/gpuMesh';
+import { addToBatch, createDrawBatches, layOutBatches, placeInBatch, resetDrawBatches, type DrawBatches } from '../../render/drawBatches';
 import { createMaterialCache, uploadFrameUniforms, uploadObjectMaterial, uploadObjectTransform, uploadSelectedLights } from '../../render/drawUniforms';
+import { uploadFrameBlock } from '../../render/frameBlock';
 import { createFrustumPlanes, setFrustumPlanes, sphereOutsideFrustum } from '../../render/frustum';
+import { drawMesh, drawMeshInstances } from '../../render/gpuMesh';
+import { reserveInstances, uploadInstances, writeEmitterInstance, writeLitInstance } from '../../render/instanceStream';
 import { copySelection, createLightSelection, sameSelection, selectLights } from '../../render/lightSelection';
-import { MAX_LIGHT_COUNT } from '../../lighting/limits';
-import { hasLightSlotVariants } from '../../render/shaderSources';
+import { bindLightSet, lightSetOf, resetLightSets, uploadLightSets } from '../../render/lightSets';
 import type { LinkedProgram } from '../../render/program';
-import { litProgram } from '../../render/renderer';
+import { litProgram, type Renderer } from '../../render/renderer';
+import { hasLightSlotVariants } from '../../render/shaderSources';
 import type { GhostlightWorld } from '../world';
 
 // Scratch, grown as needed and reused, so a frame allocates nothing but a sort's view.
 const selection = createLightSelection();
-// Per lit program of the frame (by light count; the seed's split uses entry 0 only): the lights it
-// holds (count NOT_THIS_FRAME until its first draw of the frame, which also uploads the frame's
-// uniforms), and its material.
-const NOT_THIS_FRAME = -1;
-const held = Array.from({ length: MAX_LIGHT_COUNT + 1 }, createLightSelection);
-const materials = Array.from({ length: MAX_LIGHT_COUNT + 1 }, createMaterialCache);
+const litBatches = createDrawBatches();
+const emitterBatches = createDrawBatches();
 const centre = new Float64Array(3);
 const planes = createFrustumPlanes();
 let visible = new Int32Array(64);
@@ -56,59 +56,112 @@ function grow<T extends Int32Array | Float64Array>(from: T, to: T): T {
   return to;
 }
 
-export function renderSystem(world: GhostlightWorld): void {
-  const renderer = world.renderer;
-  if (!renderer) return;
-  const { gl, programs, meshes } = renderer;
-  const { MeshRef, Emissive, TransformationMatrix } = world.components;
-  setFrustumPlanes(planes, world.view.viewProjection);
-
-  const { lightSetup } = world;
-  const slotted = hasLightSlotVariants(renderer.lighting);
-  const stats = renderer.frameStats;
-  for (let entry = 0; entry < held.length; entry++) held[entry]!.count = NOT_THIS_FRAME;
-  let current: LinkedProgram | null = null;
-  const litCount = visibleNearestFirst(world, world.queries.litDrawables());
-  stats.drawCalls = litCount;
-  stats.objectsDrawn = litCount;
-  stats.lightsEvaluated = 0;
-  for (let i = 0; i < litCount; i++) {
+/** The visible lit objects into batches by light set and mesh, their records from instance 0; the instances used. */
+function batchLitObjects(world: GhostlightWorld, renderer: Renderer): number {
+  const { lightSets, instances } = renderer;
+  const meshOf = world.components.MeshRef.mesh;
+  const count = visibleNearestFirst(world, world.queries.litDrawables());
+  resetLightSets(lightSets);
+  resetDrawBatches(litBatches);
+  for (let i = 0; i < count; i++) {
     const eid = visible[i]!;
     // The same sphere culling judged it by (recomputed: a few reads, cheaper than keeping it per entity).
     const radius = boundingSphere(world, eid, centre);
-    selectLights(lightSetup, centre, radius, renderer.lightBudget, renderer.lightCutoff, selection);
-    stats.lightsEvaluated += selection.count;
-    const entry = slotted ? selection.count : 0;
-    const lit = litProgram(renderer, selection.count);
-    if (lit !== current) {
-      gl.useProgram(lit.program);
-      current = lit;
+    selectLights(world.lightSetup, centre, radius, renderer.lightBudget, renderer.lightCutoff, selection);
+    renderer.frameStats.lightsEvaluated += selection.count;
+    addToBatch(litBatches, lightSetOf(lightSets, selection, world.lightSetup), meshOf[eid]!);
+  }
+  const end = layOutBatches(litBatches, 0);
+  reserveInstances(instances, end);
+  for (let i = 0; i < count; i++) writeLitInstance(instances, placeInBatch(litBatches, i), world, visible[i]!);
+  return end;
+}
+
+/** The visible emitters into batches by mesh, their records from instance `base`; the instance after the last. */
+function batchEmitters(world: GhostlightWorld, renderer: Renderer, base: number): number {
+  const meshOf = world.components.MeshRef.mesh;
+  const count = visibleNearestFirst(world, world.queries.emissiveDrawables());
+  resetDrawBatches(emitterBatches);
+  for (let i = 0; i < count; i++) addToBatch(emitterBatches, 0, meshOf[visible[i]!]!);
+  const end = layOutBatches(emitterBatches, base);
+  reserveInstances(renderer.instances, end);
+  for (let i = 0; i < count; i++) writeEmitterInstance(renderer.instances, placeInBatch(emitterBatches, i), world, visible[i]!);
+  return end;
+}
+
+/** The batches' draw calls: lit ones with the program of their light count, or emitters' unlit. */
+function drawBatches(renderer: Renderer, batches: DrawBatches, emitters: boolean): void {
+  const { gl, meshes, instances, lightSets, frameStats } = renderer;
+  let current: LinkedProgram | null = null;
+  for (let batch = 0; batch < batches.count; batch++) {
+    const lightSet = batches.lightSet[batch]!;
+    const program = emitters ? renderer.programs.emissive : litProgram(renderer, lightSets.lightCount[lightSet]!);
+    if (program !== current) {
+      gl.useProgram(program.program);
+      current = program;
     }
-    if (held[entry]!.count === NOT_THIS_FRAME) {
-      uploadFrameUniforms(gl, lit, world);
-      materials[entry]!.valid = false;
-    }
+    if (!emitters) bindLightSet(gl, lightSets, lightSet);
+    drawMeshInstances(gl, meshes[batches.mesh[batch]!]!, instances, batches.first[batch]!, batches.size[batch]!);
+    frameStats.drawCalls++;
+    frameStats.objectsDrawn += batches.size[batch]!;
+  }
+}
+
+// Per light count, the lit program's lights and material of this frame (the seed's split, which is
+// one program, uses entry 0): count NOT_THIS_FRAME until its first draw, which also uploads the
+// frame's uniforms.
+const NOT_THIS_FRAME = -1;
+const held = createLightSelection();
+const heldMaterial = createMaterialCache();
+
+/** The seed's way, for its split: each visible lit object a draw, its uniforms set for it. */
+function drawLitPerObject(world: GhostlightWorld, renderer: Renderer): void {
+  const { gl, meshes } = renderer;
+  const count = visibleNearestFirst(world, world.queries.litDrawables());
+  const lit = litProgram(renderer, 0);
+  gl.useProgram(lit.program);
+  uploadFrameUniforms(gl, lit, world);
+  held.count = NOT_THIS_FRAME;
+  heldMaterial.valid = false;
+  for (let i = 0; i < count; i++) {
+    const eid = visible[i]!;
+    const radius = boundingSphere(world, eid, centre);
+    selectLights(world.lightSetup, centre, radius, renderer.lightBudget, renderer.lightCutoff, selection);
+    renderer.frameStats.lightsEvaluated += selection.count;
     // A held count of NOT_THIS_FRAME matches no selection, so the first draw uploads its lights.
-    if (!sameSelection(selection, held[entry]!)) {
-      uploadSelectedLights(gl, lit, lightSetup, selection);
-      copySelection(selection, held[entry]!);
+    if (!sameSelection(selection, held)) {
+      uploadSelectedLights(gl, lit, world.lightSetup, selection);
+      copySelection(selection, held);
     }
     uploadObjectTransform(gl, lit, world, eid);
-    uploadObjectMaterial(gl, lit, world, eid, materials[entry]);
-    drawMesh(gl, meshes[MeshRef.mesh[eid]!]!);
+    uploadObjectMaterial(gl, lit, world, eid, heldMaterial);
+    drawMesh(gl, meshes[world.components.MeshRef.mesh[eid]!]!);
   }
+  renderer.frameStats.drawCalls += count;
+  renderer.frameStats.objectsDrawn += count;
+}
 
-  const emitterCount = visibleNearestFirst(world, world.queries.emissiveDrawables());
-  stats.drawCalls += emitterCount;
-  stats.objectsDrawn += emitterCount;
-  if (emitterCount === 0) return;
-  const emissive = programs.emissive;
-  gl.useProgram(emissive.program);
-  gl.uniformMatrix4fv(emissive.uniforms.view_projection, false, world.view.viewProjection);
-  for (let i = 0; i < emitterCount; i++) {
-    const eid = visible[i]!;
-    gl.uniformMatrix4fv(emissive.uniforms.model, false, TransformationMatrix.model[eid]!);
-    gl.uniform3fv(emissive.uniforms.emission, Emissive.color[eid]!);
-    drawMesh(gl, meshes[MeshRef.mesh[eid]!]!);
+export function renderSystem(world: GhostlightWorld): void {
+  const renderer = world.renderer;
+  if (!renderer) return;
+  const { gl, instances, lightSets } = renderer;
+  const stats = renderer.frameStats;
+  stats.drawCalls = 0;
+  stats.objectsDrawn = 0;
+  stats.lightsEvaluated = 0;
+  setFrustumPlanes(planes, world.view.viewProjection);
+
+  const instanced = hasLightSlotVariants(renderer.lighting);
+  // Batches and records for every instanced draw first, then each buffer's one upload, then the draws.
+  const litEnd = instanced ? batchLitObjects(world, renderer) : 0;
+  if (!instanced) drawLitPerObject(world, renderer);
+  const end = batchEmitters(world, renderer, litEnd);
+  uploadInstances(gl, instances, end);
+  uploadFrameBlock(gl, renderer.frameBlock, world);
+  if (instanced) {
+    uploadLightSets(gl, lightSets);
+    drawBatches(renderer, litBatches, false);
   }
+  drawBatches(renderer, emitterBatches, true);
+  gl.bindVertexArray(null);
 }

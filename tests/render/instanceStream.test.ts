@@ -1,0 +1,58 @@
+// The per-instance records: written from the components, compared as they are written, and only the
+// span that changed is uploaded, so a still scene sends nothing to the GPU frame after frame.
+
+import { describe, expect, it } from 'vitest';
+import type { GhostlightWorld } from '../../src/ecs/world';
+import { createInstanceStream, reserveInstances, uploadInstances, writeLitInstance } from '../../src/render/instanceStream';
+
+/** Records what uploadInstances sends: [byte offset, floats] per call. */
+function recordingGl() {
+  const uploads: [offset: number, floats: number][] = [];
+  const gl = {
+    ARRAY_BUFFER: 0x8892, DYNAMIC_DRAW: 0x88e8,
+    createBuffer: () => ({}), bindBuffer: () => {},
+    bufferData: (_target: number, data: Float32Array) => uploads.push([0, data.length]),
+    bufferSubData: (_target: number, offset: number, _data: Float32Array, _from: number, length: number) => uploads.push([offset, length]),
+  };
+  return { gl: gl as unknown as WebGL2RenderingContext, uploads };
+}
+
+function worldOf(objects: number): GhostlightWorld {
+  const range = (make: (eid: number) => Float32Array) => Array.from({ length: objects }, (_, eid) => make(eid));
+  return {
+    components: {
+      TransformationMatrix: { model: range((eid) => new Float32Array(16).fill(eid)), normal: range((eid) => new Float32Array(9).fill(-eid)) },
+      ObjectMaterial: {
+        diffuse: range(() => new Float32Array([0.5, 0.25, 1])), specular: range(() => new Float32Array(3)), ambient: range(() => new Float32Array([0.1, 0.1, 0.1])),
+        shininess: Array.from({ length: objects }, (_, eid) => eid * 3),
+      },
+    },
+  } as unknown as GhostlightWorld;
+}
+
+describe('the instance stream', () => {
+  it('uploads everything once, then only the records that changed, and nothing for a still frame', () => {
+    const { gl, uploads } = recordingGl();
+    const stream = createInstanceStream(gl);
+    const world = worldOf(100);
+    const frame = () => {
+      reserveInstances(stream, 100);
+      for (let i = 0; i < 100; i++) writeLitInstance(stream, i, world, i);
+      uploads.length = 0;
+      uploadInstances(gl, stream, 100);
+      return [...uploads];
+    };
+    const first = frame();
+    expect(first).toHaveLength(1);
+    expect(first[0]![1]).toBeGreaterThanOrEqual(100 * 35);
+    // The records hold the components: entity 7's model, then its shininess as a uint.
+    expect(Array.from(stream.floats.subarray(7 * 35, 7 * 35 + 16))).toEqual(new Array(16).fill(7));
+    expect(stream.words[7 * 35 + 34]).toBe(21);
+    expect(frame()).toEqual([]);
+    world.components.TransformationMatrix.model[40]![12] = 2.5;
+    world.components.ObjectMaterial.shininess[42] = 1;
+    // Records 40 to 42: 3 records of 35 floats from byte 40 · 140.
+    expect(frame()).toEqual([[40 * 140, 3 * 35]]);
+    expect(frame()).toEqual([]);
+  });
+});
