@@ -17,7 +17,7 @@ import type { Page } from '@playwright/test';
 import { QUALITY_PRESETS, type RenderQuality } from '../src/app/quality';
 import { BENCH_WORLD_SEED, DEFAULT_FLICKER_EVERY, FIXED_STEP, toSceneDescription, type BenchScene } from './scenes/benchScene';
 import { installLinkCounter } from './pages/linkCounter';
-import type { BenchLoadOptions, BenchRunOptions, BenchRunResult, BenchSize, PixelFrame, RendererBench } from './pages/threeDriver';
+import type { BenchLoadOptions, BenchRunOptions, BenchRunResult, BenchSize, FrameCounts, PixelFrame, RendererBench } from './pages/threeDriver';
 
 export interface GhostlightLoadOptions extends BenchLoadOptions {
   /** Default QUALITY_PRESETS.high (full resolution, per fragment, 8 lights). */
@@ -150,5 +150,11 @@ export function ghostlightBench(page: Page): GhostlightBench {
         },
       ),
     readPixels: (): Promise<PixelFrame> => page.evaluate(() => window.ghostlight!.instruments!.readFrame()),
+    // The renderer's own count of the last frame (src/render/renderer.ts FrameStats).
+    frameStats: (): Promise<FrameCounts> =>
+      page.evaluate(() => {
+        const { drawCalls, lightsEvaluated } = window.ghostlight!.world.renderer!.frameStats;
+        return { drawCalls, lightsEvaluated };
+      }),
   };
 }

@@ -59,12 +59,25 @@ export interface PixelFrame {
   rgba: number[];
 }
 
+/** What the last frame drew, in the same terms for both renderers (see RendererBench.frameStats). */
+export interface FrameCounts {
+  drawCalls: number;
+  /** Lights evaluated, summed over the draws: for three.js draws × the visible point lights (each draw evaluates them all). */
+  lightsEvaluated: number;
+}
+
 export interface ThreeBench {
-  /** Replaces the scene (and the renderer: a fresh context, programs built anew), draws one warm-up frame. */
+  /**
+   * Replaces the scene (and the renderer: a fresh context, programs built anew), draws one warm-up
+   * frame. Throws when a program of the scene does not link (too many lights for the GPU, say),
+   * with the driver's log, rather than time frames that draw nothing.
+   */
   load(scene: BenchScene, size: BenchSize, options?: BenchLoadOptions): void;
   run(frames: number, options?: BenchRunOptions): BenchRunResult;
   /** The current frame, drawn again (the flicker does not advance) and read back whole. */
   readPixels(): PixelFrame;
+  /** The last frame's draw calls (renderer.info.render.calls) and lights evaluated. */
+  frameStats(): FrameCounts;
 }
 
 declare global {
@@ -104,6 +117,12 @@ function load(description: BenchScene, size: BenchSize, options: BenchLoadOption
   renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
   renderer.toneMapping = THREE.NoToneMapping;
   renderer.setClearColor(color(description.clearColor), 1);
+  // In place of three's console.error: the reason goes into load's exception.
+  const shaderErrors: string[] = [];
+  renderer.debug.onShaderError = (gl, program, vertexShader, fragmentShader) => {
+    const logs = [gl.getProgramInfoLog(program), gl.getShaderInfoLog(vertexShader), gl.getShaderInfoLog(fragmentShader)];
+    shaderErrors.push(logs.map((log) => (log ?? '').trim()).filter((log) => log !== '').join(' / ') || 'link failed with an empty log');
+  };
 
   const scene = new THREE.Scene();
   const geometries = {
@@ -169,6 +188,12 @@ function load(description: BenchScene, size: BenchSize, options: BenchLoadOption
   // The warm-up frame, as Ghostlight's load steps one: programs are built here, on first use.
   frame(loaded, true);
   loaded.linksAtLoad = programLinks();
+  if (shaderErrors.length > 0) {
+    loaded.dispose();
+    loaded = null;
+    const lights = description.lights.length;
+    throw new Error(`three.js could not link its program for ${lights} point light${lights === 1 ? '' : 's'}: ${shaderErrors[0]!.slice(0, 600)}`);
+  }
 }
 
 /** One frame as Ghostlight's step(1) does it: the flicker first, then the drawing, then the sync. */
@@ -236,5 +261,15 @@ function readPixels(): PixelFrame {
   return { width, height, rgba: Array.from(rgba) };
 }
 
-window.threeBench = { load, run, readPixels };
+function frameStats(): FrameCounts {
+  const state = requireLoaded('frameStats');
+  let pointLights = 0;
+  state.scene.traverseVisible((object) => {
+    if ((object as THREE.PointLight).isPointLight) pointLights++;
+  });
+  const drawCalls = state.renderer.info.render.calls;
+  return { drawCalls, lightsEvaluated: drawCalls * pointLights };
+}
+
+window.threeBench = { load, run, readPixels, frameStats };
 document.body.dataset.threeBench = 'ready';

@@ -3,9 +3,9 @@
 
 import type { Page } from '@playwright/test';
 import type { BenchScene } from '../scenes/benchScene';
-import type { BenchLoadOptions, BenchRunOptions, BenchRunResult, BenchSize, PixelFrame } from './three';
+import type { BenchLoadOptions, BenchRunOptions, BenchRunResult, BenchSize, FrameCounts, PixelFrame } from './three';
 
-export type { BenchLoadOptions, BenchRunOptions, BenchRunResult, BenchSize, PixelFrame };
+export type { BenchLoadOptions, BenchRunOptions, BenchRunResult, BenchSize, FrameCounts, PixelFrame };
 
 /** One renderer of the comparison, driven from the test; every call runs in its page. */
 export interface RendererBench {
@@ -14,6 +14,8 @@ export interface RendererBench {
   load(scene: BenchScene, size: BenchSize, options?: BenchLoadOptions): Promise<void>;
   run(frames: number, options?: BenchRunOptions): Promise<BenchRunResult>;
   readPixels(): Promise<PixelFrame>;
+  /** What the last frame drew: draw calls and lights evaluated (summed over the draws). */
+  frameStats(): Promise<FrameCounts>;
 }
 
 export const THREE_PAGE = '/bench/pages/three.html';
@@ -28,6 +30,7 @@ export function threeBench(page: Page): RendererBench {
     },
     run: (frames, options = {}) => page.evaluate(({ frames, options }) => window.threeBench!.run(frames, options), { frames, options }),
     readPixels: () => page.evaluate(() => window.threeBench!.readPixels()),
+    frameStats: () => page.evaluate(() => window.threeBench!.frameStats()),
   };
 }
 
