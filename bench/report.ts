@@ -425,6 +425,47 @@ export interface PlotOptions {
   filter?: (p: ResultPoint) => boolean;
 }
 
+/** The SVG's opening: the element, its title, a white background and the title text. */
+function svgOpening(width: number, height: number, fontSize: number, title: string, titleX: number): string[] {
+  return [
+    `<?xml version="1.0" encoding="UTF-8"?>`,
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${width}" height="${height}" viewBox="0 0 ${width} ${height}" font-family="system-ui, -apple-system, 'Segoe UI', sans-serif" font-size="${fontSize}">`,
+    `<title>${escapeXml(title)}</title>`,
+    `<rect x="0" y="0" width="${width}" height="${height}" fill="#ffffff"/>`,
+    `<text x="${titleX}" y="22" font-size="15" font-weight="bold" fill="#222222">${escapeXml(title)}</text>`,
+  ];
+}
+
+interface AxisSpec {
+  scale: Scale;
+  ticks: readonly number[];
+  label(tick: number): string;
+  title: string;
+}
+
+/** Grid lines at the ticks, the plot's frame, the tick labels and both axis titles. */
+function svgAxes(plot: Box, x: AxisSpec, y: AxisSpec, height: number): string[] {
+  const out: string[] = [];
+  out.push(`<g class="axes" stroke="#e3e3e3" stroke-width="1">`);
+  for (const t of x.ticks) out.push(`<line x1="${px(x.scale.toPixel(t))}" y1="${plot.y}" x2="${px(x.scale.toPixel(t))}" y2="${plot.y + plot.height}"/>`);
+  for (const t of y.ticks) out.push(`<line x1="${plot.x}" y1="${px(y.scale.toPixel(t))}" x2="${plot.x + plot.width}" y2="${px(y.scale.toPixel(t))}"/>`);
+  out.push(`</g>`);
+  out.push(`<rect x="${plot.x}" y="${plot.y}" width="${plot.width}" height="${plot.height}" fill="none" stroke="#555555" stroke-width="1"/>`);
+  out.push(`<g class="ticks" fill="#333333">`);
+  for (const t of x.ticks) {
+    out.push(`<text class="x-tick" x="${px(x.scale.toPixel(t))}" y="${plot.y + plot.height + 15}" text-anchor="middle">${escapeXml(x.label(t))}</text>`);
+  }
+  for (const t of y.ticks) {
+    out.push(`<text class="y-tick" x="${plot.x - 6}" y="${px(y.scale.toPixel(t) + 4)}" text-anchor="end">${escapeXml(y.label(t))}</text>`);
+  }
+  out.push(`</g>`);
+  out.push(`<text class="x-title" x="${px(plot.x + plot.width / 2)}" y="${height - 12}" text-anchor="middle" fill="#222222">${escapeXml(x.title)}</text>`);
+  out.push(
+    `<text class="y-title" x="0" y="0" transform="translate(16 ${px(plot.y + plot.height / 2)}) rotate(-90)" text-anchor="middle" fill="#222222">${escapeXml(y.title)}</text>`,
+  );
+  return out;
+}
+
 /**
  * A standalone SVG of frame time (x) against mean error (y). The error axis is always a log scale:
  * the interesting errors run from fractions of a step to tens of steps, and zero errors are drawn
@@ -460,35 +501,20 @@ export function svgPlot(results: BenchResults, options: PlotOptions): string {
   const stripY = margin.top - strip / 2 - 2;
   for (const p of unmeasured) position.set(p, { x: xScale.toPixel(p.frameTime.median), y: stripY });
 
-  const out: string[] = [];
-  out.push(`<?xml version="1.0" encoding="UTF-8"?>`);
-  out.push(
-    `<svg xmlns="http://www.w3.org/2000/svg" width="${width}" height="${height}" viewBox="0 0 ${width} ${height}" font-family="system-ui, -apple-system, 'Segoe UI', sans-serif" font-size="${fontSize}">`,
-  );
-  out.push(`<title>${escapeXml(options.title)}</title>`);
-  out.push(`<rect x="0" y="0" width="${width}" height="${height}" fill="#ffffff"/>`);
-  out.push(`<text x="${margin.left}" y="22" font-size="15" font-weight="bold" fill="#222222">${escapeXml(options.title)}</text>`);
-
+  const out: string[] = svgOpening(width, height, fontSize, options.title, margin.left);
   // Grid and ticks.
-  out.push(`<g class="axes" stroke="#e3e3e3" stroke-width="1">`);
-  for (const t of xScale.ticks) out.push(`<line x1="${px(xScale.toPixel(t))}" y1="${plot.y}" x2="${px(xScale.toPixel(t))}" y2="${plot.y + plot.height}"/>`);
-  for (const t of yScale.ticks) out.push(`<line x1="${plot.x}" y1="${px(yScale.toPixel(t))}" x2="${plot.x + plot.width}" y2="${px(yScale.toPixel(t))}"/>`);
-  out.push(`</g>`);
-  out.push(`<rect x="${plot.x}" y="${plot.y}" width="${plot.width}" height="${plot.height}" fill="none" stroke="#555555" stroke-width="1"/>`);
-  out.push(`<g class="ticks" fill="#333333">`);
-  for (const t of xScale.ticks) {
-    out.push(`<text class="x-tick" x="${px(xScale.toPixel(t))}" y="${plot.y + plot.height + 15}" text-anchor="middle">${escapeXml(formatTick(t))}</text>`);
-  }
-  for (const t of yScale.ticks) {
-    const label = hasZero && Math.abs(t - floor) <= floor * 1e-9 ? `0 (${formatTick(t)})` : formatTick(t);
-    out.push(`<text class="y-tick" x="${plot.x - 6}" y="${px(yScale.toPixel(t) + 4)}" text-anchor="end">${escapeXml(label)}</text>`);
-  }
-  out.push(`</g>`);
-  const xTitle = `median frame time (ms${xScale.log ? ', log scale' : ''})`;
-  const yTitle = `mean error (1/255 steps, log scale${hasZero ? `; 0 drawn at ${formatTick(floor)}` : ''})`;
-  out.push(`<text class="x-title" x="${px(plot.x + plot.width / 2)}" y="${height - 12}" text-anchor="middle" fill="#222222">${escapeXml(xTitle)}</text>`);
   out.push(
-    `<text class="y-title" x="0" y="0" transform="translate(16 ${px(plot.y + plot.height / 2)}) rotate(-90)" text-anchor="middle" fill="#222222">${escapeXml(yTitle)}</text>`,
+    ...svgAxes(
+      plot,
+      { scale: xScale, ticks: xScale.ticks, label: formatTick, title: `median frame time (ms${xScale.log ? ', log scale' : ''})` },
+      {
+        scale: yScale,
+        ticks: yScale.ticks,
+        label: (t) => (hasZero && Math.abs(t - floor) <= floor * 1e-9 ? `0 (${formatTick(t)})` : formatTick(t)),
+        title: `mean error (1/255 steps, log scale${hasZero ? `; 0 drawn at ${formatTick(floor)}` : ''})`,
+      },
+      height,
+    ),
   );
   if (strip > 0) {
     out.push(`<text x="${plot.x - 6}" y="${px(stripY + 4)}" text-anchor="end" fill="#777777" font-size="10" font-style="italic">not measured</text>`);
@@ -550,6 +576,102 @@ export function svgPlot(results: BenchResults, options: PlotOptions): string {
   }
   out.push(`</g>`);
   if (points.length === 0) {
+    out.push(`<text x="${px(plot.x + plot.width / 2)}" y="${px(plot.y + plot.height / 2)}" text-anchor="middle" fill="#777777">no points</text>`);
+  }
+  out.push(`</svg>`);
+  return out.join('\n') + '\n';
+}
+
+export interface LineSeries {
+  /** The legend's text, e.g. "ghostlight 640×480". */
+  label: string;
+  /** Picks the colour and marker shape, as in svgPlot ("ghostlight", "three.js"). */
+  renderer: string;
+  /** Dashed line (to tell a second size of the same renderer apart). */
+  dashed?: boolean;
+  /** Measured points; x > 0 (the x axis is a log scale). */
+  points: { x: number; y: number }[];
+  /** x values where the point could not be measured: a cross on the plot's top edge. */
+  failed?: number[];
+}
+
+export interface LinePlotOptions {
+  title: string;
+  xTitle: string;
+  /** Default "median frame time (ms…)". */
+  yTitle?: string;
+  series: readonly LineSeries[];
+  width?: number;
+  height?: number;
+}
+
+/**
+ * A standalone SVG of lines through measured points: x on a log scale with a tick at every x
+ * measured, y (frame time) on a log scale when it spans more than 10×, one line per series in its
+ * renderer's colour and marker, dashed where the series asks, and a legend row under the title.
+ * A failed point is a cross on the top edge in the series' colour, so it is seen, not left out.
+ */
+export function svgLinePlot(options: LinePlotOptions): string {
+  const width = options.width ?? 860;
+  const height = options.height ?? 540;
+  const fontSize = 11;
+  const margin = { left: 84, right: 24, top: 64, bottom: 52 };
+  const plot: Box = { x: margin.left, y: margin.top, width: width - margin.left - margin.right, height: height - margin.top - margin.bottom };
+  const xs = options.series.flatMap((s) => [...s.points.map((p) => p.x), ...(s.failed ?? [])]).filter((x) => x > 0);
+  const ys = options.series.flatMap((s) => s.points.map((p) => p.y));
+  const xScale = makeScale(xs, true, plot.x, plot.x + plot.width);
+  const yScale = makeScale(ys, useLogTime(ys), plot.y + plot.height, plot.y);
+  const xTicks = [...new Set(xs)].sort((a, b) => a - b);
+
+  const out: string[] = svgOpening(width, height, fontSize, options.title, margin.left);
+  out.push(
+    ...svgAxes(
+      plot,
+      { scale: xScale, ticks: xTicks, label: (t) => t.toLocaleString('en-US'), title: `${options.xTitle} (log scale)` },
+      { scale: yScale, ticks: yScale.ticks, label: formatTick, title: options.yTitle ?? `median frame time (ms${yScale.log ? ', log scale' : ''})` },
+      height,
+    ),
+  );
+
+  out.push(`<g class="series">`);
+  for (const s of options.series) {
+    const { colour } = styleOf(s.renderer);
+    const dash = s.dashed ? ' stroke-dasharray="6 4"' : '';
+    const points = [...s.points].sort((a, b) => a.x - b.x).map((p) => ({ x: xScale.toPixel(p.x), y: yScale.toPixel(p.y) }));
+    if (points.length > 1) {
+      const d = points.map((p, i) => `${i === 0 ? 'M' : 'L'}${px(p.x)} ${px(p.y)}`).join(' ');
+      out.push(`<path class="line" data-series="${escapeXml(s.label)}" d="${d}" fill="none" stroke="${colour}" stroke-width="2"${dash}/>`);
+    }
+    for (const p of points) out.push(marker(p.x, p.y, s.renderer, ` data-series="${escapeXml(s.label)}"`));
+    for (const x of s.failed ?? []) {
+      const [cx, cy, r] = [xScale.toPixel(x), plot.y, 5];
+      out.push(
+        `<path class="failed" data-series="${escapeXml(s.label)}" d="M${px(cx - r)} ${px(cy - r)} L${px(cx + r)} ${px(cy + r)} M${px(cx - r)} ${px(cy + r)} L${px(cx + r)} ${px(cy - r)}" stroke="${colour}" stroke-width="2"/>`,
+      );
+    }
+  }
+  out.push(`</g>`);
+
+  // Legend: a row under the title, so it never covers a point.
+  const entries: { text: string; series: LineSeries | null }[] = options.series.map((s) => ({ text: s.label, series: s }));
+  if (options.series.some((s) => (s.failed ?? []).length > 0)) entries.push({ text: 'failed (top edge)', series: null });
+  const entryWidth = (text: string): number => 40 + text.length * fontSize * 0.62;
+  let lx = margin.left;
+  out.push(`<g class="legend" fill="#222222">`);
+  for (const e of entries) {
+    if (e.series) {
+      const { colour } = styleOf(e.series.renderer);
+      const dash = e.series.dashed ? ' stroke-dasharray="6 4"' : '';
+      out.push(`<line x1="${px(lx)}" y1="42" x2="${px(lx + 26)}" y2="42" stroke="${colour}" stroke-width="2"${dash}/>`);
+      out.push(marker(lx + 13, 42, e.series.renderer, '').replace('class="marker"', 'class="legend-marker"'));
+    } else {
+      out.push(`<path d="M${px(lx + 8)} 37 L${px(lx + 18)} 47 M${px(lx + 8)} 47 L${px(lx + 18)} 37" stroke="#555555" stroke-width="2"/>`);
+    }
+    out.push(`<text x="${px(lx + 32)}" y="46">${escapeXml(e.text)}</text>`);
+    lx += entryWidth(e.text);
+  }
+  out.push(`</g>`);
+  if (xs.length === 0) {
     out.push(`<text x="${px(plot.x + plot.width / 2)}" y="${px(plot.y + plot.height / 2)}" text-anchor="middle" fill="#777777">no points</text>`);
   }
   out.push(`</svg>`);

@@ -15,6 +15,7 @@ import {
   paretoFront,
   parseResults,
   placeLabels,
+  svgLinePlot,
   svgPlot,
   useLogTime,
   writeReport,
@@ -376,6 +377,40 @@ function overlapArea(a: Box, b: Box): number {
   const h = Math.min(a.y + a.height, b.y + b.height) - Math.max(a.y, b.y);
   return w > 0 && h > 0 ? w * h : 0;
 }
+
+describe('svgLinePlot', () => {
+  const svg = svgLinePlot({
+    title: 'Lines <test> & more',
+    xTitle: 'objects',
+    series: [
+      { label: 'ghostlight 640×480', renderer: 'ghostlight', points: [{ x: 100, y: 5 }, { x: 20_000, y: 900 }, { x: 1_000, y: 40 }] },
+      { label: 'three.js <128>', renderer: 'three.js', dashed: true, points: [{ x: 100, y: 6 }], failed: [20_000] },
+    ],
+  });
+
+  it('is well-formed XML with the text escaped', () => {
+    checkXml(svg);
+    expect(svg).toContain('Lines &lt;test&gt; &amp; more');
+    expect(svg).toContain('three.js &lt;128&gt;');
+  });
+
+  it('draws a marker per point, a line through a series of two or more (left to right), a cross per failure, and a legend', () => {
+    const found = markers(svg);
+    expect(found.map((m) => m.renderer)).toEqual(['ghostlight', 'ghostlight', 'ghostlight', 'three.js']);
+    const lines = [...svg.matchAll(/<path class="line" [^>]*d="([^"]*)"/g)].map((m) => m[1]!);
+    expect(lines).toHaveLength(1);
+    const xs = [...lines[0]!.matchAll(/[ML]([\d.]+) /g)].map((m) => Number(m[1]));
+    expect(xs).toEqual([...xs].sort((a, b) => a - b));
+    expect(svg.match(/class="failed"/g)).toHaveLength(1);
+    expect(svg).toMatch(/<g class="legend"[\s\S]*ghostlight 640×480[\s\S]*failed \(top edge\)/);
+  });
+
+  it('ticks every x measured, on log axes titled as such', () => {
+    expect(textOf(svg, 'x-tick')).toEqual(['100', '1,000', '20,000']);
+    expect(textOf(svg, 'x-title')).toEqual(['objects (log scale)']);
+    expect(textOf(svg, 'y-title')).toEqual(['median frame time (ms, log scale)']);
+  });
+});
 
 describe('scales', () => {
   it('chooses decades, then 1-2-5, then 1…9 on a log axis', () => {
