@@ -12,6 +12,8 @@ export interface OpenGameOptions {
   seed?: number;
   /** A bundled level name ("level2"), or test levels of e2e/levels/ played in order ("tiny,tiny-east"). */
   level?: string;
+  /** Texts of test levels by name, used for those names in `level` instead of e2e/levels/NAME.txt. */
+  levelTexts?: Readonly<Record<string, string>>;
   /** Skip the title screen. */
   play?: boolean;
   /** Sound on (deterministic mode is muted otherwise). */
@@ -42,14 +44,14 @@ export async function openGame(page: Page, options: OpenGameOptions = {}): Promi
   });
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
   // 480 px wide: past the width where the touch pad shows by itself (touch.spec.ts covers the pad).
-  const { width = 480, height = 320, seed = 7, level, play = false, sound = false, fixedStep } = options;
+  const { width = 480, height = 320, seed = 7, level, levelTexts = {}, play = false, sound = false, fixedStep } = options;
   await page.setViewportSize({ width, height });
   let levelFlag = '';
   if (level && !/^level\d+$/.test(level)) {
     // Test levels are served as if they were on the site, so the page loads them like any other.
     const names = level.split(',');
     for (const name of names) {
-      const text = readFileSync(new URL(`${name}.txt`, TEST_LEVELS), 'utf8');
+      const text = levelTexts[name] ?? readFileSync(new URL(`${name}.txt`, TEST_LEVELS), 'utf8');
       await page.route(`**/levels/test/${name}.txt`, (route) => route.fulfill({ body: text, contentType: 'text/plain' }));
     }
     levelFlag = `&level=${names.map((name) => `levels/test/${name}.txt`).join(',')}`;
