@@ -76,7 +76,9 @@ export function runFrame(world: GhostlightWorld, delta: number, steps: readonly 
     world.failure = error instanceof Error ? error : new Error(String(error));
     throw error;
   } finally {
-    world.input.pressed.clear();
+    // Only when something was pressed: V8's Set.prototype.clear allocates a new table every call,
+    // empty or not, and most frames see no press.
+    if (world.input.pressed.size > 0) world.input.pressed.clear();
   }
   world.time.elapsed += delta;
   world.time.frame++;

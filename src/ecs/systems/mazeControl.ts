@@ -17,6 +17,8 @@ export function mazeControlSystem(world: GhostlightWorld): void {
   const maze = world.maze;
   if (!maze || maze.phase !== 'playing') return;
   if (world.cameras.active === world.cameras.free) return;
+  // Most frames see no press, and then no Set iterator is made.
+  if (world.input.pressed.size === 0) return;
   const wanted = world.components.GridMover.wanted;
   for (const action of world.input.pressed) {
     const direction = ACTION_DIRECTIONS[action];
