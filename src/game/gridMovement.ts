@@ -34,6 +34,26 @@ const ON_CENTRE = 1e-9;
 export function advanceMover(
   grid: MazeGrid, mover: MoverState, distance: number, onCentre?: (column: number, row: number) => void, turnBackAnywhere = true,
 ): void {
+  oneStep.tiles = distance;
+  advanceMoverBy(grid, mover, oneStep, onCentre, turnBackAnywhere);
+}
+
+/** How far a mover is to go, in tiles, as a field: see advanceMoverBy. */
+export interface MoverDistance {
+  tiles: number;
+}
+
+const oneStep: MoverDistance = { tiles: 0 };
+
+/**
+ * advanceMover with the distance passed in an object: the frame loop's way. V8 boxes a fractional
+ * number passed to a call it does not inline (a 16-byte heap object each time, and this function
+ * is too large to inline), while a number field of a reused object is written in place.
+ */
+export function advanceMoverBy(
+  grid: MazeGrid, mover: MoverState, travel: MoverDistance, onCentre?: (column: number, row: number) => void, turnBackAnywhere = true,
+): void {
+  const distance = travel.tiles;
   let left = distance;
   // Each pass either reaches a centre or spends all that is left, so a pass count bounded by the
   // cells crossed (plus the turns at them) ends the loop; the bound guards against a bad speed.

@@ -4,12 +4,13 @@
 
 import { vec3 } from 'gl-matrix';
 import { cellIndex, type Direction } from '../../game/grid';
-import { advanceMover, type MoverState } from '../../game/gridMovement';
+import { advanceMoverBy, type MoverDistance, type MoverState } from '../../game/gridMovement';
 import type { Maze } from '../../game/maze';
 import type { GhostlightWorld } from '../world';
 
 // One scratch mover, filled from and written back to the components, so a frame allocates nothing.
 const mover: MoverState = { x: 0, z: 0, column: 0, row: 0, direction: 0, wanted: 0 };
+const step: MoverDistance = { tiles: 0 };
 
 export function gridMovementSystem(world: GhostlightWorld): void {
   const maze = world.maze;
@@ -17,7 +18,9 @@ export function gridMovementSystem(world: GhostlightWorld): void {
   const { GridMover: m, Transformation } = world.components;
   maze.visitedCount = 0;
   const playing = maze.phase === 'playing';
-  for (const eid of world.queries.gridMovers()) {
+  const movers = world.queries.gridMovers();
+  for (let i = 0; i < movers.length; i++) {
+    const eid = movers[i]!;
     const position = Transformation.position[eid]!;
     vec3.copy(m.previous[eid]!, position);
     if (!playing) continue;
@@ -30,7 +33,8 @@ export function gridMovementSystem(world: GhostlightWorld): void {
     visiting = maze;
     // Only the player turns back between centres; a ghost's wanted way is for the cell ahead.
     const isPlayer = eid === maze.player;
-    advanceMover(maze.grid, mover, m.speed[eid]! * world.time.delta, isPlayer ? recordVisit : undefined, isPlayer);
+    step.tiles = m.speed[eid]! * world.time.delta;
+    advanceMoverBy(maze.grid, mover, step, isPlayer ? recordVisit : undefined, isPlayer);
     position[0] = mover.x;
     position[2] = mover.z;
     m.column[eid] = mover.column;
