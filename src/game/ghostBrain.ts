@@ -59,16 +59,18 @@ export function scatterCorners(grid: MazeGrid): Cell[] {
   });
 }
 
+/** Copies `from` into `target` and returns it (a function, not a closure made on every call). */
+function setCell(target: Cell, from: Cell): Cell {
+  target.column = from.column;
+  target.row = from.row;
+  return target;
+}
+
 /** The cell a roaming ghost of `personality` aims for; `target` is written and returned. */
 export function roamingTarget(
   grid: MazeGrid, personality: Personality, chasing: boolean, corner: Cell, player: PlayerView, ghost: Cell, target: Cell,
 ): Cell {
-  const toCorner = (): Cell => {
-    target.column = corner.column;
-    target.row = corner.row;
-    return target;
-  };
-  if (!chasing) return toCorner();
+  if (!chasing) return setCell(target, corner);
   target.column = player.column;
   target.row = player.row;
   if (personality === Personality.Ambusher && player.direction !== Direction.None) {
@@ -78,7 +80,7 @@ export function roamingTarget(
     }
   } else if (personality === Personality.Shy) {
     const distance = player.distances[cellIndex(grid, ghost.column, ghost.row)]!;
-    if (distance !== UNREACHABLE && distance <= SHY_DISTANCE) return toCorner();
+    if (distance !== UNREACHABLE && distance <= SHY_DISTANCE) return setCell(target, corner);
   }
   return target;
 }
@@ -86,7 +88,10 @@ export function roamingTarget(
 /** How many open ways lead on from `cell` when arriving in `arriving` (never counting straight back). */
 function countOnwardWays(grid: MazeGrid, column: number, row: number, arriving: Direction): number {
   let ways = 0;
-  for (const direction of DIRECTIONS) {
+  // Indexed loops, not for…of, here and below: a ghost's decision allocates no iterator, even
+  // where V8 runs it unoptimised (a rarely taken path, such as the erratic ghost's random turn).
+  for (let d = 0; d < DIRECTIONS.length; d++) {
+    const direction = DIRECTIONS[d]!;
     if (direction !== opposite(arriving) && isOpenToward(grid, column, row, direction)) ways++;
   }
   return ways;
@@ -105,7 +110,8 @@ export function chooseDirection(
   let best: Direction = Direction.None;
   let bestScore = -Infinity;
   let ties = 0;
-  for (const direction of DIRECTIONS) {
+  for (let d = 0; d < DIRECTIONS.length; d++) {
+    const direction = DIRECTIONS[d]!;
     if (!isOpenToward(grid, column, row, direction)) continue;
     if (direction === back && ways > 0) continue;
     const distance = distances[cellIndex(grid, column + STEP_COLUMN[direction]!, row + STEP_ROW[direction]!)]!;
@@ -130,7 +136,8 @@ export function randomDirection(grid: MazeGrid, column: number, row: number, arr
   const back = opposite(arriving);
   const ways = countOnwardWays(grid, column, row, arriving);
   let pick = random.integer(Math.max(ways, 1));
-  for (const direction of DIRECTIONS) {
+  for (let d = 0; d < DIRECTIONS.length; d++) {
+    const direction = DIRECTIONS[d]!;
     if (!isOpenToward(grid, column, row, direction)) continue;
     if (direction === back && ways > 0) continue;
     if (pick-- === 0) return direction;

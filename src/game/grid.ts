@@ -71,7 +71,9 @@ export function distanceField(grid: MazeGrid, target: Cell, distances: Int32Arra
     const column = index % width;
     const row = (index - column) / width;
     const next = distances[index]! + 1;
-    for (const direction of DIRECTIONS) {
+    // Indexed, not for…of: the frame loop allocates no iterator (see ghostBrain.ts).
+    for (let d = 0; d < DIRECTIONS.length; d++) {
+      const direction = DIRECTIONS[d]!;
       const c = column + STEP_COLUMN[direction]!;
       const r = row + STEP_ROW[direction]!;
       if (c < 0 || r < 0 || c >= width || r >= height) continue;

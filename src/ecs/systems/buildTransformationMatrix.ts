@@ -7,7 +7,10 @@ import type { GhostlightWorld } from '../world';
 
 export function buildTransformationMatrixSystem(world: GhostlightWorld): void {
   const { Transformation, TransformationMatrix } = world.components;
-  for (const eid of world.queries.transformed()) {
+  const transformed = world.queries.transformed();
+  // Indexed loops throughout the frame: for…of makes an iterator wherever V8 has not optimised it away.
+  for (let i = 0; i < transformed.length; i++) {
+    const eid = transformed[i]!;
     const model = TransformationMatrix.model[eid]!;
     mat4.fromRotationTranslationScale(model, Transformation.rotation[eid]!, Transformation.position[eid]!, Transformation.scale[eid]!);
     // Scale is held to [1e-6, 1e6] when set, so the inverse exists; a direct write may break that.

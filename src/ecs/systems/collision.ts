@@ -33,14 +33,17 @@ export function collisionSystem(world: GhostlightWorld): void {
   const { Collider, Transformation, Velocity, StaticCollider } = world.components;
   const delta = world.time.delta;
   const boxes = world.queries.staticColliders();
-  for (const eid of world.queries.colliders()) {
+  const colliders = world.queries.colliders();
+  for (let i = 0; i < colliders.length; i++) {
+    const eid = colliders[i]!;
     const position = Transformation.position[eid]!;
     const velocity = Velocity.linear[eid]!;
     const radius = Collider.radius[eid]!;
     const response = Collider.bounce[eid] ? -2 : -1;
     for (let pass = 0; pass < MAX_PASSES; pass++) {
       let touched = false;
-      for (const box of boxes) {
+      for (let b = 0; b < boxes.length; b++) {
+        const box = boxes[b]!;
         if (box === eid) continue;
         const center = Transformation.position[box]!;
         const half = StaticCollider.halfExtents[box]!;

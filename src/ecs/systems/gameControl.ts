@@ -19,7 +19,9 @@ export function gameControlSystem(world: GhostlightWorld): void {
   const yaw = follow >= 0 ? c.FollowCamera.yaw[follow]! : 0;
   const sin = Math.sin(yaw);
   const cos = Math.cos(yaw);
-  for (const eid of world.queries.players()) {
+  const players = world.queries.players();
+  for (let i = 0; i < players.length; i++) {
+    const eid = players[i]!;
     const desired = c.Steering.desired[eid]!;
     vec3.set(desired, right * cos - forward * sin, 0, -right * sin - forward * cos);
     const length = vec3.length(desired);

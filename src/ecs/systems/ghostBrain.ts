@@ -36,7 +36,8 @@ export function ghostBrainSystem(world: GhostlightWorld): void {
   }
   const chasing = isChasing(maze.scheduleTime);
 
-  for (const eid of maze.ghosts) {
+  for (let i = 0; i < maze.ghosts.length; i++) {
+    const eid = maze.ghosts[i]!;
     let mode = b.mode[eid]!;
     if (mode === GhostMode.House) {
       if (maze.playTime < b.releaseAt[eid]!) continue;

@@ -22,7 +22,8 @@ export function mazeLookSystem(world: GhostlightWorld): void {
   const { GhostBrain: b, ObjectMaterial, Light, Transformation } = world.components;
   const warning = maze.frightenedLeft > 0 && maze.frightenedLeft < FRIGHTENED_WARNING_SECONDS
     && Math.floor(maze.frightenedLeft * WARNING_FLASH_RATE * 2) % 2 === 0;
-  for (const eid of maze.ghosts) {
+  for (let i = 0; i < maze.ghosts.length; i++) {
+    const eid = maze.ghosts[i]!;
     const mode = b.mode[eid]!;
     const diffuse = ObjectMaterial.diffuse[eid]!;
     if (mode === GhostMode.Frightened) {

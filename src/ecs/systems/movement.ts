@@ -6,7 +6,9 @@ import type { GhostlightWorld } from '../world';
 export function movementSystem(world: GhostlightWorld): void {
   const { Transformation, Velocity } = world.components;
   const delta = world.time.delta;
-  for (const eid of world.queries.moving()) {
+  const moving = world.queries.moving();
+  for (let i = 0; i < moving.length; i++) {
+    const eid = moving[i]!;
     const position = Transformation.position[eid]!;
     vec3.scaleAndAdd(position, position, Velocity.linear[eid]!, delta);
   }

@@ -7,7 +7,9 @@ import type { GhostlightWorld } from '../world';
 export function velocitySystem(world: GhostlightWorld): void {
   const { Steering, Velocity } = world.components;
   const delta = world.time.delta;
-  for (const eid of world.queries.steering()) {
+  const steering = world.queries.steering();
+  for (let i = 0; i < steering.length; i++) {
+    const eid = steering[i]!;
     // Exponential approach: frame-rate independent, never overshoots.
     const blend = 1 - Math.exp(-Steering.responsiveness[eid]! * delta);
     const velocity = Velocity.linear[eid]!;
