@@ -9,12 +9,14 @@ export function ghostSystem(world: GhostlightWorld): void {
   flicker.countdown -= world.time.delta;
   if (flicker.countdown > 0) return;
   const { random } = world;
-  flicker.countdown += random.range(flicker.minInterval, flicker.maxInterval);
+  // random.range's sum written out: its arguments and result would be boxed on the heap (this
+  // call is too rare for V8 to inline), while next() takes nothing.
+  flicker.countdown += flicker.minInterval + (flicker.maxInterval - flicker.minInterval) * random.next();
   if (flicker.countdown <= 0) flicker.countdown = flicker.minInterval;
 
   const ghosts = world.queries.ghosts();
   const enabled = world.components.Light.enabled;
-  for (const eid of ghosts) enabled[eid] = false;
+  for (let i = 0; i < ghosts.length; i++) enabled[ghosts[i]!] = false;
   // Each pick takes a uniformly random ghost among those still dark, found by walking to it, so
   // no list of candidates is copied or shuffled.
   let remaining = ghosts.length;
@@ -22,7 +24,8 @@ export function ghostSystem(world: GhostlightWorld): void {
   for (let pick = 0; pick < picks; pick++) {
     let index = random.integer(remaining);
     // Walk to the index-th ghost that is still dark.
-    for (const eid of ghosts) {
+    for (let i = 0; i < ghosts.length; i++) {
+      const eid = ghosts[i]!;
       if (enabled[eid]) continue;
       if (index-- === 0) {
         enabled[eid] = true;
