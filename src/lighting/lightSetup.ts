@@ -107,6 +107,31 @@ export function offerLight(
   color: ArrayLike<number>,
   attenuation: ArrayLike<number>,
 ): boolean {
+  oneOffer.influence = influence;
+  return offerLightBy(setup, source, oneOffer, position, color, attenuation);
+}
+
+/** How strongly an offered light reaches the camera, as a field: see offerLightBy. */
+export interface LightOffer {
+  influence: number;
+}
+
+const oneOffer: LightOffer = { influence: 0 };
+
+/**
+ * offerLight with the influence passed in an object: the frame loop's way. V8 boxes a fractional
+ * number passed to a call it does not inline (16 bytes on the heap each time), while a number
+ * field of a reused object is written in place.
+ */
+export function offerLightBy(
+  setup: LightSetup,
+  source: number,
+  offer: LightOffer,
+  position: ArrayLike<number>,
+  color: ArrayLike<number>,
+  attenuation: ArrayLike<number>,
+): boolean {
+  const influence = offer.influence;
   const capacity = setup.capacity;
   let slot = setup.count;
   while (slot > 0 && setup.influence[slot - 1]! < influence) slot--;

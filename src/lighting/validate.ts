@@ -118,14 +118,23 @@ function flushToGpu(value: number): number {
  * Numbers only, no allocation: cheap enough to recheck every light every frame. False for NaN.
  */
 export function isAttenuationSafe(attenuation: ArrayLike<number>): boolean {
+  // flushToGpu written out into a scratch, and minimumIsSafe given arrays: V8 boxes a fractional
+  // number passed to or returned from a call it does not inline (16 bytes on the heap each), and
+  // the frame loop checks every light this way every frame.
+  for (let k = 0; k < 3; k++) {
+    const rounded = Math.fround(attenuation[k]!);
+    attenuationOnGpuScratch[k] = Math.abs(rounded) < FLOAT32_MIN_NORMAL ? 0 : rounded;
+  }
+  return minimumIsSafe(attenuation) && minimumIsSafe(attenuationOnGpuScratch);
+}
+
+const attenuationOnGpuScratch = new Float64Array(3);
+
+/** The cases of attFactorMinimum, as a yes/no with the margin; false for NaN and for terms beyond float32. */
+function minimumIsSafe(attenuation: ArrayLike<number>): boolean {
   const x = attenuation[0]!;
   const y = attenuation[1]!;
   const z = attenuation[2]!;
-  return minimumIsSafe(x, y, z) && minimumIsSafe(flushToGpu(x), flushToGpu(y), flushToGpu(z));
-}
-
-/** The cases of attFactorMinimum, as a yes/no with the margin; false for NaN and for terms beyond float32. */
-function minimumIsSafe(x: number, y: number, z: number): boolean {
   if (!(x >= 0) || !(Math.abs(y) <= FLOAT32_MAX) || !(Math.abs(z) <= FLOAT32_MAX)) return false;
   if (y >= 0) return z >= MIN_ATT_FACTOR_ON_GPU;
   if (x === 0) return false;
@@ -156,7 +165,7 @@ export function checkAttenuation(where: string, value: unknown): Vec3 {
     fail(where, 'attenuation', `${prefix} becomes (${gx}, ${gy}, ${gz}) in float32 on the GPU, which reaches 0 or below; ${expected}`);
   }
   // Positive both ways but too close to 0 in one of them: name the closer one.
-  const closer = minimumIsSafe(x, y, z) ? onGpu : exact;
+  const closer = minimumIsSafe(attenuation) ? onGpu : exact;
   fail(
     where,
     'attenuation',

@@ -91,7 +91,8 @@ function startFrightened(world: GhostlightWorld, maze: Maze): void {
   maze.frightenedLeft = maze.level.settings.frightenedSeconds;
   maze.combo = 0;
   if (maze.frightenedLeft === 0) return;
-  for (const eid of maze.ghosts) {
+  for (let i = 0; i < maze.ghosts.length; i++) {
+    const eid = maze.ghosts[i]!;
     if (b.mode[eid] !== GhostMode.Roaming && b.mode[eid] !== GhostMode.Frightened) continue;
     if (b.mode[eid] === GhostMode.Roaming) reverse(world, eid);
     b.mode[eid] = GhostMode.Frightened;
@@ -103,7 +104,8 @@ function startFrightened(world: GhostlightWorld, maze: Maze): void {
 function endFrightened(world: GhostlightWorld, maze: Maze): void {
   const { GhostBrain: b, GridMover: m } = world.components;
   maze.combo = 0;
-  for (const eid of maze.ghosts) {
+  for (let i = 0; i < maze.ghosts.length; i++) {
+    const eid = maze.ghosts[i]!;
     if (b.mode[eid] !== GhostMode.Frightened) continue;
     b.mode[eid] = GhostMode.Roaming;
     b.decidedCell[eid] = -1;
@@ -119,10 +121,12 @@ export function ghostSpeed(maze: Maze, mode: number): number {
 }
 
 /**
- * The closest the player and a ghost came during the frame, taking both as moving in straight
- * lines from where they were to where they are: two movers crossing in one frame still touch.
+ * Whether the player and a ghost came within `reach` of each other during the frame, taking both
+ * as moving in straight lines from where they were to where they are: two movers crossing in one
+ * frame still touch. A yes or no rather than the distance: V8 boxes a fractional number returned
+ * from a call it does not inline, a boolean it never does.
  */
-function closestApproach(p0: vec3, p1: vec3, g0: vec3, g1: vec3): number {
+function cameWithin(p0: vec3, p1: vec3, g0: vec3, g1: vec3, reach: number): boolean {
   const ax = p0[0]! - g0[0]!;
   const az = p0[2]! - g0[2]!;
   const bx = p1[0]! - g1[0]!;
@@ -134,17 +138,18 @@ function closestApproach(p0: vec3, p1: vec3, g0: vec3, g1: vec3): number {
   const x = ax + dx * t;
   const z = az + dz * t;
   // Not Math.hypot, which allocates for its arguments on every call (V8).
-  return Math.sqrt(x * x + z * z);
+  return Math.sqrt(x * x + z * z) < reach;
 }
 
 function checkGhostContacts(world: GhostlightWorld, maze: Maze): void {
   const { GhostBrain: b, GridMover: m, Transformation, Light } = world.components;
   const p0 = m.previous[maze.player]!;
   const p1 = Transformation.position[maze.player]!;
-  for (const eid of maze.ghosts) {
+  for (let i = 0; i < maze.ghosts.length; i++) {
+    const eid = maze.ghosts[i]!;
     const mode = b.mode[eid]!;
     if (mode !== GhostMode.Roaming && mode !== GhostMode.Frightened) continue;
-    if (closestApproach(p0, p1, m.previous[eid]!, Transformation.position[eid]!) >= CONTACT_DISTANCE) continue;
+    if (!cameWithin(p0, p1, m.previous[eid]!, Transformation.position[eid]!, CONTACT_DISTANCE)) continue;
     if (mode === GhostMode.Frightened) {
       const points = FIRST_GHOST_POINTS * 2 ** maze.combo;
       maze.combo++;
@@ -171,14 +176,15 @@ export function respawn(world: GhostlightWorld, maze: Maze): void {
   const { GridMover: m, GhostBrain: b } = c;
   const start = maze.level.playerStart;
   placeOnCell(world, maze, maze.player, start.column, start.row);
-  maze.ghosts.forEach((eid, index) => {
+  for (let index = 0; index < maze.ghosts.length; index++) {
+    const eid = maze.ghosts[index]!;
     placeOnCell(world, maze, eid, b.homeColumn[eid]!, b.homeRow[eid]!);
     b.mode[eid] = GhostMode.House;
     b.releaseAt[eid] = index * GHOST_RELEASE_INTERVAL;
     b.decidedCell[eid] = -1;
     m.speed[eid] = ghostSpeed(maze, GhostMode.Roaming);
     if (!hasComponent(world, eid, c.Ghost)) addComponent(world, eid, c.Ghost);
-  });
+  }
   maze.frightenedLeft = 0;
   maze.combo = 0;
   maze.playTime = 0;

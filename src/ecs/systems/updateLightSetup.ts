@@ -5,8 +5,7 @@
 // reaching the GPU as NaN or Infinity.
 
 import { MAX_COLOR, MAX_COORDINATE } from '../../lighting/limits';
-import { attFactor } from '../../lighting/model';
-import { clearLightSetup, offerLight } from '../../lighting/lightSetup';
+import { clearLightSetup, offerLightBy, type LightOffer } from '../../lighting/lightSetup';
 import { checkAttenuation, checkColor, checkPosition, describeEntity, GhostlightInputError, isAttenuationSafe } from '../../lighting/validate';
 import type { GhostlightWorld } from '../world';
 
@@ -16,13 +15,15 @@ export function updateLightSetupSystem(world: GhostlightWorld): void {
   const camera = world.view.cameraPosition;
   const lights = world.queries.lights();
   // Everything is checked before anything is replaced: a bad light leaves last frame's setup whole.
-  for (const eid of lights) {
+  for (let i = 0; i < lights.length; i++) {
+    const eid = lights[i]!;
     if (Light.enabled[eid] && !isUploadable(Transformation.position[eid]!, Light.color[eid]!, Light.attenuation[eid]!)) {
       throwLightError(world, eid);
     }
   }
   clearLightSetup(setup);
-  for (const eid of lights) {
+  for (let i = 0; i < lights.length; i++) {
+    const eid = lights[i]!;
     if (!Light.enabled[eid]) continue;
     const position = Transformation.position[eid]!;
     const color = Light.color[eid]!;
@@ -33,10 +34,14 @@ export function updateLightSetupSystem(world: GhostlightWorld): void {
     // Not Math.hypot, which allocates for its arguments on every call (V8); coordinates are within
     // ±1e20, so the squares stay far inside float64.
     const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
-    const influence = Math.max(color[0]!, color[1]!, color[2]!) / attFactor(attenuation, d);
-    offerLight(setup, eid, influence, position, color, attenuation);
+    // attFactor (lighting/model.ts) written out, and the influence handed over in a reused object:
+    // V8 boxes a fractional number passed to or returned from a call it does not inline.
+    offer.influence = Math.max(color[0]!, color[1]!, color[2]!) / ((attenuation[0]! * d + attenuation[1]!) * d + attenuation[2]!);
+    offerLightBy(setup, eid, offer, position, color, attenuation);
   }
 }
+
+const offer: LightOffer = { influence: 0 };
 
 /** The same rules as the entity API's checks, in numbers only (no messages built per frame). */
 function isUploadable(position: ArrayLike<number>, color: ArrayLike<number>, attenuation: ArrayLike<number>): boolean {
