@@ -22,7 +22,7 @@ export interface ResultPoint {
   error: { worst: number; mean: number; psnr: number; over2: number } | null;
   /**
    * How deep the sphere meshes' facets fall inside the true spheres, as a share of the radius
-   * (bench/meshError.ts): the surface error the pixel error cannot see. Absent: not known.
+   * (src/render/sphereMeshError.ts): the surface error the pixel error cannot see. Absent: not known.
    */
   meshError?: number;
 }

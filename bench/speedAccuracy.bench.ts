@@ -22,7 +22,7 @@ import { ghostlightBench, independentFlickerMask } from './ghostlightBench';
 import { threeBench, type BenchRunResult, type PixelFrame } from './pages/threeDriver';
 import { flickerTable, markdownTable, parseResults, PEER, stringifyResults, writeReport, type BenchResults, type FlickerRow, type ResultPoint } from './report';
 import { benchScene, FLICKER_BUDGET, type BenchScene } from './scenes/benchScene';
-import { sphereMeshError } from './meshError';
+import { sphereMeshError } from '../src/render/sphereMeshError';
 import { TESSELLATIONS, type Tessellation } from '../src/app/quality';
 import { sphereGeometry } from '../src/render/geometry';
 
@@ -261,7 +261,7 @@ test.afterAll(() => {
       `Error: after the timed frames, one more step and the frame read back (readFrame) at the option set's own quality, against the float64 reference of the same scene ` +
         `(e2e/support/errorMeasure.ts): the surface probe and shading inputs taken after setQuality({ ...quality, resolutionScale: 1 }) and a step, i.e. full resolution, the same tessellation and every uploaded light (all ${LIGHTS}), so a light budget or cut-off shows as error; ` +
         `a frame drawn at a lower resolution scale is upscaled bilinearly to the reference first, as the browser stretches the canvas. The reference is the exact shading of the rasterised surface: ` +
-        `tessellation changes the surface itself, so the coarse/fine rows' pixel error measures shading only; how far the facets fall inside the true spheres is the "mesh err %" column (bench/meshError.ts, exact, as a share of the radius: ` +
+        `tessellation changes the surface itself, so the coarse/fine rows' pixel error measures shading only; how far the facets fall inside the true spheres is the "mesh err %" column (src/render/sphereMeshError.ts, exact, as a share of the radius: ` +
         `coarse ${(meshErrorOf('coarse') * 100).toFixed(3)}%, standard ${(meshErrorOf('standard') * 100).toFixed(3)}%, fine ${(meshErrorOf('fine') * 100).toFixed(3)}%), and a row with a coarser mesh than the standard is kept off the front, since it draws a different scene. ` +
         `The reference is taken for every option set, in its page (the probe and the float64 shading never leave the browser).`,
       `three.js (MeshPhongMaterial, bench/pages/three.ts) is measured against the reference of the first set (split 100% b8: standard tessellation, every light; every set with those has the same reference). Its Phong differs from the seed's formula in ways bench/scenes/benchScene.ts lists ` +

@@ -12,6 +12,7 @@ import { uploadFrameUniforms, uploadObjectTransform, uploadSelectedLights } from
 import { boundingSphere } from '../render/boundingSphere';
 import { createLightSelection, selectLights } from '../render/lightSelection';
 import { drawMesh } from '../render/gpuMesh';
+import { drawnMesh } from '../render/levelOfDetail';
 import { buildProgram, type LinkedProgram } from '../render/program';
 import { requiredInterface, targetHeight, targetWidth, type Renderer } from '../render/renderer';
 import { createFloatTarget, deleteTarget, readFloatAttachment, type RenderTarget } from '../render/renderTarget';
@@ -129,7 +130,7 @@ function drawProbePass(world: GhostlightWorld, renderer: Renderer, probe: Linked
     for (const eid of entities) {
       uploadObjectTransform(gl, probe, world, eid);
       gl.uniform1f(probe.uniforms.probe_entity, eid);
-      drawMesh(gl, renderer.meshes[MeshRef.mesh[eid]!]!);
+      drawMesh(gl, renderer.meshes[drawnMesh(world, renderer, eid)]!);
     }
   }
   gl.bindVertexArray(null);

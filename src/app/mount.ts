@@ -114,6 +114,7 @@ function checkOptions(options: GhostlightOptions): void {
 function setLightSelection(renderer: Renderer, quality: Readonly<RenderQuality>): void {
   renderer.lightBudget = quality.lightBudget;
   renderer.lightCutoff = quality.lightCutoff;
+  renderer.lodPixelError = quality.lodPixelError;
 }
 
 export function mountGhostlight(container: HTMLElement, options: GhostlightOptions = {}): GhostlightInstance {

@@ -38,14 +38,22 @@ export interface RenderQuality {
   lightCutoff: number;
   precision: FragmentPrecision;
   tessellation: Tessellation;
+  /**
+   * Level of detail: a sphere small on screen is drawn with a coarser mesh whose facets fall at
+   * most this many pixels inside the true sphere (render/levelOfDetail.ts); 0 keeps every sphere at
+   * its tessellation. 0 to MAX_LOD_PIXEL_ERROR.
+   */
+  lodPixelError: number;
 }
 
-/** What the optional fields of RenderQualityOptions default to. */
-export const QUALITY_DEFAULTS = { lightCutoff: 0, precision: 'highp', tessellation: 'standard' } as const satisfies Partial<RenderQuality>;
+export const MAX_LOD_PIXEL_ERROR = 4;
 
-/** A RenderQuality as callers give it: the last three fields may be left out (QUALITY_DEFAULTS). */
+/** What the optional fields of RenderQualityOptions default to. */
+export const QUALITY_DEFAULTS = { lightCutoff: 0, precision: 'highp', tessellation: 'standard', lodPixelError: 0.5 } as const satisfies Partial<RenderQuality>;
+
+/** A RenderQuality as callers give it: the last four fields may be left out (QUALITY_DEFAULTS). */
 export type RenderQualityOptions = Pick<RenderQuality, 'resolutionScale' | 'lighting' | 'lightBudget'> &
-  Partial<Pick<RenderQuality, 'lightCutoff' | 'precision' | 'tessellation'>>;
+  Partial<Pick<RenderQuality, 'lightCutoff' | 'precision' | 'tessellation' | 'lodPixelError'>>;
 
 export type QualityName = 'low' | 'medium' | 'high';
 
@@ -91,6 +99,7 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
   }
   const { resolutionScale, lighting, lightBudget } = quality;
   const { lightCutoff = QUALITY_DEFAULTS.lightCutoff, precision = QUALITY_DEFAULTS.precision, tessellation = QUALITY_DEFAULTS.tessellation } = quality;
+  const { lodPixelError = QUALITY_DEFAULTS.lodPixelError } = quality;
   if (typeof resolutionScale !== 'number' || !(resolutionScale >= MIN_RESOLUTION_SCALE && resolutionScale <= 1)) {
     fail('quality.resolutionScale', `is ${describe(resolutionScale)}; expected a number from ${MIN_RESOLUTION_SCALE} to 1`);
   }
@@ -109,6 +118,9 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
   if (typeof tessellation !== 'string' || !Object.hasOwn(TESSELLATIONS, tessellation)) {
     fail('quality.tessellation', `is ${describe(tessellation)}; expected one of ${Object.keys(TESSELLATIONS).map((name) => `"${name}"`).join(', ')}`);
   }
+  if (typeof lodPixelError !== 'number' || !(lodPixelError >= 0 && lodPixelError <= MAX_LOD_PIXEL_ERROR)) {
+    fail('quality.lodPixelError', `is ${describe(lodPixelError)}; expected a number of pixels from 0 (no level of detail) to ${MAX_LOD_PIXEL_ERROR}`);
+  }
   return Object.freeze({
     resolutionScale: resolutionScale as number,
     lighting: lighting as LightingMode,
@@ -116,10 +128,11 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
     lightCutoff: lightCutoff as number,
     precision: precision as FragmentPrecision,
     tessellation: tessellation as Tessellation,
+    lodPixelError: lodPixelError as number,
   });
 }
 
-const QUALITY_FIELDS: readonly string[] = ['resolutionScale', 'lighting', 'lightBudget', 'lightCutoff', 'precision', 'tessellation'];
+const QUALITY_FIELDS: readonly string[] = ['resolutionScale', 'lighting', 'lightBudget', 'lightCutoff', 'precision', 'tessellation', 'lodPixelError'];
 const MIN_RESOLUTION_SCALE = 0.25;
 
 function describe(value: unknown): string {

@@ -2,6 +2,7 @@
 // The renderer uploads each geometry once; entities refer to it by its index (MeshRef.mesh).
 
 import { GhostlightInputError } from '../lighting/validate';
+import { sphereMeshError } from './sphereMeshError';
 
 export interface Geometry {
   readonly name: string;
@@ -18,10 +19,17 @@ export interface MeshLibrary {
   readonly byName: Map<string, number>;
   /** Per geometry: the largest distance of a vertex from its origin (a bounding sphere's radius). */
   readonly radius: number[];
+  /**
+   * Per geometry: the next coarser mesh of the same shape (-1 for none; see addSphereLevels), and
+   * how deep the geometry's facets fall inside the shape it stands for, as a share of its radius
+   * (0 for shapes it is exactly: boxes, planes, custom meshes).
+   */
+  readonly coarser: number[];
+  readonly facetDepth: number[];
 }
 
 export function createMeshLibrary(): MeshLibrary {
-  return { geometries: [], byName: new Map(), radius: [] };
+  return { geometries: [], byName: new Map(), radius: [], coarser: [], facetDepth: [] };
 }
 
 function boundingRadius(positions: Float32Array): number {
@@ -50,6 +58,8 @@ export function addGeometry(library: MeshLibrary, geometry: Geometry): number {
   checkGeometry(geometry);
   library.geometries.push(geometry);
   library.radius.push(boundingRadius(geometry.positions));
+  library.coarser.push(-1);
+  library.facetDepth.push(0);
   library.byName.set(geometry.name, library.geometries.length - 1);
   return library.geometries.length - 1;
 }
@@ -139,6 +149,27 @@ export function sphereGeometry(rings = 16, segments = 24): Geometry {
     normals: new Float32Array(positions),
     indices: new Uint16Array(indices),
   };
+}
+
+/**
+ * The coarser levels a sphere may be drawn with when it is small on screen (levelOfDetail.ts), as
+ * rings × segments; a sphere gets those coarser than its own tessellation in both.
+ */
+const SPHERE_LEVELS: readonly [rings: number, segments: number][] = [[12, 18], [8, 12], [6, 9], [4, 6], [3, 4]];
+
+/**
+ * Adds a unit sphere of `rings` × `segments` and its coarser levels, each linked to the next by
+ * `coarser`, with its facet depth; returns the sphere's id (the finest level).
+ */
+export function addSphereLevels(library: MeshLibrary, rings: number, segments: number): number {
+  const levels = [[rings, segments] as const, ...SPHERE_LEVELS.filter(([r, s]) => r < rings && s < segments)];
+  const ids = levels.map(([r, s]) => {
+    const id = addGeometry(library, sphereGeometry(r, s));
+    library.facetDepth[id] = sphereMeshError(library.geometries[id]!);
+    return id;
+  });
+  ids.slice(1).forEach((id, level) => (library.coarser[ids[level]!] = id));
+  return ids[0]!;
 }
 
 /** A unit square in the xz plane (side 1, centred), facing +y. */

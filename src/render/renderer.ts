@@ -36,6 +36,8 @@ export interface Renderer {
   /** Lights each object evaluates at most, and the contribution below which one is skipped (lightSelection.ts). */
   lightBudget: number;
   lightCutoff: number;
+  /** How many pixels a sphere's mesh may fall inside the true sphere on screen (levelOfDetail.ts); 0 draws every mesh as it is. */
+  lodPixelError: number;
   /** Uploaded geometry, by index into `meshLibrary`. */
   readonly meshes: GpuMesh[];
   /** The library `meshes` was uploaded from (a new scene brings a new one). */
@@ -117,7 +119,7 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
     throw error;
   }
   const renderer: Renderer = {
-    gl, canvas, programs, lighting: 'split', precision: 'highp', litBySlots: [], lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0,
+    gl, canvas, programs, lighting: 'split', precision: 'highp', litBySlots: [], lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0,
     meshes: [], meshLibrary: null, target: null, checkErrors: options.checkErrors,
     instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
     frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0 },

@@ -10,7 +10,7 @@ import { addComponent } from 'bitecs';
 import type { GhostlightWorld } from '../ecs/world';
 import { MAX_SCALE } from '../lighting/limits';
 import { checkColor, checkGpuNumber, checkPosition, GhostlightInputError } from '../lighting/validate';
-import { addGeometry, boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../render/geometry';
+import { addGeometry, addSphereLevels, boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../render/geometry';
 import type { BuiltInMesh, CameraDescription, EntityDescription, SceneDescription } from './description';
 
 /** Refuses any field a description level does not know: a typo must not be dropped silently. */
@@ -112,6 +112,8 @@ function spawnEntity(world: GhostlightWorld, description: EntityDescription): nu
 }
 
 function addGeometryOf(world: GhostlightWorld, description: EntityDescription): number {
+  // A built-in sphere comes with its coarser levels, for when it is small on screen.
+  if (description.mesh === 'sphere') return addSphereLevels(world.meshes, world.sphereDetail.rings, world.sphereDetail.segments);
   const geometry = geometryOf(world, description);
   try {
     return addGeometry(world.meshes, geometry);

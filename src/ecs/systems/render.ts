@@ -16,6 +16,7 @@ import { createMaterialCache, uploadFrameUniforms, uploadObjectMaterial, uploadO
 import { uploadFrameBlock } from '../../render/frameBlock';
 import { createFrustumPlanes, setFrustumPlanes, sphereOutsideFrustum } from '../../render/frustum';
 import { drawMesh, drawMeshInstances } from '../../render/gpuMesh';
+import { drawnMesh } from '../../render/levelOfDetail';
 import { reserveInstances, uploadInstances, writeEmitterInstance, writeLitInstance } from '../../render/instanceStream';
 import { copySelection, createLightSelection, sameSelection, selectLights } from '../../render/lightSelection';
 import { bindLightSet, lightSetOf, resetLightSets, uploadLightSets } from '../../render/lightSets';
@@ -59,7 +60,6 @@ function grow<T extends Int32Array | Float64Array>(from: T, to: T): T {
 /** The visible lit objects into batches by light set and mesh, their records from instance 0; the instances used. */
 function batchLitObjects(world: GhostlightWorld, renderer: Renderer): number {
   const { lightSets, instances } = renderer;
-  const meshOf = world.components.MeshRef.mesh;
   const count = visibleNearestFirst(world, world.queries.litDrawables());
   resetLightSets(lightSets);
   resetDrawBatches(litBatches);
@@ -69,7 +69,7 @@ function batchLitObjects(world: GhostlightWorld, renderer: Renderer): number {
     const radius = boundingSphere(world, eid, centre);
     selectLights(world.lightSetup, centre, radius, renderer.lightBudget, renderer.lightCutoff, selection);
     renderer.frameStats.lightsEvaluated += selection.count;
-    addToBatch(litBatches, lightSetOf(lightSets, selection, world.lightSetup), meshOf[eid]!);
+    addToBatch(litBatches, lightSetOf(lightSets, selection, world.lightSetup), drawnMesh(world, renderer, eid));
   }
   const end = layOutBatches(litBatches, 0);
   reserveInstances(instances, end);
@@ -79,10 +79,9 @@ function batchLitObjects(world: GhostlightWorld, renderer: Renderer): number {
 
 /** The visible emitters into batches by mesh, their records from instance `base`; the instance after the last. */
 function batchEmitters(world: GhostlightWorld, renderer: Renderer, base: number): number {
-  const meshOf = world.components.MeshRef.mesh;
   const count = visibleNearestFirst(world, world.queries.emissiveDrawables());
   resetDrawBatches(emitterBatches);
-  for (let i = 0; i < count; i++) addToBatch(emitterBatches, 0, meshOf[visible[i]!]!);
+  for (let i = 0; i < count; i++) addToBatch(emitterBatches, 0, drawnMesh(world, renderer, visible[i]!));
   const end = layOutBatches(emitterBatches, base);
   reserveInstances(renderer.instances, end);
   for (let i = 0; i < count; i++) writeEmitterInstance(renderer.instances, placeInBatch(emitterBatches, i), world, visible[i]!);
@@ -135,7 +134,7 @@ function drawLitPerObject(world: GhostlightWorld, renderer: Renderer): void {
     }
     uploadObjectTransform(gl, lit, world, eid);
     uploadObjectMaterial(gl, lit, world, eid, heldMaterial);
-    drawMesh(gl, meshes[world.components.MeshRef.mesh[eid]!]!);
+    drawMesh(gl, meshes[drawnMesh(world, renderer, eid)]!);
   }
   renderer.frameStats.drawCalls += count;
   renderer.frameStats.objectsDrawn += count;

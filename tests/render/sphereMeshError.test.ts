@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { TESSELLATIONS } from '../../src/app/quality';
 import { sphereGeometry } from '../../src/render/geometry';
-import { nearestDistanceToOrigin, sphereMeshError } from '../../bench/meshError';
+import { nearestDistanceToOrigin, sphereMeshError } from '../../src/render/sphereMeshError';
 
 type V = [number, number, number];
 

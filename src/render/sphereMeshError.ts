@@ -5,7 +5,7 @@
 // when that lies inside the triangle; otherwise it lies on an edge, nearest at the edge's midpoint
 // (the corners are equidistant from the centre). Exact, so no sampling density to choose.
 
-import type { Geometry } from '../src/render/geometry';
+import type { Geometry } from './geometry';
 
 type V = [number, number, number];
 
