@@ -42,7 +42,9 @@ test("the starting quality's variant is built at start-up, one instanced program
   const { variants, frameOffsets, frameSize } = await page.evaluate(() => {
     const renderer = window.ghostlight!.world.renderer!;
     const gl = renderer.gl;
-    const types: Record<number, string> = { [gl.FLOAT_VEC3]: 'vec3', [gl.FLOAT_VEC4]: 'vec4', [gl.UNSIGNED_INT]: 'uint', [gl.FLOAT_MAT4]: 'mat4', [gl.FLOAT_MAT3]: 'mat3' };
+    const types: Record<number, string> = {
+      [gl.FLOAT_VEC3]: 'vec3', [gl.FLOAT_VEC4]: 'vec4', [gl.UNSIGNED_INT]: 'uint', [gl.UNSIGNED_INT_VEC4]: 'uvec4', [gl.FLOAT_MAT4]: 'mat4', [gl.FLOAT_MAT3]: 'mat3',
+    };
     // An array's name ends in [0], even an array of one.
     const typed = (info: WebGLActiveInfo): string => `${types[info.type] ?? info.type}${info.name.endsWith('[0]') ? `[${info.size}]` : ''}`;
     // What the driver kept after linking: attributes, and uniforms by the block they are in.
@@ -86,15 +88,16 @@ test("the starting quality's variant is built at start-up, one instanced program
     expect(active, `litPerFragment.${slots} built`).not.toBeNull();
     // None optimised away: a term missing from the sum would drop its input here. The count is the
     // program's own, so no light_count or light_index; each light array holds `slots` lights.
+    // The object's matrices and material from its record (instance.glsl), picked by instance_copy.
     const expected: Record<string, string> = {
-      model: 'attribute mat4', normal_matrix: 'attribute mat3', diffuse: 'attribute vec3', specular: 'attribute vec3', ambient: 'attribute vec3',
-      shininess: 'attribute uint', view_projection: 'Frame mat4', camera_position: 'Frame vec3', global_ambient: 'Frame vec3',
+      instance_copy: 'attribute uint', instance_records: 'Instances uvec4[1024]',
+      view_projection: 'Frame mat4', camera_position: 'Frame vec3', global_ambient: 'Frame vec3',
     };
     for (const name of ['light_position', 'light_color', 'light_attenuation']) if (slots > 0) expected[name] = `Lights vec4[${slots}]`;
     if (slots === 0) {
       // No light to read: the ambient term's inputs (and whatever the compiler keeps of the rest,
       // such as diffuse · 0, which IEEE arithmetic forbids it to fold), no light array.
-      expect(active, 'litPerFragment.0').toMatchObject({ ambient: expected.ambient, global_ambient: expected.global_ambient, model: expected.model });
+      expect(active, 'litPerFragment.0').toMatchObject({ instance_records: expected.instance_records, global_ambient: expected.global_ambient });
       for (const name of ['light_position', 'light_color', 'light_attenuation']) expect(active, 'litPerFragment.0').not.toHaveProperty(name);
       return;
     }

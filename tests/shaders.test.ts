@@ -7,6 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { MAX_LIGHT_COUNT } from '../src/lighting/limits';
+import { INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW } from '../src/render/bindings';
 import { PROGRAM_SOURCES, describeShaderLog, type ComposedShader } from '../src/render/shaderSources';
 
 function findValidator(): string {
@@ -153,20 +154,22 @@ function declaredUniformMatches(source: string): RegExpMatchArray[] {
 }
 
 /**
- * The seed's lit inputs as an instanced variant with `slots` light slots reads them: the object's
- * matrices and material per instance, the camera and ambient from the Frame block, the lights from
- * the Lights block as vec4s (std140's stride for a vec3 array), no light_count or light_index.
+ * The lit inputs of an instanced variant with `slots` light slots: the object's matrices and
+ * material from its record in the Instances block (picked by the vertex's instance_copy), the
+ * camera and ambient from the Frame block, the lights from the Lights block as vec4s (std140's
+ * stride for a vec3 array), no light_count or light_index.
  */
 function slotVariantInputs(slots: number): Record<string, string> {
   const expected: Record<string, string> = {
-    model: 'attribute mat4', normal_matrix: 'attribute mat3', diffuse: 'attribute vec3', specular: 'attribute vec3', ambient: 'attribute vec3',
-    shininess: 'attribute uint', view_projection: 'Frame mat4', camera_position: 'Frame vec3', global_ambient: 'Frame vec3',
+    instance_copy: 'attribute uint', instance_records: `Instances uvec4[${INSTANCES_PER_DRAW * INSTANCE_RECORD_VEC4S}]`,
+    view_projection: 'Frame mat4', camera_position: 'Frame vec3', global_ambient: 'Frame vec3',
   };
   if (slots > 0) for (const name of ['light_position', 'light_color', 'light_attenuation']) expected[name] = `Lights vec4[${slots}]`;
-  // Every name is the seed's (or one of its three matrices and ambient).
-  for (const name of Object.keys(expected)) expect(seedUniforms.has(name), name).toBe(true);
   return expected;
 }
+
+/** Where an instanced vertex stage takes the seed's per-object values from: its record. */
+const FROM_RECORD = ['instance_model()', 'instance_normal_matrix()', 'instance_diffuse()', 'instance_specular()', 'instance_ambient()', 'instance_shininess()'];
 
 const SLOT_COUNTS = Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => slots);
 
@@ -183,7 +186,8 @@ describe('the per-vertex (Gouraud) lit programs, one per light count', () => {
       expect(declaredInputs(program.fragment).size).toBe(0);
       expect(program.vertex.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/frame.glsl', 'src/shaders/instance.glsl', 'src/shaders/lighting.glsl',
         'src/shaders/lightSum.glsl', 'src/shaders/litPerVertex.vert.glsl']);
-      expect(program.vertex.source).toMatch(/vertex_intensity = lit_intensity\(n, v, world_position, diffuse, specular, ambient, shininess\);/);
+      expect(program.vertex.source).toMatch(/vertex_intensity = lit_intensity\(n, v, world_position, instance_diffuse\(\), instance_specular\(\), instance_ambient\(\), instance_shininess\(\)\);/);
+      for (const value of FROM_RECORD) expect(program.vertex.source).toContain(value);
       const source = preprocessed(program.name, program.vertex);
       // Every slot read at a constant index, each exactly once per array: no loop, no light_index.
       expect(slotsRead(source, 'light_color')).toEqual(SLOT_COUNTS.slice(0, slots));
@@ -202,9 +206,11 @@ describe('the fully per-fragment lit programs, one per light count', () => {
       const vertexInputs = declaredInputs(program.vertex);
       const fragmentInputs = declaredInputs(program.fragment);
       const expected = slotVariantInputs(slots);
-      // The vertex stage: the instance's record and the Frame block (whose camera and ambient it does not read), no lights.
+      // The vertex stage: the object's record and the Frame block (whose camera and ambient it does not read), no lights.
+      const vertexOnly = (kind: string): boolean => kind.startsWith('attribute') || kind.startsWith('Instances');
       expect(Object.fromEntries(vertexInputs)).toEqual(Object.fromEntries(Object.entries(expected).filter(([, kind]) => !kind.startsWith('Lights'))));
-      expect(Object.fromEntries(fragmentInputs)).toEqual(Object.fromEntries(Object.entries(expected).filter(([, kind]) => !kind.startsWith('attribute'))));
+      expect(Object.fromEntries(fragmentInputs)).toEqual(Object.fromEntries(Object.entries(expected).filter(([, kind]) => !vertexOnly(kind))));
+      for (const value of FROM_RECORD) expect(program.vertex.source).toContain(value);
       // Only the world position and the normal are interpolated (the material is flat); to_light is formed per fragment.
       expect([...program.vertex.source.matchAll(/^out\s+vec3\s+(\w+);/gm)].map((match) => match[1])).toEqual(['world_position', 'normal']);
       expect([...program.vertex.source.matchAll(/^flat out\s+\w+\s+(\w+);/gm)].map((match) => match[1]))

@@ -21,7 +21,16 @@ export interface SurfaceGeometryCheck {
   worstNormalAngleAt: string;
 }
 
-const SPHERE_INNERMOST = Math.cos(Math.PI / 32) * Math.cos(Math.PI / 24);
+/**
+ * How far inside the unit sphere a rings × segments mesh's flat quads reach: at a quad's centre, to
+ * cos(180° / rings / 2) · cos(360° / segments / 2) (16 × 24: 0.9867). The mesh is the one the
+ * entity was drawn with: a sphere small on screen is drawn with a coarser level.
+ */
+function sphereInnermost(drawnMesh: string | undefined): number {
+  const [, rings, segments] = /^sphere-(\d+)x(\d+)$/.exec(drawnMesh ?? '') ?? [];
+  if (!rings || !segments) throw new Error(`surface check: a sphere drawn with mesh "${drawnMesh}"; expected a built-in "sphere-RxS"`);
+  return Math.cos(Math.PI / (2 * Number(rings))) * Math.cos(Math.PI / Number(segments));
+}
 
 const degrees = (cosine: number): number => (Math.acos(Math.min(1, Math.max(-1, cosine))) * 180) / Math.PI;
 
@@ -50,10 +59,9 @@ export function checkSurfaceGeometry(probe: SurfaceProbeReadback, inputs: Shadin
     let offSurface: number;
     let cosine: number;
     if (entity.mesh === 'sphere') {
-      // Radius 1 in the unit frame. The built-in 16×24 tessellation's flat quads reach inside it:
-      // at a quad's centre, to cos(180°/16 / 2) · cos(360°/24 / 2) ≈ 0.9867. Outside that band is off.
+      // Radius 1 in the unit frame; the mesh's flat quads reach inside it, to its innermost. Outside that band is off.
       const length = vec3.length(local);
-      offSurface = Math.max(length - 1, SPHERE_INNERMOST - length, 0);
+      offSurface = Math.max(length - 1, sphereInnermost(inputs.drawnMeshes[eid]) - length, 0);
       cosine = vec3.dot(normal, vec3.normalize(vec3.create(), local));
     } else if (entity.mesh === 'plane') {
       offSurface = Math.max(Math.abs(local[1]!), Math.abs(local[0]!) - 0.5, Math.abs(local[2]!) - 0.5, 0);

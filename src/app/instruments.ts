@@ -59,6 +59,8 @@ export interface ShadingInputsReadback {
    * with the quality's light budget and cut-off).
    */
   selections: Record<number, number[]>;
+  /** The name of the mesh each drawable is drawn with this frame (a coarser level of a sphere small on screen). */
+  drawnMeshes: Record<number, string>;
 }
 
 export interface Instruments {
@@ -204,6 +206,8 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
       const names: Record<number, string> = {};
       const transformations: ShadingInputsReadback['transformations'] = {};
       const selections: Record<number, number[]> = {};
+      const drawnMeshes: Record<number, string> = {};
+      const meshName = (eid: number): string => world.meshes.geometries[renderer ? drawnMesh(world, renderer, eid) : world.components.MeshRef.mesh[eid]!]?.name ?? '';
       const renderer = world.renderer;
       const centre = [0, 0, 0];
       for (const eid of world.queries.litDrawables()) {
@@ -227,11 +231,13 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
           shininess: ObjectMaterial.shininess[eid]!,
         };
         names[eid] = Name[eid] ?? '';
+        drawnMeshes[eid] = meshName(eid);
       }
       const emissive: Record<number, Vec3> = {};
       for (const eid of world.queries.emissiveDrawables()) {
         emissive[eid] = vec3Of(Emissive.color[eid]!);
         names[eid] = Name[eid] ?? '';
+        drawnMeshes[eid] = meshName(eid);
       }
       return {
         camera: vec3Of(world.view.cameraPosition),
@@ -244,6 +250,7 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
         transformations,
         droppedLights: setup.dropped,
         selections,
+        drawnMeshes,
       };
     },
 

@@ -83,11 +83,11 @@ const LIT_UNIFORMS = [
 
 /**
  * The instanced variants (one per light count) read no plain uniform: the object's matrices and
- * material come per instance, the camera and ambient from the Frame block, the lights from the
- * Lights block (none with no slot).
+ * material come from its record in the Instances block, the camera and ambient from the Frame
+ * block, the lights from the Lights block (none with no slot).
  */
-const SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Lights'] };
-const UNLIT_SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame'] };
+const SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Instances', 'Lights'] };
+const UNLIT_SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Instances'] };
 
 const PROBE_UNIFORMS = [
   'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'light_index', 'camera_position', 'probe_entity', 'probe_kind', 'probe_slot',

@@ -4,6 +4,7 @@
 // mapped back to the file and line it came from (see describeShaderLog).
 
 import { MAX_LIGHT_COUNT, SPECULAR_FADE_SLOPE } from '../lighting/limits';
+import { INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW } from './bindings';
 import frameChunk from '../shaders/frame.glsl?raw';
 import instanceChunk from '../shaders/instance.glsl?raw';
 import lightingChunk from '../shaders/lighting.glsl?raw';
@@ -95,6 +96,9 @@ function prelude(floatPrecision: FragmentPrecision, slots: number | null): strin
     'precision highp int;',
     `#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}`,
     `#define SPECULAR_FADE_SLOPE ${glslFloat(SPECULAR_FADE_SLOPE)}`,
+    `#define INSTANCE_RECORD_VEC4S ${INSTANCE_RECORD_VEC4S}`,
+    // INSTANCES_PER_DRAW records.
+    `#define INSTANCE_BLOCK_VEC4S ${INSTANCES_PER_DRAW * INSTANCE_RECORD_VEC4S}`,
   ];
   if (slots !== null) {
     const each = Array.from({ length: slots }, (_, slot) => `ADD(${slot})`).join(' ');
@@ -150,7 +154,7 @@ export const PROGRAM_SOURCES = {
   ...litVariants('mediump'),
   emissive: {
     name: 'emissive',
-    vertex: compose('vertex', [FRAME, part('emissive.vert.glsl', emissiveVertex)]),
+    vertex: compose('vertex', [FRAME, INSTANCE, part('emissive.vert.glsl', emissiveVertex)]),
     fragment: compose('fragment', [part('emissive.frag.glsl', emissiveFragment)]),
   },
   surfaceProbe: {

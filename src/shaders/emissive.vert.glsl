@@ -1,14 +1,12 @@
-// Unlit stage for things that are light sources themselves (the player's orb): position only, one
-// instance per emitter, its model matrix and colour per instance (render/instanceStream.ts).
-// Follows frame.glsl.
+// Unlit stage for things that are light sources themselves (the player's orb): position only, the
+// model matrix and emission colour from the emitter's record (instance.glsl). Follows frame.glsl and
+// instance.glsl.
 
 in vec3 vertex_position;
-in mat4 model;
-in vec3 emission;
 
 flat out vec3 emitted;
 
 void main() {
-  emitted = emission;
-  gl_Position = view_projection * (model * vec4(vertex_position, 1.0));
+  emitted = instance_diffuse();
+  gl_Position = view_projection * (instance_model() * vec4(vertex_position, 1.0));
 }

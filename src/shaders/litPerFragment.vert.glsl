@@ -15,12 +15,12 @@ flat out vec3 material_ambient;
 flat out uint material_shininess;
 
 void main() {
-  vec4 position = model * vec4(vertex_position, 1.0);
+  vec4 position = instance_model() * vec4(vertex_position, 1.0);
   world_position = position.xyz;
-  normal = normal_matrix * vertex_normal;
-  material_diffuse = diffuse;
-  material_specular = specular;
-  material_ambient = ambient;
-  material_shininess = shininess;
+  normal = instance_normal_matrix() * vertex_normal;
+  material_diffuse = instance_diffuse();
+  material_specular = instance_specular();
+  material_ambient = instance_ambient();
+  material_shininess = instance_shininess();
   gl_Position = view_projection * position;
 }

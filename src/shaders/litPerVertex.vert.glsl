@@ -11,9 +11,9 @@ in vec3 vertex_normal;
 out vec3 vertex_intensity;
 
 void main() {
-  vec3 world_position = (model * vec4(vertex_position, 1.0)).xyz;
-  vec3 n = safe_normalize(normal_matrix * vertex_normal);
+  vec3 world_position = (instance_model() * vec4(vertex_position, 1.0)).xyz;
+  vec3 n = safe_normalize(instance_normal_matrix() * vertex_normal);
   vec3 v = safe_normalize(camera_position - world_position);
-  vertex_intensity = lit_intensity(n, v, world_position, diffuse, specular, ambient, shininess);
+  vertex_intensity = lit_intensity(n, v, world_position, instance_diffuse(), instance_specular(), instance_ambient(), instance_shininess());
   gl_Position = view_projection * vec4(world_position, 1.0);
 }

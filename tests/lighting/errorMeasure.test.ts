@@ -112,6 +112,7 @@ describe('referenceImage', () => {
     transformations: {},
     droppedLights: 0,
     selections: { 5: [0] },
+    drawnMeshes: { 5: 'box', 6: 'box' },
   };
   const probe: SurfaceProbeReadback = {
     width: 3,

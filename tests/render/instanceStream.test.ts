@@ -9,8 +9,8 @@ import { createInstanceStream, reserveInstances, uploadInstances, writeLitInstan
 function recordingGl() {
   const uploads: [offset: number, floats: number][] = [];
   const gl = {
-    ARRAY_BUFFER: 0x8892, DYNAMIC_DRAW: 0x88e8,
-    createBuffer: () => ({}), bindBuffer: () => {},
+    UNIFORM_BUFFER: 0x8a11, DYNAMIC_DRAW: 0x88e8, UNIFORM_BUFFER_OFFSET_ALIGNMENT: 0x8a34,
+    getParameter: () => 256, createBuffer: () => ({}), bindBuffer: () => {},
     bufferData: (_target: number, data: Float32Array) => uploads.push([0, data.length]),
     bufferSubData: (_target: number, offset: number, _data: Float32Array, _from: number, length: number) => uploads.push([offset, length]),
   };
@@ -39,20 +39,23 @@ describe('the instance stream', () => {
       reserveInstances(stream, 100);
       for (let i = 0; i < 100; i++) writeLitInstance(stream, i, world, i);
       uploads.length = 0;
-      uploadInstances(gl, stream, 100);
+      uploadInstances(gl, stream);
       return [...uploads];
     };
     const first = frame();
     expect(first).toHaveLength(1);
-    expect(first[0]![1]).toBeGreaterThanOrEqual(100 * 35);
-    // The records hold the components: entity 7's model, then its shininess as a uint.
-    expect(Array.from(stream.floats.subarray(7 * 35, 7 * 35 + 16))).toEqual(new Array(16).fill(7));
-    expect(stream.words[7 * 35 + 34]).toBe(21);
+    expect(first[0]![1]).toBeGreaterThanOrEqual(100 * 64);
+    // The records hold the components as instance.glsl reads them (a record is 64 words): entity
+    // 7's model in vec4s 0-3, its normal matrix's columns in 4-6, diffuse in 7, shininess a uint in 10.
+    expect(Array.from(stream.floats.subarray(7 * 64, 7 * 64 + 16))).toEqual(new Array(16).fill(7));
+    expect(Array.from(stream.floats.subarray(7 * 64 + 16, 7 * 64 + 28))).toEqual([-7, -7, -7, 0, -7, -7, -7, 0, -7, -7, -7, 0]);
+    expect(Array.from(stream.floats.subarray(7 * 64 + 28, 7 * 64 + 31))).toEqual([0.5, 0.25, 1]);
+    expect(stream.words[7 * 64 + 40]).toBe(21);
     expect(frame()).toEqual([]);
     world.components.TransformationMatrix.model[40]![12] = 2.5;
     world.components.ObjectMaterial.shininess[42] = 1;
-    // Records 40 to 42: 3 records of 35 floats from byte 40 · 140.
-    expect(frame()).toEqual([[40 * 140, 3 * 35]]);
+    // Records 40 to 42: from record 40's first word to record 42's shininess (word 40 of its 64).
+    expect(frame()).toEqual([[40 * 256, 2 * 64 + 41]]);
     expect(frame()).toEqual([]);
   });
 });

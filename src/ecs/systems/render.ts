@@ -1,23 +1,26 @@
 // Render: every lit object the camera can see, then every visible emitter unlit. Objects wholly
 // outside the view frustum are skipped, and objects are drawn near to far, so the depth test
-// rejects hidden fragments before they are shaded.
+// rejects hidden fragments before they are shaded. Each is drawn with its mesh, or with a coarser
+// level of it when it is small on screen (render/levelOfDetail.ts).
 //
 // Each object is lit by the lights that reach it most strongly (at most MAX_LIGHT_COUNT of the
-// scene's; render/lightSelection.ts). The variants with a program per light count draw instanced:
-// objects with the same lights and the same mesh are one batch, one draw call, their matrices and
-// materials per instance (render/instanceStream.ts: uploaded only where they changed), their lights
-// one range of a uniform buffer (render/lightSets.ts), the camera and ambient the Frame block; all
-// uploaded once per frame. The seed's split keeps the seed's way: one draw per object, its uniforms
-// set per draw (and its lights only when they differ from what the program holds).
+// scene's; render/lightSelection.ts). The variants with a program per light count draw batches:
+// objects with the same lights and the same mesh are one batch, drawn as copies of the mesh in one
+// call per INSTANCES_PER_DRAW objects (render/gpuMesh.ts), their matrices and materials records of
+// a uniform buffer (render/instanceStream.ts: uploaded only where they changed), their lights one
+// range of another (render/lightSets.ts), the camera and ambient the Frame block; each uploaded
+// once per frame. The seed's split keeps the seed's way: one draw per object, its uniforms set per
+// draw (and its lights only when they differ from what the program holds).
 
 import { boundingSphere } from '../../render/boundingSphere';
 import { addToBatch, createDrawBatches, layOutBatches, placeInBatch, resetDrawBatches, type DrawBatches } from '../../render/drawBatches';
 import { createMaterialCache, uploadFrameUniforms, uploadObjectMaterial, uploadObjectTransform, uploadSelectedLights } from '../../render/drawUniforms';
 import { uploadFrameBlock } from '../../render/frameBlock';
 import { createFrustumPlanes, setFrustumPlanes, sphereOutsideFrustum } from '../../render/frustum';
-import { drawMesh, drawMeshInstances } from '../../render/gpuMesh';
+import { INSTANCES_PER_DRAW } from '../../render/bindings';
+import { drawMesh, drawMeshCopies, reserveCopies } from '../../render/gpuMesh';
 import { drawnMesh } from '../../render/levelOfDetail';
-import { reserveInstances, uploadInstances, writeEmitterInstance, writeLitInstance } from '../../render/instanceStream';
+import { bindInstanceRange, reserveInstances, uploadInstances, writeEmitterInstance, writeLitInstance } from '../../render/instanceStream';
 import { copySelection, createLightSelection, sameSelection, selectLights } from '../../render/lightSelection';
 import { bindLightSet, lightSetOf, resetLightSets, uploadLightSets } from '../../render/lightSets';
 import type { LinkedProgram } from '../../render/program';
@@ -100,9 +103,17 @@ function drawBatches(renderer: Renderer, batches: DrawBatches, emitters: boolean
       current = program;
     }
     if (!emitters) bindLightSet(gl, lightSets, lightSet);
-    drawMeshInstances(gl, meshes[batches.mesh[batch]!]!, instances, batches.first[batch]!, batches.size[batch]!);
-    frameStats.drawCalls++;
-    frameStats.objectsDrawn += batches.size[batch]!;
+    const mesh = meshes[batches.mesh[batch]!]!;
+    const first = batches.first[batch]!;
+    const size = batches.size[batch]!;
+    reserveCopies(gl, mesh, Math.min(size, INSTANCES_PER_DRAW));
+    // A draw per run of as many objects as the mesh has copies (INSTANCES_PER_DRAW, or fewer for a big mesh).
+    for (let start = 0; start < size; start += mesh.copies) {
+      bindInstanceRange(gl, instances, first + start);
+      drawMeshCopies(gl, mesh, Math.min(mesh.copies, size - start));
+      frameStats.drawCalls++;
+    }
+    frameStats.objectsDrawn += size;
   }
 }
 
@@ -155,7 +166,8 @@ export function renderSystem(world: GhostlightWorld): void {
   const litEnd = instanced ? batchLitObjects(world, renderer) : 0;
   if (!instanced) drawLitPerObject(world, renderer);
   const end = batchEmitters(world, renderer, litEnd);
-  uploadInstances(gl, instances, end);
+  reserveInstances(instances, end);
+  uploadInstances(gl, instances);
   uploadFrameBlock(gl, renderer.frameBlock, world);
   if (instanced) {
     uploadLightSets(gl, lightSets);
