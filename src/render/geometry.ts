@@ -26,10 +26,12 @@ export interface MeshLibrary {
    */
   readonly coarser: number[];
   readonly facetDepth: number[];
+  /** For a box added by addBoxWithFaceSets: per region around it (BOX_REGIONS), the mesh of the faces facing it. */
+  readonly facesByRegion: Map<number, Int32Array>;
 }
 
 export function createMeshLibrary(): MeshLibrary {
-  return { geometries: [], byName: new Map(), radius: [], coarser: [], facetDepth: [] };
+  return { geometries: [], byName: new Map(), radius: [], coarser: [], facetDepth: [], facesByRegion: new Map() };
 }
 
 function boundingRadius(positions: Float32Array): number {
@@ -92,16 +94,21 @@ function checkGeometry(geometry: Geometry): void {
   }
 }
 
-/** A unit cube centred on the origin (side 1), flat-shaded: four vertices and one normal per face. */
-export function boxGeometry(): Geometry {
+// Each face of the unit cube: its normal axis and sign, and two in-plane axes ordered so (u × v) = normal.
+const BOX_FACES: readonly [axis: number, sign: number, u: number, v: number][] = [
+  [0, 1, 1, 2], [0, -1, 2, 1], [1, 1, 2, 0], [1, -1, 0, 2], [2, 1, 0, 1], [2, -1, 1, 0],
+];
+
+/**
+ * A unit cube centred on the origin (side 1), flat-shaded: four vertices and one normal per face;
+ * with `faces`, a 6-bit mask in BOX_FACES order (+x, -x, +y, -y, +z, -z), only those faces.
+ */
+export function boxGeometry(faces = 0b111111): Geometry {
   const positions: number[] = [];
   const normals: number[] = [];
   const indices: number[] = [];
-  // Each face: its normal axis and sign, and two in-plane axes ordered so (u × v) = normal.
-  const faces: Array<[axis: number, sign: number, u: number, v: number]> = [
-    [0, 1, 1, 2], [0, -1, 2, 1], [1, 1, 2, 0], [1, -1, 0, 2], [2, 1, 0, 1], [2, -1, 1, 0],
-  ];
-  for (const [axis, sign, u, v] of faces) {
+  BOX_FACES.forEach(([axis, sign, u, v], face) => {
+    if (!(faces & (1 << face))) return;
     const base = positions.length / 3;
     for (const [a, b] of [[-1, -1], [1, -1], [1, 1], [-1, 1]] as const) {
       const p = [0, 0, 0];
@@ -114,13 +121,47 @@ export function boxGeometry(): Geometry {
       normals.push(...n);
     }
     indices.push(base, base + 1, base + 2, base, base + 2, base + 3);
-  }
+  });
   return {
-    name: 'box',
+    name: faces === 0b111111 ? 'box' : `box-faces-${faces.toString(2).padStart(6, '0')}`,
     positions: new Float32Array(positions),
     normals: new Float32Array(normals),
     indices: new Uint16Array(indices),
   };
+}
+
+/**
+ * The region of a point in the box's own frame, per axis: beyond the + face (2), beyond the - face
+ * (0), or between the two planes (1); the region is x + 3y + 9z, 0 to 26.
+ */
+export const BOX_REGIONS = 27;
+
+/** The faces (a BOX_FACES mask) whose outer side holds every point of a region: those that face it. */
+export function facesFacing(region: number): number {
+  let faces = 0;
+  for (let axis = 0, rest = region; axis < 3; axis++, rest = Math.floor(rest / 3)) {
+    const side = rest % 3;
+    if (side === 2) faces |= 1 << (axis * 2);
+    if (side === 0) faces |= 1 << (axis * 2 + 1);
+  }
+  return faces;
+}
+
+/**
+ * Adds the unit box and, per region around it, the box of only the faces that face that region
+ * (a camera there sees no other face: the rest are back faces, which culling drops after their
+ * vertices were shaded); returns the box's id. A region facing no face (inside the box) keeps the
+ * whole box: nothing is lost by drawing what culling removes.
+ */
+export function addBoxWithFaceSets(library: MeshLibrary): number {
+  const box = addGeometry(library, boxGeometry());
+  const byRegion = new Int32Array(BOX_REGIONS);
+  for (let region = 0; region < BOX_REGIONS; region++) {
+    const faces = facesFacing(region);
+    byRegion[region] = faces === 0 ? box : addGeometry(library, boxGeometry(faces));
+  }
+  library.facesByRegion.set(box, byRegion);
+  return box;
 }
 
 /** A unit sphere (radius 1) with smooth normals, `rings` × `segments` quads. */
@@ -155,7 +196,7 @@ export function sphereGeometry(rings = 16, segments = 24): Geometry {
  * The coarser levels a sphere may be drawn with when it is small on screen (levelOfDetail.ts), as
  * rings × segments; a sphere gets those coarser than its own tessellation in both.
  */
-const SPHERE_LEVELS: readonly [rings: number, segments: number][] = [[12, 18], [8, 12], [6, 9], [4, 6], [3, 4]];
+const SPHERE_LEVELS: readonly [rings: number, segments: number][] = [[12, 18], [8, 12], [6, 9], [4, 6], [3, 4], [2, 4]];
 
 /**
  * Adds a unit sphere of `rings` × `segments` and its coarser levels, each linked to the next by

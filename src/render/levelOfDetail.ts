@@ -1,8 +1,9 @@
-// Which mesh an object is drawn with: its own, or for a sphere small on screen one of its coarser
+// Which mesh an object is drawn with: its own; for a sphere small on screen one of its coarser
 // levels (geometry.ts, addSphereLevels), the coarsest whose facets fall no more than the renderer's
-// lodPixelError pixels inside the true sphere on screen. At 128×128 with thousands of objects most
-// spheres are a few pixels across, where 720 triangles draw what 24 draw to within half a pixel.
-// The render system and the surface probe both choose here, so the probe sees the frame's surface.
+// lodPixelError pixels inside the true sphere on screen (at 128×128 with thousands of objects most
+// spheres are a few pixels across, where 720 triangles draw what 8 draw to within half a pixel);
+// for a box only the faces that face the camera (addBoxWithFaceSets), the same pixels for half the
+// vertices. The render system and the surface probe both choose here, so the probe sees the frame's surface.
 
 import type { GhostlightWorld } from '../ecs/world';
 import { boundingSphere } from './boundingSphere';
@@ -21,10 +22,46 @@ export function pixelRadius(world: GhostlightWorld, renderer: Renderer, distance
   return (radius / nearest) * pixelsAtUnitDistance;
 }
 
+// A camera this close to a face's plane (in the box's own frame, where the box is a unit cube) counts
+// as on its outer side: the face is then drawn, and culling drops it if it faces away after all.
+const FACE_MARGIN = 1e-6;
+
+function sideOf(local: number): number {
+  if (local > 0.5 - FACE_MARGIN) return 2;
+  if (local < -0.5 + FACE_MARGIN) return 0;
+  return 1;
+}
+
+/** The region (geometry.ts, BOX_REGIONS) around box entity `eid` that the camera is in. */
+function cameraRegion(world: GhostlightWorld, eid: number): number {
+  const { Transformation } = world.components;
+  const position = Transformation.position[eid]!;
+  const q = Transformation.rotation[eid]!;
+  const scale = Transformation.scale[eid]!;
+  const camera = world.view.cameraPosition;
+  const x = camera[0]! - position[0]!;
+  const y = camera[1]! - position[1]!;
+  const z = camera[2]! - position[2]!;
+  // Rotated by the inverse (conjugate) of the unit quaternion q = (qx, qy, qz, qw): v + 2w(u × v) + 2u × (u × v), u = -q.xyz.
+  const ux = -q[0]!;
+  const uy = -q[1]!;
+  const uz = -q[2]!;
+  const w = q[3]!;
+  const cx = uy * z - uz * y;
+  const cy = uz * x - ux * z;
+  const cz = ux * y - uy * x;
+  const lx = x + 2 * (w * cx + uy * cz - uz * cy);
+  const ly = y + 2 * (w * cy + uz * cx - ux * cz);
+  const lz = z + 2 * (w * cz + ux * cy - uy * cx);
+  return sideOf(lx / scale[0]!) + 3 * sideOf(ly / scale[1]!) + 9 * sideOf(lz / scale[2]!);
+}
+
 /** The mesh entity `eid` is drawn with this frame. */
 export function drawnMesh(world: GhostlightWorld, renderer: Renderer, eid: number): number {
   const library = world.meshes;
   let mesh = world.components.MeshRef.mesh[eid]!;
+  const faceSets = library.facesByRegion.get(mesh);
+  if (faceSets) return faceSets[cameraRegion(world, eid)]!;
   const tolerance = renderer.lodPixelError;
   if (library.coarser[mesh]! < 0 || tolerance <= 0) return mesh;
   const radius = boundingSphere(world, eid, centre);

@@ -10,7 +10,7 @@ import { addComponent } from 'bitecs';
 import type { GhostlightWorld } from '../ecs/world';
 import { MAX_SCALE } from '../lighting/limits';
 import { checkColor, checkGpuNumber, checkPosition, GhostlightInputError } from '../lighting/validate';
-import { addGeometry, addSphereLevels, boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../render/geometry';
+import { addBoxWithFaceSets, addGeometry, addSphereLevels, boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../render/geometry';
 import type { BuiltInMesh, CameraDescription, EntityDescription, SceneDescription } from './description';
 
 /** Refuses any field a description level does not know: a typo must not be dropped silently. */
@@ -38,7 +38,7 @@ const ENTITY_FIELDS = [
 const CAMERA_FIELDS = ['position', 'lookAt', 'fovY', 'near', 'far', 'follow'] as const;
 
 const BUILT_IN_MESHES: Record<BuiltInMesh, (world: GhostlightWorld) => Geometry> = {
-  box: boxGeometry,
+  box: () => boxGeometry(),
   // As finely as the world's quality asks (its tessellation).
   sphere: (world) => sphereGeometry(world.sphereDetail.rings, world.sphereDetail.segments),
   plane: planeGeometry,
@@ -114,6 +114,8 @@ function spawnEntity(world: GhostlightWorld, description: EntityDescription): nu
 function addGeometryOf(world: GhostlightWorld, description: EntityDescription): number {
   // A built-in sphere comes with its coarser levels, for when it is small on screen.
   if (description.mesh === 'sphere') return addSphereLevels(world.meshes, world.sphereDetail.rings, world.sphereDetail.segments);
+  // A built-in box comes with the sets of its faces that face each region around it.
+  if (description.mesh === 'box') return addBoxWithFaceSets(world.meshes);
   const geometry = geometryOf(world, description);
   try {
     return addGeometry(world.meshes, geometry);

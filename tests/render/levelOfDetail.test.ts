@@ -33,7 +33,7 @@ describe('sphere levels', () => {
     const sphere = addSphereLevels(meshes, 16, 24);
     const chain: number[] = [];
     for (let mesh = sphere; mesh >= 0; mesh = meshes.coarser[mesh]!) chain.push(mesh);
-    expect(chain.map((mesh) => meshes.geometries[mesh]!.name)).toEqual(['sphere-16x24', 'sphere-12x18', 'sphere-8x12', 'sphere-6x9', 'sphere-4x6', 'sphere-3x4']);
+    expect(chain.map((mesh) => meshes.geometries[mesh]!.name)).toEqual(['sphere-16x24', 'sphere-12x18', 'sphere-8x12', 'sphere-6x9', 'sphere-4x6', 'sphere-3x4', 'sphere-2x4']);
     const depths = chain.map((mesh) => meshes.facetDepth[mesh]!);
     depths.slice(1).forEach((depth, i) => expect(depth).toBeGreaterThan(depths[i]!));
     expect(depths[0]).toBeCloseTo(sphereMeshError(sphereGeometry(16, 24)), 12);
@@ -70,6 +70,6 @@ describe('drawnMesh', () => {
     const close = sceneOf(3, 1, 0.5);
     expect(drawnMesh(close.world, close.renderer, 0)).toBe(close.sphere);
     const far = sceneOf(2000, 1, 0.5);
-    expect(far.meshes.geometries[drawnMesh(far.world, far.renderer, 0)]!.name).toBe('sphere-3x4');
+    expect(far.meshes.geometries[drawnMesh(far.world, far.renderer, 0)]!.name).toBe('sphere-2x4');
   });
 });
