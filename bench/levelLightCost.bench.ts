@@ -27,7 +27,7 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { openGame } from '../e2e/support/gamePage';
-import { DEFAULT_QUALITY } from '../src/app/quality';
+import { DEFAULT_QUALITY, QUALITY_PRESETS } from '../src/app/quality';
 import { BUNDLED_LEVELS } from '../src/game/bundledLevels';
 import { parseLevel, type Level } from '../src/game/level';
 import { envInteger, interleave, median, ratioText, summarise } from './interleave';
@@ -36,6 +36,11 @@ const ROUNDS = envInteger('GHOSTLIGHT_LEVEL_ROUNDS', 20);
 const FRAMES = envInteger('GHOSTLIGHT_LEVEL_FRAMES', 10);
 const WARMUP = envInteger('GHOSTLIGHT_LEVEL_WARMUP', 5, 0);
 const OUT = process.env.GHOSTLIGHT_LEVEL_OUT ?? 'bench/results';
+/** A light cut-off to play both sides at instead of the default quality's (0): how far a cut-off brings the ratio down. */
+const CUTOFF = process.env.GHOSTLIGHT_LEVEL_CUTOFF === undefined ? undefined : Number(process.env.GHOSTLIGHT_LEVEL_CUTOFF);
+if (CUTOFF !== undefined && !(CUTOFF >= 0 && CUTOFF <= 1)) throw new Error(`GHOSTLIGHT_LEVEL_CUTOFF is ${process.env.GHOSTLIGHT_LEVEL_CUTOFF}; expected a number from 0 to 1`);
+const QUALITY = { ...QUALITY_PRESETS[DEFAULT_QUALITY], ...(CUTOFF === undefined ? {} : { lightCutoff: CUTOFF }) };
+const QUALITY_LABEL = CUTOFF === undefined ? DEFAULT_QUALITY : `${DEFAULT_QUALITY} with lightCutoff ${CUTOFF}`;
 const SIZE = { width: 640, height: 480 };
 const SEED = 7;
 /** Issue 6: the full level within this many times the one-light scene's frame time. */
@@ -131,6 +136,7 @@ test(`the biggest level at ${SIZE.width}×${SIZE.height}: all its lights against
     const game = await openGame(pages[key], { ...SIZE, seed: SEED, level: `bench-${side.name}`, levelTexts: { [`bench-${side.name}`]: side.text }, play: true });
     // Quality before the rounds' restarts, so the scene is built (tessellated) at it.
     await pages[key].evaluate((quality) => window.ghostlightGame!.setQuality(quality), DEFAULT_QUALITY);
+    if (CUTOFF !== undefined) await pages[key].evaluate((quality) => window.ghostlightGame!.instance.setQuality(quality), QUALITY);
     last[key] = await playRound(pages[key], 1, side.lampsOff);
     await game.expectClean();
   }
@@ -161,7 +167,8 @@ test(`the biggest level at ${SIZE.width}×${SIZE.height}: all its lights against
     date: new Date().toISOString(),
     level: { file, name: level.name, width: level.width, height: level.height, lamps: level.lamps.length, ghosts: level.ghostStarts.length, ghostLights: level.settings.ghostLights },
     size: SIZE,
-    quality: DEFAULT_QUALITY,
+    quality: QUALITY_LABEL,
+    qualitySettings: QUALITY,
     rounds: measured.rounds,
     framesPerRound: FRAMES,
     warmupFrames: WARMUP,
@@ -177,7 +184,7 @@ test(`the biggest level at ${SIZE.width}×${SIZE.height}: all its lights against
     ],
   };
   mkdirSync(OUT, { recursive: true });
-  const path = join(OUT, 'level-light-cost.json');
+  const path = join(OUT, CUTOFF === undefined ? 'level-light-cost.json' : `level-light-cost-cutoff-${CUTOFF}.json`);
   writeFileSync(path, `${JSON.stringify(report, null, 2)}\n`);
 
   const line = (name: string, f: ReturnType<typeof figures>): string =>
@@ -185,7 +192,7 @@ test(`the biggest level at ${SIZE.width}×${SIZE.height}: all its lights against
     `frameStats ${JSON.stringify(f.frameStats)}; drawables ${f.drawables.lit} lit + ${f.drawables.emissive} emissive`;
   console.log(
     [
-      `${level.name} (${file}, ${level.width}×${level.height}) at ${SIZE.width}×${SIZE.height}, quality ${DEFAULT_QUALITY}, ${measured.rounds} rounds of ${FRAMES} frames:`,
+      `${level.name} (${file}, ${level.width}×${level.height}) at ${SIZE.width}×${SIZE.height}, quality ${QUALITY_LABEL}, ${measured.rounds} rounds of ${FRAMES} frames:`,
       line('(a) shipped  ', report.shipped),
       line('(b) one light', report.oneLight),
       `  ratio a / b: ${ratioText(measured.ratios)} (target ≤ ${TARGET}); wrote ${path}`,
