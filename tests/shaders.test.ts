@@ -256,3 +256,34 @@ describe('the mediump variants', () => {
     }
   });
 });
+
+describe('the variants derived from a scene (no specular code, no attenuation maths)', () => {
+  for (const mode of ['litPerVertex', 'litPerFragment'] as const) {
+    it(`${mode}: .diffuse drops the specular term, .unattenuated the attFactor, and each is otherwise the full program`, () => {
+      const stage = (name: string) => {
+        const program = PROGRAM_SOURCES[name as keyof typeof PROGRAM_SOURCES]!;
+        expect(program, name).toBeDefined();
+        return preprocessed(name, mode === 'litPerVertex' ? program.vertex : program.fragment);
+      };
+      // From light_weights on: the calls it makes and the sum (the helpers it may call are defined before it).
+      const body = (source: string): string => source.slice(source.indexOf('highp vec2 light_weights('));
+      const specularCall = /specular_term\(n, s,/;
+      const attenuationCall = /att_factor\(attenuation, d\)/;
+      const full = body(stage(`${mode}.4`));
+      expect(full).toMatch(specularCall);
+      expect(full).toMatch(attenuationCall);
+      expect(full).toMatch(/specular_sum \+=/);
+      const diffuse = body(stage(`${mode}.4.diffuse`));
+      expect(diffuse).not.toMatch(specularCall);
+      expect(diffuse).not.toMatch(/specular_sum \+=/);
+      expect(diffuse).toMatch(attenuationCall);
+      const unattenuated = body(stage(`${mode}.4.unattenuated`));
+      expect(unattenuated).toMatch(specularCall);
+      expect(unattenuated).not.toMatch(attenuationCall);
+      const neither = body(stage(`${mode}.4.diffuse.unattenuated`));
+      for (const absent of [specularCall, attenuationCall, /specular_sum \+=/]) expect(neither).not.toMatch(absent);
+      // Every light still summed at a constant slot.
+      for (const source of [diffuse, unattenuated, neither]) expect(slotsRead(source, 'light_color')).toEqual([0, 1, 2, 3]);
+    });
+  }
+});

@@ -11,7 +11,8 @@ import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality,
 import { runFrame } from '../ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
 import { GhostlightInputError } from '../lighting/validate';
-import { createRenderer, destroyRenderer, useLitVariant, type Renderer } from '../render/renderer';
+import { createRenderer, destroyRenderer, useLitVariant, useSceneFeatures, type Renderer } from '../render/renderer';
+import { sceneFeatureSets } from '../render/sceneFeatures';
 import type { SceneDescription } from '../scene/description';
 import { roomScene } from '../scene/room';
 import { spawnScene } from '../scene/spawn';
@@ -164,6 +165,8 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     next.sphereDetail = TESSELLATIONS[quality.tessellation];
     const names = spawnScene(next, scene);
     setup?.(next, names);
+    // The shader variants this scene can use, built now: nothing links while it plays.
+    useSceneFeatures(renderer, sceneFeatureSets(next));
     next.renderer = renderer;
     return next;
   };

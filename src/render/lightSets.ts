@@ -7,6 +7,8 @@ import type { LightSetup } from '../lighting/lightSetup';
 import { MAX_LIGHT_COUNT } from '../lighting/limits';
 import type { LightSelection } from './lightSelection';
 import { UNIFORM_BLOCK_BINDINGS } from './bindings';
+import { isUnattenuated } from './sceneFeatures';
+import { FEATURE_ATTENUATION } from './shaderSources';
 
 /** Bytes of one light in the block: position, colour and attenuation, a vec4 each (std140). */
 const LIGHT_BYTES = 48;
@@ -19,6 +21,8 @@ export interface LightSets {
   count: number;
   /** Per set: its light count, its LightSetup slots (MAX_LIGHT_COUNT a set), its byte offset. */
   lightCount: Int32Array;
+  /** Per set: FEATURE_ATTENUATION if any of its lights is attenuated, else 0 (sceneFeatures.ts). */
+  features: Int32Array;
   slots: Int32Array;
   byteOffset: Int32Array;
   /** The packed blocks, and the bytes used this frame. */
@@ -37,7 +41,7 @@ export function createLightSets(gl: WebGL2RenderingContext): LightSets {
   const capacity = 16;
   return {
     buffer, alignment, count: 0,
-    lightCount: new Int32Array(capacity), slots: new Int32Array(capacity * MAX_LIGHT_COUNT), byteOffset: new Int32Array(capacity),
+    lightCount: new Int32Array(capacity), features: new Int32Array(capacity), slots: new Int32Array(capacity * MAX_LIGHT_COUNT), byteOffset: new Int32Array(capacity),
     data: new Float32Array((capacity * setStride(alignment, MAX_LIGHT_COUNT)) / 4), usedBytes: 0,
     table: new Int32Array(capacity * 2), gpuBytes: 0,
   };
@@ -75,9 +79,11 @@ function grow(sets: LightSets): void {
   slots.set(sets.slots);
   const byteOffset = new Int32Array(capacity);
   byteOffset.set(sets.byteOffset);
+  const features = new Int32Array(capacity);
+  features.set(sets.features);
   const data = new Float32Array((capacity * setStride(sets.alignment, MAX_LIGHT_COUNT)) / 4);
   data.set(sets.data);
-  Object.assign(sets, { lightCount, slots, byteOffset, data, table: new Int32Array(capacity * 2) });
+  Object.assign(sets, { lightCount, features, slots, byteOffset, data, table: new Int32Array(capacity * 2) });
   // Re-filed at the new table size.
   for (let set = 0; set < sets.count; set++) file(sets, set, hashFromSlots(sets, set));
 }
@@ -114,6 +120,9 @@ export function lightSetOf(sets: LightSets, selection: LightSelection, setup: Li
   sets.lightCount[set] = count;
   sets.slots.set(selection.indices, set * MAX_LIGHT_COUNT);
   sets.byteOffset[set] = sets.usedBytes;
+  let attenuated = false;
+  for (let i = 0; i < count; i++) if (!isUnattenuated(setup.attenuation, selection.indices[i]! * 3)) attenuated = true;
+  sets.features[set] = attenuated ? FEATURE_ATTENUATION : 0;
   packLights(sets.data, sets.usedBytes / 4, selection, setup);
   sets.usedBytes += setStride(sets.alignment, count);
   file(sets, set, hash);

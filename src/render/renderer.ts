@@ -4,7 +4,9 @@
 import { MAX_LIGHT_COUNT } from '../lighting/limits';
 import { createContext } from './context';
 import { buildProgram, type LinkedProgram, type ProgramInterface, type UniformName } from './program';
-import { hasLightSlotVariants, litProgramName, PROGRAM_SOURCES, programSource, type LitProgramName, type ProgramName } from './shaderSources';
+import {
+  ALL_FEATURES, FEATURE_SETS, hasLightSlotVariants, litProgramName, PROGRAM_SOURCES, programSource, type LitProgramName, type ProgramName,
+} from './shaderSources';
 import { deleteMesh, uploadGeometry, type GpuMesh } from './gpuMesh';
 import type { MeshLibrary } from './geometry';
 import { createFrameBlock, deleteFrameBlock, type FrameBlock } from './frameBlock';
@@ -28,11 +30,14 @@ export interface Renderer {
   readonly lighting: LightingMode;
   readonly precision: FragmentPrecision;
   /**
-   * The lit programs of that variant by the number of lights a draw evaluates (0 to
-   * MAX_LIGHT_COUNT; the seed's split is the same program at every count), looked up per draw
-   * without building a name.
+   * The lit programs of that variant by the terms a draw needs (shaderSources.ts, FEATURE_*) and
+   * the number of lights it evaluates (0 to MAX_LIGHT_COUNT), looked up per draw without building
+   * a name. A feature set not built for this scene holds the full programs, which are right for
+   * every draw; the seed's split is the same program everywhere.
    */
-  readonly litBySlots: readonly LinkedProgram[];
+  readonly litByFeatures: readonly (readonly LinkedProgram[])[];
+  /** The feature sets the current scene can use (useSceneFeatures), built with every lit variant. */
+  readonly sceneFeatures: readonly number[];
   /** Lights each object evaluates at most, and the contribution below which one is skipped (lightSelection.ts). */
   lightBudget: number;
   lightCutoff: number;
@@ -97,7 +102,7 @@ const PROBE_UNIFORMS = [
 export function requiredInterface(name: ProgramName): ProgramInterface {
   if (name === 'emissive') return UNLIT_SLOT_INTERFACE;
   if (name === 'surfaceProbe') return { uniforms: PROBE_UNIFORMS, blocks: [] };
-  const slots = /\.(\d+)$/.exec(name);
+  const slots = /\.(\d+)(?:\.diffuse)?(?:\.unattenuated)?$/.exec(name);
   if (!slots) return { uniforms: LIT_UNIFORMS, blocks: [] };
   return slots[1] === '0' ? UNLIT_SLOT_INTERFACE : SLOT_INTERFACE;
 }
@@ -119,7 +124,7 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
     throw error;
   }
   const renderer: Renderer = {
-    gl, canvas, programs, lighting: 'split', precision: 'highp', litBySlots: [], lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0,
+    gl, canvas, programs, lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0,
     meshes: [], meshLibrary: null, target: null, checkErrors: options.checkErrors,
     instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
     frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0 },
@@ -137,16 +142,9 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
   return renderer;
 }
 
-/**
- * Makes a lit variant the one the draw systems use, building it first if this renderer has not yet.
- * Called at start-up and by setQuality (behind the game's menus), never by a frame. A variant that
- * fails to build throws and leaves the current one in use.
- */
-export function useLitVariant(renderer: Renderer, lighting: LightingMode, precision: FragmentPrecision): void {
+/** Builds the named programs this renderer lacks; all or nothing (a variant missing one light count could not draw every object). */
+function buildPrograms(renderer: Renderer, names: readonly LitProgramName[]): void {
   const programs = renderer.programs as Partial<Record<LitProgramName, LinkedProgram>>;
-  const names = hasLightSlotVariants(lighting)
-    ? Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => litProgramName(lighting, precision, slots))
-    : [litProgramName(lighting, precision)];
   const built: LinkedProgram[] = [];
   try {
     for (const name of names) {
@@ -156,24 +154,58 @@ export function useLitVariant(renderer: Renderer, lighting: LightingMode, precis
       programs[name] = program;
     }
   } catch (error) {
-    // All or nothing: a variant missing one light count could not draw every object.
     for (const program of built) {
       renderer.gl.deleteProgram(program.program);
       delete programs[program.name as LitProgramName];
     }
     throw error;
   }
-  const bySlots = names.map((name) => programs[name]!);
-  const litBySlots = Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => bySlots[Math.min(slots, bySlots.length - 1)]!);
-  Object.assign(renderer, { lighting, precision, litBySlots });
+}
+
+/** The names of a lit variant's programs with a feature set: every light count, or the split's one. */
+function variantNames(lighting: LightingMode, precision: FragmentPrecision, features: number): LitProgramName[] {
+  if (!hasLightSlotVariants(lighting)) return [litProgramName(lighting, precision)];
+  return Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => litProgramName(lighting, precision, slots, features));
 }
 
 /**
- * The lit program for the renderer's lighting mode and precision that evaluates `slots` lights: for
- * the seed's split, its one program whatever the count.
+ * Builds a lit variant (its full programs and those of the scene's feature sets) and makes it the
+ * one the draw systems use. Called at start-up, by setQuality (behind the game's menus) and when a
+ * scene loads, never by a frame. A variant that fails to build throws and leaves the current one in use.
  */
-export function litProgram(renderer: Renderer, slots: number): LinkedProgram {
-  return renderer.litBySlots[slots]!;
+function useVariant(renderer: Renderer, lighting: LightingMode, precision: FragmentPrecision, sceneFeatures: readonly number[]): void {
+  const slotted = hasLightSlotVariants(lighting);
+  const featureSets = slotted ? [ALL_FEATURES, ...sceneFeatures.filter((features) => features !== ALL_FEATURES)] : [ALL_FEATURES];
+  buildPrograms(renderer, featureSets.flatMap((features) => variantNames(lighting, precision, features)));
+  const programs = renderer.programs as Partial<Record<LitProgramName, LinkedProgram>>;
+  const table = (features: number): LinkedProgram[] => {
+    const names = variantNames(lighting, precision, featureSets.includes(features) ? features : ALL_FEATURES);
+    return Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => programs[names[Math.min(slots, names.length - 1)]!]!);
+  };
+  const litByFeatures = Array.from({ length: FEATURE_SETS }, (_, features) => table(features));
+  Object.assign(renderer, { lighting, precision, litByFeatures, sceneFeatures: [...sceneFeatures] });
+}
+
+/** Makes a lit variant the one the draw systems use, building it (with the scene's feature sets) first if needed. */
+export function useLitVariant(renderer: Renderer, lighting: LightingMode, precision: FragmentPrecision): void {
+  useVariant(renderer, lighting, precision, renderer.sceneFeatures);
+}
+
+/**
+ * A scene has loaded that can use these feature sets (sceneFeatures.ts): builds their programs
+ * now, so that no light switched, added or removed while it plays links one.
+ */
+export function useSceneFeatures(renderer: Renderer, featureSets: readonly number[]): void {
+  useVariant(renderer, renderer.lighting, renderer.precision, featureSets);
+}
+
+/**
+ * The lit program for the renderer's lighting mode and precision that evaluates `slots` lights with
+ * the terms `features` says (the full one where that set is not built); for the seed's split, its
+ * one program whatever the count.
+ */
+export function litProgram(renderer: Renderer, slots: number, features: number = ALL_FEATURES): LinkedProgram {
+  return renderer.litByFeatures[features]![slots]!;
 }
 
 /** Uploads geometry added to the library since the last call (normally only at scene start). */

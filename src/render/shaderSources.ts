@@ -50,7 +50,26 @@ import type { FragmentPrecision, LightingMode } from '../app/quality';
  * the looped form no longer exists to benchmark), the loop to light_count through light_index gave
  * 1.07 to 1.19 times three.js's frame, the unrolled sum 0.83 to 0.90.
  */
-export type LitProgramName = `${'lit'}${'' | '.mediump'}` | `${'litPerVertex' | 'litPerFragment'}${'' | '.mediump'}.${number}`;
+export type LitProgramName =
+  | `${'lit'}${'' | '.mediump'}`
+  | `${'litPerVertex' | 'litPerFragment'}${'' | '.mediump'}.${number}${'' | '.diffuse'}${'' | '.unattenuated'}`;
+
+/**
+ * Which terms of the seed's formula a variant with light slots computes, as bits: the specular
+ * term, and the attenuation. A scene without them gets variants without their code (built when the
+ * scene loads, sceneFeatures.ts): "litPerFragment.3.diffuse" for materials of zero specular,
+ * ".unattenuated" for lights at attenuation (0, 0, 1), where attFactor is 1. Dropping either is
+ * exact there: the term is 0 · (a finite value), or the division by 1.
+ */
+export const FEATURE_SPECULAR = 1;
+export const FEATURE_ATTENUATION = 2;
+export const ALL_FEATURES = FEATURE_SPECULAR | FEATURE_ATTENUATION;
+/** Feature sets are 0 to ALL_FEATURES. */
+export const FEATURE_SETS = ALL_FEATURES + 1;
+
+function featureSuffix(features: number): string {
+  return `${features & FEATURE_SPECULAR ? '' : '.diffuse'}${features & FEATURE_ATTENUATION ? '' : '.unattenuated'}`;
+}
 export type ProgramName = LitProgramName | 'emissive' | 'surfaceProbe';
 
 const LIT_BASE_NAMES: Readonly<Record<LightingMode, 'lit' | 'litPerVertex' | 'litPerFragment'>> = {
@@ -68,14 +87,14 @@ export function hasLightSlotVariants(lighting: LightingMode): boolean {
  * The lit program for a lighting mode and precision; for the variants with light slots, the one that
  * evaluates `slots` lights (0 to MAX_LIGHT_COUNT). The seed's split takes any count (light_count).
  */
-export function litProgramName(lighting: LightingMode, precision: FragmentPrecision, slots: number = MAX_LIGHT_COUNT): LitProgramName {
+export function litProgramName(lighting: LightingMode, precision: FragmentPrecision, slots: number = MAX_LIGHT_COUNT, features = ALL_FEATURES): LitProgramName {
   const base = LIT_BASE_NAMES[lighting];
   const withPrecision = precision === 'highp' ? base : (`${base}.mediump` as const);
   if (!hasLightSlotVariants(lighting)) return withPrecision as LitProgramName;
   if (!Number.isInteger(slots) || slots < 0 || slots > MAX_LIGHT_COUNT) {
     throw new RangeError(`litProgramName: slots is ${slots}; expected a whole number from 0 to MAX_LIGHT_COUNT (${MAX_LIGHT_COUNT})`);
   }
-  return `${withPrecision}.${slots}` as LitProgramName;
+  return `${withPrecision}.${slots}${featureSuffix(features)}` as LitProgramName;
 }
 
 const PRELUDE_FILE = '(prelude)';
@@ -90,8 +109,10 @@ function glslFloat(value: number): string {
 // `slots`: for the variants with light slots, how many lights the program sums (LIGHT_SLOTS), the
 // size of its light arrays (LIGHT_ARRAY_SIZE: at least 1, GLSL has no empty arrays), and
 // FOR_EACH_LIGHT(ADD), which expands to ADD(0) ADD(1) ... ADD(LIGHT_SLOTS - 1).
-function prelude(floatPrecision: FragmentPrecision, slots: number | null): string {
+function prelude(floatPrecision: FragmentPrecision, slots: number | null, features = ALL_FEATURES): string {
   const lines = [
+    `#define HAS_SPECULAR ${features & FEATURE_SPECULAR ? 1 : 0}`,
+    `#define HAS_ATTENUATION ${features & FEATURE_ATTENUATION ? 1 : 0}`,
     `precision ${floatPrecision} float;`,
     'precision highp int;',
     `#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}`,
@@ -107,8 +128,8 @@ function prelude(floatPrecision: FragmentPrecision, slots: number | null): strin
   return [...lines, ''].join('\n');
 }
 
-function compose(stage: ShaderStage, files: readonly ShaderPart[], floatPrecision: FragmentPrecision = 'highp', slots: number | null = null): ComposedShader {
-  const parts = [{ file: PRELUDE_FILE, source: prelude(floatPrecision, slots) }, ...files];
+function compose(stage: ShaderStage, files: readonly ShaderPart[], floatPrecision: FragmentPrecision = 'highp', slots: number | null = null, features = ALL_FEATURES): ComposedShader {
+  const parts = [{ file: PRELUDE_FILE, source: prelude(floatPrecision, slots, features) }, ...files];
   const body = parts.map((part, index) => `#line 1 ${index + 1}\n${part.source}`).join('\n');
   return { stage, parts, source: `#version 300 es\n${body}` };
 }
@@ -130,20 +151,22 @@ function litVariants(precision: FragmentPrecision): Record<string, ProgramSource
       fragment: compose('fragment', [LIGHTING, part('lit.frag.glsl', litFragment)], precision),
     },
   };
-  for (let slots = 0; slots <= MAX_LIGHT_COUNT; slots++) {
-    // Gouraud: the same sum, composed into the vertex stage instead.
-    const vertex = litProgramName('vertex', precision, slots);
-    variants[vertex] = {
-      name: vertex,
-      vertex: compose('vertex', [FRAME, INSTANCE, LIGHTING, LIGHT_SUM, part('litPerVertex.vert.glsl', litPerVertexVertex)], 'highp', slots),
-      fragment: compose('fragment', [part('litPerVertex.frag.glsl', litPerVertexFragment)], precision, slots),
-    };
-    const fragment = litProgramName('fragment', precision, slots);
-    variants[fragment] = {
-      name: fragment,
-      vertex: compose('vertex', [FRAME, INSTANCE, part('litPerFragment.vert.glsl', litPerFragmentVertex)], 'highp', slots),
-      fragment: compose('fragment', [FRAME, LIGHTING, LIGHT_SUM, part('litPerFragment.frag.glsl', litPerFragmentFragment)], precision, slots),
-    };
+  for (let features = 0; features < FEATURE_SETS; features++) {
+    for (let slots = 0; slots <= MAX_LIGHT_COUNT; slots++) {
+      // Gouraud: the same sum, composed into the vertex stage instead.
+      const vertex = litProgramName('vertex', precision, slots, features);
+      variants[vertex] = {
+        name: vertex,
+        vertex: compose('vertex', [FRAME, INSTANCE, LIGHTING, LIGHT_SUM, part('litPerVertex.vert.glsl', litPerVertexVertex)], 'highp', slots, features),
+        fragment: compose('fragment', [part('litPerVertex.frag.glsl', litPerVertexFragment)], precision, slots, features),
+      };
+      const fragment = litProgramName('fragment', precision, slots, features);
+      variants[fragment] = {
+        name: fragment,
+        vertex: compose('vertex', [FRAME, INSTANCE, part('litPerFragment.vert.glsl', litPerFragmentVertex)], 'highp', slots, features),
+        fragment: compose('fragment', [FRAME, LIGHTING, LIGHT_SUM, part('litPerFragment.frag.glsl', litPerFragmentFragment)], precision, slots, features),
+      };
+    }
   }
   return variants;
 }

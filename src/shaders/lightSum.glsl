@@ -17,10 +17,16 @@ layout(std140) uniform Lights {
 };
 #endif
 
+#if HAS_SPECULAR
+#define ADD_SPECULAR(slot) specular_sum += light_color[slot].rgb * weights.y;
+#else
+#define ADD_SPECULAR(slot)
+#endif
+
 #define ADD_LIGHT(slot) { \
     highp vec2 weights = light_weights(n, v, light_position[slot].xyz - position, light_attenuation[slot].xyz, material_f); \
     diffuse_sum += light_color[slot].rgb * weights.x; \
-    specular_sum += light_color[slot].rgb * weights.y; \
+    ADD_SPECULAR(slot) \
   }
 
 // material_d, _s, _a, _f: the object's ObjectMaterial (diffuse, specular, ambient, shininess).
@@ -28,5 +34,9 @@ vec3 lit_intensity(vec3 n, vec3 v, highp vec3 position, vec3 material_d, vec3 ma
   highp vec3 diffuse_sum = vec3(0.0);
   highp vec3 specular_sum = vec3(0.0);
   FOR_EACH_LIGHT(ADD_LIGHT)
+#if HAS_SPECULAR
   return material_d * diffuse_sum + material_s * specular_sum + global_ambient * material_a;
+#else
+  return material_d * diffuse_sum + global_ambient * material_a;
+#endif
 }

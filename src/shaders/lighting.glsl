@@ -64,11 +64,21 @@ float specular_term(vec3 n, vec3 s, vec3 v, float lambert, uint shininess) {
 
 // What one light adds per unit of its colour, before the material's colours: lambert / attFactor
 // (for material_d) and fade · phong^f / attFactor (for material_s), in .xy. Summing these and
-// multiplying by the material once at the end saves two vec3 products per light.
+// multiplying by the material once at the end saves two vec3 products per light. A variant for
+// materials of zero specular leaves the specular out (HAS_SPECULAR 0), one for lights at
+// attenuation (0, 0, 1) the division by attFactor = 1 (HAS_ATTENUATION 0): both exact there.
 highp vec2 light_weights(vec3 n, vec3 v, highp vec3 to_light_vector, highp vec3 attenuation, uint material_shininess) {
   highp vec3 s;
   highp float d = length_and_direction(to_light_vector, s);
   float lambert = max(dot(n, s), 0.0);
+#if HAS_SPECULAR
   float specular_value = specular_term(n, s, v, lambert, material_shininess);
+#else
+  float specular_value = 0.0;
+#endif
+#if HAS_ATTENUATION
   return vec2(lambert, specular_value) * (1.0 / att_factor(attenuation, d));
+#else
+  return vec2(lambert, specular_value);
+#endif
 }

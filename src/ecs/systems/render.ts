@@ -23,6 +23,7 @@ import { drawnMesh } from '../../render/levelOfDetail';
 import { bindInstanceRange, reserveInstances, uploadInstances, writeEmitterInstance, writeLitInstance } from '../../render/instanceStream';
 import { copySelection, createLightSelection, sameSelection, selectLights } from '../../render/lightSelection';
 import { bindLightSet, lightSetOf, resetLightSets, uploadLightSets } from '../../render/lightSets';
+import { materialFeatures } from '../../render/sceneFeatures';
 import type { LinkedProgram } from '../../render/program';
 import { litProgram, type Renderer } from '../../render/renderer';
 import { hasLightSlotVariants } from '../../render/shaderSources';
@@ -72,7 +73,8 @@ function batchLitObjects(world: GhostlightWorld, renderer: Renderer): number {
     const radius = boundingSphere(world, eid, centre);
     selectLights(world.lightSetup, centre, radius, renderer.lightBudget, renderer.lightCutoff, selection);
     renderer.frameStats.lightsEvaluated += selection.count;
-    addToBatch(litBatches, lightSetOf(lightSets, selection, world.lightSetup), drawnMesh(world, renderer, eid));
+    const lightSet = lightSetOf(lightSets, selection, world.lightSetup);
+    addToBatch(litBatches, lightSet, drawnMesh(world, renderer, eid), materialFeatures(world, eid) | lightSets.features[lightSet]!);
   }
   const end = layOutBatches(litBatches, 0);
   reserveInstances(instances, end);
@@ -97,7 +99,7 @@ function drawBatches(renderer: Renderer, batches: DrawBatches, emitters: boolean
   let current: LinkedProgram | null = null;
   for (let batch = 0; batch < batches.count; batch++) {
     const lightSet = batches.lightSet[batch]!;
-    const program = emitters ? renderer.programs.emissive : litProgram(renderer, lightSets.lightCount[lightSet]!);
+    const program = emitters ? renderer.programs.emissive : litProgram(renderer, lightSets.lightCount[lightSet]!, batches.features[batch]!);
     if (program !== current) {
       gl.useProgram(program.program);
       current = program;
