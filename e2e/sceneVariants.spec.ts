@@ -1,7 +1,7 @@
 // Shader variants derived from the scene: with materials of zero specular and lights at attenuation
 // (0, 0, 1), the room is drawn by programs without the specular code or the attenuation maths,
-// built when the scene loads, and still matches the float64 reference; the other objects keep the
-// full programs; switching its lights on and off while it plays links nothing.
+// built when the scene loads, and still matches the float64 reference; objects that need the terms
+// keep the full programs; switching its lights on and off while it plays links nothing.
 
 import { expect, test, type Page } from '@playwright/test';
 import { roomScene } from '../src/scene/room';
@@ -60,6 +60,8 @@ const links = (page: Page) => page.evaluate(() => (window as unknown as { links:
 test('a scene of plain materials and unattenuated lights is drawn by the variants without that code, and matches the reference', async ({ page }) => {
   const ghostlight = await openGhostlight(page, { width: 160, height: 120 });
   await ghostlight.loadScene(plainRoom());
+  // The scene's first frame draws once with every program built for it (render/warmUp.ts): counted from the next.
+  await ghostlight.step(1);
   const used = await programsUsed(page, () => ghostlight.step(3));
   console.log(`programs drawn with: ${used.join(', ')}`);
   // The boxes: neither specular nor attenuation; the spheres (specular kept): attenuation dropped only.
@@ -84,9 +86,21 @@ test('a scene of plain materials and unattenuated lights is drawn by the variant
   await ghostlight.expectClean();
 });
 
-test('the room as it is (specular materials, attenuated lights) keeps the full programs', async ({ page }) => {
+test('the room as it is (attenuated lights, mostly specular materials) keeps the full programs where it needs them', async ({ page }) => {
   const ghostlight = await openGhostlight(page, { width: 160, height: 120 });
+  const plain = await page.evaluate(() => {
+    const world = window.ghostlight!.world;
+    const { ObjectMaterial, Name } = world.components;
+    return world.queries.litDrawables().filter((eid) => Array.from(ObjectMaterial.specular[eid]!).every((c) => c === 0)).map((eid) => Name[eid]);
+  });
+  await ghostlight.step(1);
   const used = await programsUsed(page, () => ghostlight.step(3));
-  expect(used.filter((name) => name.startsWith('litPerFragment')).every((name) => /^litPerFragment\.\d+$/.test(name))).toBe(true);
+  console.log(`programs drawn with: ${used.join(', ')}; zero specular: ${plain.join(', ') || 'none'}`);
+  const lit = used.filter((name) => name.startsWith('litPerFragment'));
+  // Every light is attenuated: no .unattenuated program draws; specular objects take the full one.
+  expect(lit.some((name) => /^litPerFragment\.\d+$/.test(name))).toBe(true);
+  expect(lit.filter((name) => name.includes('.unattenuated'))).toEqual([]);
+  // A .diffuse program draws exactly when some object has no specular.
+  expect(lit.some((name) => name.endsWith('.diffuse'))).toBe(plain.length > 0);
   await ghostlight.expectClean();
 });

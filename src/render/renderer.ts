@@ -36,6 +36,8 @@ export interface Renderer {
    * every draw; the seed's split is the same program everywhere.
    */
   readonly litByFeatures: readonly (readonly LinkedProgram[])[];
+  /** Whether programs were built since the last frame, which then draws with each once (warmUp.ts). */
+  warmUpPending: boolean;
   /** The feature sets the current scene can use (useSceneFeatures), built with every lit variant. */
   readonly sceneFeatures: readonly number[];
   /** Lights each object evaluates at most, and the contribution below which one is skipped (lightSelection.ts). */
@@ -124,7 +126,7 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
     throw error;
   }
   const renderer: Renderer = {
-    gl, canvas, programs, lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0,
+    gl, canvas, programs, lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], warmUpPending: true, lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0,
     meshes: [], meshLibrary: null, target: null, checkErrors: options.checkErrors,
     instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
     frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0 },
@@ -183,7 +185,7 @@ function useVariant(renderer: Renderer, lighting: LightingMode, precision: Fragm
     return Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => programs[names[Math.min(slots, names.length - 1)]!]!);
   };
   const litByFeatures = Array.from({ length: FEATURE_SETS }, (_, features) => table(features));
-  Object.assign(renderer, { lighting, precision, litByFeatures, sceneFeatures: [...sceneFeatures] });
+  Object.assign(renderer, { lighting, precision, litByFeatures, sceneFeatures: [...sceneFeatures], warmUpPending: true });
 }
 
 /** Makes a lit variant the one the draw systems use, building it (with the scene's feature sets) first if needed. */

@@ -24,6 +24,7 @@ import { bindInstanceRange, reserveInstances, uploadInstances, writeEmitterInsta
 import { copySelection, createLightSelection, sameSelection, selectLights } from '../../render/lightSelection';
 import { bindLightSet, lightSetOf, resetLightSets, uploadLightSets } from '../../render/lightSets';
 import { materialFeatures } from '../../render/sceneFeatures';
+import { warmUpPrograms } from '../../render/warmUp';
 import type { LinkedProgram } from '../../render/program';
 import { litProgram, type Renderer } from '../../render/renderer';
 import { hasLightSlotVariants } from '../../render/shaderSources';
@@ -162,6 +163,10 @@ export function renderSystem(world: GhostlightWorld): void {
   stats.objectsDrawn = 0;
   stats.lightsEvaluated = 0;
   setFrustumPlanes(planes, world.view.viewProjection);
+  if (renderer.warmUpPending && renderer.meshes.length > 0) {
+    warmUpPrograms(renderer, renderer.meshes[0]!);
+    renderer.warmUpPending = false;
+  }
 
   const instanced = hasLightSlotVariants(renderer.lighting);
   // Batches and records for every instanced draw first, then each buffer's one upload, then the draws.
