@@ -145,7 +145,7 @@ test.describe('every preset on the room', () => {
       }
       expect(await ghostlight.glErrors(), `${name}: gl.getError()`).toEqual([]);
     }
-    // Switching compiled nothing: every preset lights per fragment, with the programs built at start-up.
+    // Switching replaced none of the programs built at start-up (medium, Gouraud, built its own when first set).
     expect(await page.evaluate(() => {
       const { programs } = window.ghostlight!.world.renderer!;
       const before = (window as unknown as { programsAtStart: unknown[] }).programsAtStart;

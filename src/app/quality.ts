@@ -60,17 +60,21 @@ export type QualityName = 'low' | 'medium' | 'high';
 export const QUALITY_NAMES: readonly QualityName[] = ['low', 'medium', 'high'];
 
 /**
- * Chosen from the Pareto fronts of bench/results/speed-accuracy.md (100 frames a point, 6 groups):
- * fully per-fragment lighting at full resolution is on every front, at 1/255 worst error (the
- * seed's split is as accurate and 1.4 to 1.9 times slower, its 26 interpolated floats a vertex
- * costing more than forming to_light per fragment); at 75 % it is on four of the six fronts; at
- * 50 % it is on two, and at most 0.3 ms off the fastest row in a third. Gouraud at 50 % with 4
- * lights, the previous low, was on none: on the benchmark's object-heavy scene its vertex work
- * outweighs the pixels it saves.
+ * Chosen from the Pareto fronts of bench/results/speed-accuracy.md (100 frames a point, 6 groups, the
+ * run after batching and level of detail):
+ * - high, fully per fragment at full resolution, is the one within 1/255 of the reference. It is on
+ *   five fronts, and 0.1 ms off an equally exact row in the sixth. The seed's split is as accurate
+ *   and 1.3 to 3.5 times slower.
+ * - medium, Gouraud at full resolution, is below fragment lighting at 75 % in both worst error
+ *   (47 to 72/255 against 186 to 219) and mean error (0.37 to 1.15/255 against 0.98 to 10.9), in
+ *   every group that measured both, and on three of those four fronts. It was twice as fast at
+ *   640×480 with 100 objects (where 75 % fell off the front), within 0.6 ms in two groups, and 1.6
+ *   times slower at 128×128 with 1,000 objects.
+ * - low, per fragment at 50 %, is on five of the six fronts.
  */
 export const QUALITY_PRESETS: Readonly<Record<QualityName, Readonly<RenderQuality>>> = {
   low: { resolutionScale: 0.5, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
-  medium: { resolutionScale: 0.75, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
+  medium: { resolutionScale: 1, lighting: 'vertex', lightBudget: 8, ...QUALITY_DEFAULTS },
   high: { resolutionScale: 1, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
 };
 
