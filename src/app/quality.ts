@@ -61,15 +61,14 @@ export const QUALITY_NAMES: readonly QualityName[] = ['low', 'medium', 'high'];
 
 /**
  * Chosen from the Pareto fronts of bench/results/speed-accuracy.md (100 frames a point, 6 groups, the
- * run after batching and level of detail):
+ * run after batching and level of detail, with these presets):
  * - high, fully per fragment at full resolution, is the one within 1/255 of the reference. It is on
- *   five fronts, and 0.1 ms off an equally exact row in the sixth. The seed's split is as accurate
- *   and 1.3 to 3.5 times slower.
- * - medium, Gouraud at full resolution, is below fragment lighting at 75 % in both worst error
- *   (47 to 72/255 against 186 to 219) and mean error (0.37 to 1.15/255 against 0.98 to 10.9), in
- *   every group that measured both, and on three of those four fronts. It was twice as fast at
- *   640×480 with 100 objects (where 75 % fell off the front), within 0.6 ms in two groups, and 1.6
- *   times slower at 128×128 with 1,000 objects.
+ *   five fronts, and 0.4 ms off an equally exact row in the sixth. The seed's split is as accurate
+ *   and 1.2 to 3.3 times slower.
+ * - medium, Gouraud at full resolution, is on five fronts. Against fragment lighting at 75 %, the
+ *   previous medium, it has less error in all five groups that measured both: worst 47 to 72/255
+ *   against 186 to 219, mean 0.37 to 1.15/255 against 0.98 to 10.9. It is faster in all three
+ *   640×480 groups (up to 1.7 times) and slower at 128×128 (up to 1.4 times).
  * - low, per fragment at 50 %, is on five of the six fronts.
  */
 export const QUALITY_PRESETS: Readonly<Record<QualityName, Readonly<RenderQuality>>> = {
