@@ -27,8 +27,13 @@ export function uploadFrameBlock(gl: WebGL2RenderingContext, block: FrameBlock, 
   data.set(world.view.viewProjection, FRAME_BLOCK_OFFSETS.view_projection / 4);
   data.set(world.view.cameraPosition, FRAME_BLOCK_OFFSETS.camera_position / 4);
   data.set(world.globalAmbient, FRAME_BLOCK_OFFSETS.global_ambient / 4);
+  sendFrameBlock(gl, block);
+}
+
+/** The block's data as it stands to the GPU, bound as the Frame block. */
+export function sendFrameBlock(gl: WebGL2RenderingContext, block: FrameBlock): void {
   gl.bindBuffer(gl.UNIFORM_BUFFER, block.buffer);
-  gl.bufferSubData(gl.UNIFORM_BUFFER, 0, data);
+  gl.bufferSubData(gl.UNIFORM_BUFFER, 0, block.data);
   gl.bindBufferBase(gl.UNIFORM_BUFFER, UNIFORM_BLOCK_BINDINGS.Frame, block.buffer);
 }
 

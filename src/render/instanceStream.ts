@@ -26,8 +26,6 @@ export interface InstanceStream {
   /** The words written since the last upload that differ from what the GPU holds: [from, to). */
   changedFrom: number;
   changedTo: number;
-  /** Bytes uploaded by the last uploadInstances (for tests and the benchmarks). */
-  uploadedBytes: number;
 }
 
 export function createInstanceStream(gl: WebGL2RenderingContext): InstanceStream {
@@ -38,7 +36,7 @@ export function createInstanceStream(gl: WebGL2RenderingContext): InstanceStream
   const buffer = gl.createBuffer();
   if (!buffer) throw new Error('could not create the instance buffer (context lost?)');
   const words = new Uint32Array(INSTANCES_PER_DRAW * RECORD_WORDS);
-  return { buffer, floats: new Float32Array(words.buffer), words, gpuBytes: 0, changedFrom: Infinity, changedTo: 0, uploadedBytes: 0 };
+  return { buffer, floats: new Float32Array(words.buffer), words, gpuBytes: 0, changedFrom: Infinity, changedTo: 0 };
 }
 
 /**
@@ -121,14 +119,11 @@ export function writeEmitterInstance(stream: InstanceStream, index: number, worl
 /** Sends the changed span of the records (all of them when the GPU buffer must grow). */
 export function uploadInstances(gl: WebGL2RenderingContext, stream: InstanceStream): void {
   gl.bindBuffer(gl.UNIFORM_BUFFER, stream.buffer);
-  stream.uploadedBytes = 0;
   if (stream.words.byteLength > stream.gpuBytes) {
     stream.gpuBytes = stream.words.byteLength;
     gl.bufferData(gl.UNIFORM_BUFFER, stream.words, gl.DYNAMIC_DRAW);
-    stream.uploadedBytes = stream.words.byteLength;
   } else if (stream.changedTo > stream.changedFrom) {
     gl.bufferSubData(gl.UNIFORM_BUFFER, stream.changedFrom * 4, stream.words, stream.changedFrom, stream.changedTo - stream.changedFrom);
-    stream.uploadedBytes = (stream.changedTo - stream.changedFrom) * 4;
   }
   stream.changedFrom = Infinity;
   stream.changedTo = 0;

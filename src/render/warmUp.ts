@@ -6,7 +6,7 @@
 // behind the camera (clip w = -1) so nothing reaches a pixel, and the later frames find them ready.
 
 import { INSTANCE_RECORD_VEC4S, UNIFORM_BLOCK_BINDINGS } from './bindings';
-import { FRAME_BLOCK_OFFSETS } from './frameBlock';
+import { FRAME_BLOCK_OFFSETS, sendFrameBlock } from './frameBlock';
 import type { GpuMesh } from './gpuMesh';
 import { bindInstanceRange, reserveInstances, uploadInstances } from './instanceStream';
 import type { LinkedProgram } from './program';
@@ -29,9 +29,7 @@ export function warmUpPrograms(renderer: Renderer, mesh: GpuMesh): void {
   // view_projection that maps every point to clip w = -1: behind the camera, clipped whole.
   frameBlock.data.fill(0);
   frameBlock.data[FRAME_BLOCK_OFFSETS.view_projection / 4 + 15] = -1;
-  gl.bindBuffer(gl.UNIFORM_BUFFER, frameBlock.buffer);
-  gl.bufferSubData(gl.UNIFORM_BUFFER, 0, frameBlock.data);
-  gl.bindBufferBase(gl.UNIFORM_BUFFER, UNIFORM_BLOCK_BINDINGS.Frame, frameBlock.buffer);
+  sendFrameBlock(gl, frameBlock);
   const lights = gl.createBuffer();
   gl.bindBuffer(gl.UNIFORM_BUFFER, lights);
   gl.bufferData(gl.UNIFORM_BUFFER, LIGHTS_BYTES, gl.STREAM_DRAW);

@@ -120,9 +120,8 @@ function drawBatches(renderer: Renderer, batches: DrawBatches, emitters: boolean
   }
 }
 
-// Per light count, the lit program's lights and material of this frame (the seed's split, which is
-// one program, uses entry 0): count NOT_THIS_FRAME until its first draw, which also uploads the
-// frame's uniforms.
+// The lights and material the seed's split program holds this frame: count NOT_THIS_FRAME until
+// its first draw.
 const NOT_THIS_FRAME = -1;
 const held = createLightSelection();
 const heldMaterial = createMaterialCache();
@@ -172,8 +171,7 @@ export function renderSystem(world: GhostlightWorld): void {
   // Batches and records for every instanced draw first, then each buffer's one upload, then the draws.
   const litEnd = instanced ? batchLitObjects(world, renderer) : 0;
   if (!instanced) drawLitPerObject(world, renderer);
-  const end = batchEmitters(world, renderer, litEnd);
-  reserveInstances(instances, end);
+  batchEmitters(world, renderer, litEnd);
   uploadInstances(gl, instances);
   uploadFrameBlock(gl, renderer.frameBlock, world);
   if (instanced) {
