@@ -51,7 +51,7 @@ export interface GameOptions extends Pick<GhostlightOptions, 'seed' | 'determini
   controls?: boolean;
   /** Told what happens in the game, as the embedding API's events. */
   onEvent?: <K extends GhostlightEventType>(type: K, detail: GhostlightEventMap[K]) => void;
-  /** Told when a frame fails or the GL context is lost (the panel says so in the page too). */
+  /** Told when a frame fails (the panel says so in the page too); a lost GL context is an event, not an error. */
   onError?: (error: Error) => void;
 }
 
@@ -140,6 +140,8 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     instance = mountGhostlight(container, {
       seed, deterministic, fixedStep, size, maxPixelRatio, keyboardTarget, keyboard: controls,
       onError: (error) => options.onError?.(asError(error)),
+      onContextLost: () => onContextLost(),
+      onContextRestored: () => onContextRestored(),
       quality: QUALITY_PRESETS[settings.quality],
       scene: mazeScene(first),
       setupWorld: (world, names) => attachMaze(world, names, first, progress0),
@@ -193,6 +195,21 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
       closeSettings: () => show(screen?.kind === 'settings' && screen.returnTo === 'title' ? titleScreen() : { kind: 'paused' }),
       changeSettings: (next: Settings) => applySettings(next),
     };
+  }
+
+  // A lost context pauses the game behind a screen that says why; when it is back, the player finds
+  // the screen they left (play and the level-complete banner come back as the pause screen).
+  let screenBeforeLoss: MenuScreen | null = null;
+  function onContextLost(): void {
+    if (screen?.kind === 'graphicsLost') return;
+    screenBeforeLoss = screen === null || screen.kind === 'levelComplete' ? { kind: 'paused' } : screen;
+    show({ kind: 'graphicsLost' });
+    options.onEvent?.('context-lost', {});
+  }
+  function onContextRestored(): void {
+    show(screenBeforeLoss ?? { kind: 'paused' });
+    screenBeforeLoss = null;
+    options.onEvent?.('context-restored', {});
   }
 
   function titleScreen(): MenuScreen {
@@ -404,6 +421,8 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
       }
     },
     restart() {
+      // Not while the graphics are lost: play would go on unseen.
+      if (screen?.kind === 'graphicsLost') return;
       loadLevel(0, { score: 0, lives: STARTING_LIVES });
       show(null);
       instance.canvas.focus();

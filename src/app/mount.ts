@@ -4,7 +4,7 @@
 
 import { attachKeyboard } from './keyboard';
 import { applyCanvasSize, watchContainerSize, type CanvasSizing } from './canvasSize';
-import { showErrorPanel } from './errorPanel';
+import { showErrorPanel, showNotice } from './errorPanel';
 import { startFrameLoop } from './frameLoop';
 import { createInstruments, type Instruments } from './instruments';
 import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from './quality';
@@ -45,6 +45,14 @@ export interface GhostlightOptions {
   setupWorld?: WorldSetup;
   /** Called when a frame fails in play mode (the loop stops and the panel says why). */
   onError?: (error: unknown) => void;
+  /**
+   * Called when the browser takes the WebGL context away (a GPU reset, too many contexts). Until it
+   * is restored nothing is drawn and step() refuses; without this hook a notice in the container
+   * says what happened. The world is kept whole.
+   */
+  onContextLost?: () => void;
+  /** Called once every GL resource has been rebuilt in the restored context, before the next frame. */
+  onContextRestored?: () => void;
 }
 
 /** Adds to a freshly spawned world; `names` maps each scene entity's name to its entity id. */
@@ -102,7 +110,7 @@ function checkOptions(options: GhostlightOptions): void {
   for (const flag of ['deterministic', 'antialias', 'keyboard'] as const) {
     if (options[flag] !== undefined && typeof options[flag] !== 'boolean') fail(flag, `is ${JSON.stringify(options[flag])}; expected true or false`);
   }
-  for (const hook of ['onError', 'setupWorld'] as const) {
+  for (const hook of ['onError', 'setupWorld', 'onContextLost', 'onContextRestored'] as const) {
     if (options[hook] !== undefined && typeof options[hook] !== 'function') fail(hook, 'is not a function');
   }
   if (options.quality !== undefined) checkRenderQuality('mountGhostlight options', options.quality);
@@ -148,16 +156,22 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   };
   const clearErrorPanel = (): void => container.querySelector('.ghostlight-error')?.remove();
 
+  const antialias = options.antialias ?? !deterministic;
+  /** A renderer for the quality in force, with the light selection set: at mount, and after a lost context returns. */
+  const newRenderer = (): Renderer => {
+    const next = createRenderer(canvas, { antialias, checkErrors: deterministic, lighting: quality.lighting, precision: quality.precision });
+    setLightSelection(next, quality);
+    return next;
+  };
   let renderer: Renderer;
   try {
-    renderer = createRenderer(canvas, {
-      antialias: options.antialias ?? !deterministic, checkErrors: deterministic, lighting: quality.lighting, precision: quality.precision,
-    });
-    setLightSelection(renderer, quality);
+    renderer = newRenderer();
   } catch (error) {
     canvas.remove();
     return fail(error);
   }
+  /** Between webglcontextlost and webglcontextrestored: no GL call can do anything, so the world is drawn by none. */
+  let contextLost = false;
 
   const buildWorld = (scene: SceneDescription, setup = options.setupWorld): GhostlightWorld => {
     const next = createGhostlightWorld({ seed });
@@ -165,6 +179,8 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     next.sphereDetail = TESSELLATIONS[quality.tessellation];
     const names = spawnScene(next, scene);
     setup?.(next, names);
+    // While the context is lost the programs are built when it returns (onContextRestored).
+    if (contextLost) return next;
     // The shader variants this scene can use, built now: nothing links while it plays.
     useSceneFeatures(renderer, sceneFeatureSets(next));
     next.renderer = renderer;
@@ -197,13 +213,41 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     showErrorPanel(container, error);
     options.onError?.(error);
   };
+  // A lost context is the browser's, and it gives one back if asked (preventDefault): the world is
+  // kept, drawn by no renderer meanwhile (the draw systems skip a world without one), and every GL
+  // resource is built again in the restored context. A play loop that was running runs again.
+  let resumeLoopOnRestore = false;
+  let lostNotice: HTMLElement | null = null;
   const onContextLost = (event: Event): void => {
     event.preventDefault();
+    contextLost = true;
+    resumeLoopOnRestore = stopLoop !== null;
     stopLoop?.();
     stopLoop = null;
-    onFrameError(new Error('The WebGL context was lost (GPU reset or too many contexts); reload the page to play again.'));
+    world.renderer = null;
+    if (options.onContextLost) options.onContextLost();
+    else lostNotice = showNotice(container, 'The graphics were lost (the GPU was reset, or the browser needed the context). Waiting for the browser to give them back; nothing is lost.');
+  };
+  const onContextRestored = (): void => {
+    let next: Renderer;
+    try {
+      next = newRenderer();
+      useSceneFeatures(next, sceneFeatureSets(world));
+    } catch (error) {
+      onFrameError(error);
+      return;
+    }
+    // The old renderer's objects went with the old context: nothing of it to delete.
+    renderer = next;
+    world.renderer = next;
+    contextLost = false;
+    lostNotice?.remove();
+    lostNotice = null;
+    options.onContextRestored?.();
+    if (resumeLoopOnRestore) instance.start();
   };
   canvas.addEventListener('webglcontextlost', onContextLost);
+  canvas.addEventListener('webglcontextrestored', onContextRestored);
 
   let destroyed = false;
   const refuseIfDestroyed = (call: string): void => {
@@ -218,6 +262,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     deterministic,
     step(frames = 1) {
       refuseIfDestroyed('step');
+      if (contextLost) throw new Error('step: the WebGL context is lost; frames go on once the browser restores it (webglcontextrestored)');
       if (!(Number.isInteger(frames) && frames >= 0)) {
         throw new GhostlightInputError(`step: frames is ${frames}; expected a whole number >= 0`);
       }
@@ -249,10 +294,11 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     setQuality(next) {
       refuseIfDestroyed('setQuality');
       const checked = checkRenderQuality('setQuality', next);
-      // Builds the variant if this renderer has not yet: here, between frames, never inside one.
-      useLitVariant(renderer, checked.lighting, checked.precision);
+      // Builds the variant if this renderer has not yet: here, between frames, never inside one. With
+      // the context lost there is no renderer to build for: the restored one is built with this quality.
+      if (!contextLost) useLitVariant(renderer, checked.lighting, checked.precision);
       quality = checked;
-      setLightSelection(renderer, checked);
+      if (!contextLost) setLightSelection(renderer, checked);
       if (sizing.resolutionScale !== checked.resolutionScale) {
         sizing.resolutionScale = checked.resolutionScale;
         resize();
@@ -265,6 +311,8 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       detachInput();
       unwatchSize();
       canvas.removeEventListener('webglcontextlost', onContextLost);
+      canvas.removeEventListener('webglcontextrestored', onContextRestored);
+      lostNotice?.remove();
       destroyRenderer(renderer);
       // Browsers keep only a few contexts alive; give this one back now rather than at GC.
       renderer.gl.getExtension('WEBGL_lose_context')?.loseContext();

@@ -13,6 +13,10 @@ export interface GhostlightEventMap {
   /** Every pellet of a level was eaten; `level` is 1-based. */
   'level-complete': { level: number; levelName: string; score: number };
   'game-over': { score: number; level: number };
+  /** The browser took the WebGL context away; the game waits, paused, with its state kept. */
+  'context-lost': Record<string, never>;
+  /** The context is back and every GL resource rebuilt; the game shows its pause screen. */
+  'context-restored': Record<string, never>;
   /** Mounting failed (bad options, a bad level) or a frame failed; the host page goes on. */
   error: { error: Error; message: string };
 }

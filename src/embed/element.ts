@@ -44,7 +44,7 @@ export const GAME_ATTRIBUTES = [
 export type GameAttributeName = (typeof GAME_ATTRIBUTES)[number];
 
 /** Every event the game fires, re-dispatched on the element; `satisfies` plus the check below keep it complete. */
-const GAME_EVENTS = ['score', 'life-lost', 'level-complete', 'game-over', 'error'] as const satisfies readonly GhostlightEventType[];
+const GAME_EVENTS = ['score', 'life-lost', 'level-complete', 'game-over', 'context-lost', 'context-restored', 'error'] as const satisfies readonly GhostlightEventType[];
 type MissingEvents = Exclude<GhostlightEventType, (typeof GAME_EVENTS)[number]>;
 const allEventsForwarded: MissingEvents extends never ? true : never = true;
 void allEventsForwarded;

@@ -14,7 +14,9 @@ export type MenuScreen =
   | { kind: 'levelComplete'; level: number; levelName: string; score: number }
   | { kind: 'gameOver'; score: number; level: number }
   | { kind: 'won'; score: number }
-  | { kind: 'loading'; what: string };
+  | { kind: 'loading'; what: string }
+  /** The WebGL context is gone until the browser restores it: nothing to press, the game waits. */
+  | { kind: 'graphicsLost' };
 
 export interface GameUiActions {
   start(): void;
@@ -209,6 +211,12 @@ function buildScreen(panel: HTMLElement, screen: MenuScreen): SettingsControls |
       line.setAttribute('role', 'status');
       return null;
     }
+    case 'graphicsLost': {
+      heading('Graphics lost');
+      const line = text('The browser took the graphics away (the GPU was reset, or it needed the context). The game waits here until they come back; your score, lives and place are kept.');
+      line.setAttribute('role', 'status');
+      return null;
+    }
   }
 }
 
@@ -221,6 +229,7 @@ function screenLabel(screen: MenuScreen): string {
     case 'gameOver': return 'Game over';
     case 'won': return 'You won';
     case 'loading': return 'Loading';
+    case 'graphicsLost': return 'Graphics lost';
   }
 }
 
