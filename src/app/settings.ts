@@ -23,13 +23,20 @@ export const SETTINGS_STORAGE_KEY = 'ghostlight.settings';
 
 const SETTINGS_FIELDS: readonly (keyof Settings)[] = ['volume', 'muted', 'quality'];
 
+/** Longest stretch of a stored value a message quotes: storage may hold a megabyte of anything. */
+const QUOTED_LENGTH = 60;
+
+function shortened(text: string): string {
+  return text.length <= QUOTED_LENGTH ? text : `${text.slice(0, QUOTED_LENGTH)}… (${text.length} characters)`;
+}
+
 function describeValue(value: unknown): string {
   if (value === undefined) return 'missing';
   if (typeof value === 'number' || typeof value === 'boolean') return `${value}`;
   try {
-    return `${JSON.stringify(value)}`;
+    return shortened(`${JSON.stringify(value)}`);
   } catch {
-    return String(value);
+    return shortened(String(value));
   }
 }
 
@@ -50,7 +57,7 @@ export function checkSettings(where: string, value: unknown): Settings {
   const record = value as Record<string, unknown>;
   for (const field of Object.keys(record)) {
     if (!(SETTINGS_FIELDS as readonly string[]).includes(field)) {
-      fail(where, field, `is not a setting; expected only ${SETTINGS_FIELDS.join(', ')}`);
+      fail(where, shortened(field), `is not a setting; expected only ${SETTINGS_FIELDS.join(', ')}`);
     }
   }
   const { volume, muted, quality } = record;
@@ -100,7 +107,7 @@ export function loadSettings(storage: Pick<Storage, 'getItem'> | null, warn: (me
   try {
     parsed = JSON.parse(text);
   } catch (error) {
-    warn(`Settings: "${SETTINGS_STORAGE_KEY}" is not valid JSON (${errorMessage(error)}); ignoring it and using the defaults`);
+    warn(`Settings: "${SETTINGS_STORAGE_KEY}" is not valid JSON (${shortened(errorMessage(error))}); ignoring it and using the defaults`);
     return defaults();
   }
   try {

@@ -1,6 +1,7 @@
 // Checks the settings store: strict checking names the field and what is allowed, loading falls
 // back to the defaults with exactly one warning on anything unusable, and no storage failure throws.
 
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_QUALITY, QUALITY_NAMES } from '../../src/app/quality';
 import {
@@ -127,6 +128,41 @@ describe('loadSettings', () => {
     expect(warnings).toHaveLength(1);
     expect(warnings[0]).toContain(SETTINGS_STORAGE_KEY);
     expect(warnings[0]).toMatch(problem);
+  });
+
+  it('never throws on whatever is stored: valid settings silently, anything else the defaults with one short warning', () => {
+    const settingsLike = fc.record(
+      { volume: fc.oneof(fc.double(), fc.string()), muted: fc.oneof(fc.boolean(), fc.string()), quality: fc.oneof(fc.constantFrom(...QUALITY_NAMES), fc.string({ maxLength: 5000 })) },
+      { requiredKeys: [] },
+    );
+    const stored = fc.oneof(
+      fc.string({ unit: 'binary' }),
+      fc.json(),
+      settingsLike.map((value) => JSON.stringify(value)),
+      fc.tuple(settingsLike, fc.string({ minLength: 1 }), fc.jsonValue()).map(([value, key, extra]) => JSON.stringify({ ...value, [key]: extra })),
+    );
+    fc.assert(
+      fc.property(stored, (text) => {
+        const { warn, warnings } = collectWarnings();
+        const loaded = loadSettings(fakeStorage({ [SETTINGS_STORAGE_KEY]: text }), warn);
+        let valid: Settings | null = null;
+        try {
+          valid = checkSettings('test', JSON.parse(text));
+        } catch {
+          valid = null;
+        }
+        if (valid) {
+          expect(loaded).toEqual(valid);
+          expect(warnings).toEqual([]);
+        } else {
+          expect(loaded).toEqual(DEFAULT_SETTINGS);
+          expect(warnings).toHaveLength(1);
+          // A stored megabyte is not echoed into the console whole.
+          expect(warnings[0]!.length).toBeLessThan(400);
+        }
+      }),
+      { numRuns: 500 },
+    );
   });
 
   it('gives the defaults with one warning when the storage throws (blocked, private mode)', () => {
