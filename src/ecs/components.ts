@@ -79,6 +79,12 @@ export function createComponents() {
     },
     /** Something the player picks up in the maze: 0 a pellet, 1 a power orb. */
     Pickup: { kind: [] as number[] },
+    /**
+     * Taken out of the frame for good: a value of it went bad while the world ran (NaN, Infinity,
+     * out of its limits; see ecs/isolation.ts). Every query leaves it out, so it is no longer drawn,
+     * lit or simulated; its report is in the world's `isolated`.
+     */
+    Isolated: {},
     /** Free-look camera driven by the movement keys while it is the active camera. */
     FreeCamera: { yaw: [] as number[], pitch: [] as number[], speed: [] as number[], turnSpeed: [] as number[] },
   };

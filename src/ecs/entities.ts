@@ -1,28 +1,47 @@
 // The API boundary for building a world: each function checks its values first (naming the entity
 // and field on error) and only then adds the component and writes it, so a refused value leaves
-// the entity as it was.
+// the entity, and the world, as it was. tests/ecs/hostileComponents.test.ts fuzzes every one.
 
-import { addComponent, addEntity, hasComponent } from 'bitecs';
+import { addComponent, addEntity, entityExists, hasComponent } from 'bitecs';
 import { mat3, mat4, quat, vec3 } from 'gl-matrix';
-import { checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkShininess, checkVec3, describeEntity, GhostlightInputError } from '../lighting/validate';
-import { MAX_SCALE, MIN_SCALE } from '../lighting/limits';
+import {
+  checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkPositive, checkPositiveVec3, checkScale, checkShininess, checkVec3,
+  describeEntity, describeValue, GhostlightInputError,
+} from '../lighting/validate';
 import type { Vec3 } from '../lighting/model';
 import type { GhostlightWorld } from './world';
 
+/**
+ * "Light of entity 12 ("ghost-2")", once the entity is known to exist: bitecs would otherwise
+ * refuse the component only after the stores were written, with an error that names no field.
+ */
 function where(world: GhostlightWorld, eid: number, component: string): string {
+  if (typeof eid !== 'number' || !Number.isInteger(eid) || eid < 0 || !entityExists(world, eid)) {
+    throw new GhostlightInputError(
+      `${component} of entity ${describeValue(eid)}: no such entity in this world; expected an id from createNamedEntity (or the scene's names)`,
+      'entity',
+      eid,
+    );
+  }
   return `${component} of ${describeEntity(eid, world.components.Name[eid])}`;
+}
+
+/** The values argument of a setter: an object, before any field of it is read. */
+function checkValues(at: string, values: unknown): void {
+  if (typeof values !== 'object' || values === null || Array.isArray(values)) {
+    throw new GhostlightInputError(`${at}: values are ${describeValue(values)}; expected an object of fields`, 'values', values);
+  }
+}
+
+function checkBoolean(at: string, field: string, value: unknown): boolean {
+  if (typeof value !== 'boolean') throw new GhostlightInputError(`${at}: ${field} is ${describeValue(value)}; expected true or false`, field, value);
+  return value;
 }
 
 function ensure(world: GhostlightWorld, eid: number, component: object, create: () => void): void {
   if (hasComponent(world, eid, component)) return;
   create();
   addComponent(world, eid, component);
-}
-
-function positive(at: string, field: string, value: unknown): number {
-  const number = checkGpuNumber(at, field, value);
-  if (!(number > 0)) throw new GhostlightInputError(`${at}: ${field} is ${number}; expected a number > 0`);
-  return number;
 }
 
 export function createNamedEntity(world: GhostlightWorld, name: string): number {
@@ -41,16 +60,11 @@ export interface TransformationValues {
 
 export function setTransformation(world: GhostlightWorld, eid: number, values: TransformationValues): void {
   const at = where(world, eid, 'Transformation');
+  checkValues(at, values);
   const position = checkPosition(at, 'position', values.position);
   const rotation = checkVec3(at, 'rotation', values.rotation ?? [0, 0, 0]);
   const scaleValue = values.scale ?? 1;
-  const scale: Vec3 = typeof scaleValue === 'number' ? [scaleValue, scaleValue, scaleValue] : checkVec3(at, 'scale', scaleValue);
-  scale.forEach((s, k) => {
-    // Its inverse is the normal matrix: both must stay well inside float32.
-    if (!(s >= MIN_SCALE && s <= MAX_SCALE)) {
-      throw new GhostlightInputError(`${at}: scale[${k}] is ${s}; expected a number from ${MIN_SCALE} to ${MAX_SCALE}`);
-    }
-  });
+  const scale = checkScale(at, 'scale', typeof scaleValue === 'number' ? [scaleValue, scaleValue, scaleValue] : scaleValue);
   const c = world.components;
   ensure(world, eid, c.Transformation, () => {
     c.Transformation.position[eid] = vec3.create();
@@ -73,6 +87,7 @@ export interface MaterialValues {
 
 export function setMaterial(world: GhostlightWorld, eid: number, values: MaterialValues): void {
   const at = where(world, eid, 'ObjectMaterial');
+  checkValues(at, values);
   const diffuse = checkColor(at, 'diffuse', values.diffuse);
   const specular = checkColor(at, 'specular', values.specular ?? [0, 0, 0]);
   const ambient = checkColor(at, 'ambient', values.ambient ?? diffuse);
@@ -98,10 +113,10 @@ export interface LightValues {
 
 export function setLight(world: GhostlightWorld, eid: number, values: LightValues): void {
   const at = where(world, eid, 'Light');
+  checkValues(at, values);
   const color = checkColor(at, 'color', values.color);
   const attenuation = checkAttenuation(at, values.attenuation ?? [0, 0, 1]);
-  const enabled = values.enabled ?? true;
-  if (typeof enabled !== 'boolean') throw new GhostlightInputError(`${at}: enabled is ${String(enabled)}; expected true or false`);
+  const enabled = checkBoolean(at, 'enabled', values.enabled ?? true);
   const light = world.components.Light;
   ensure(world, eid, light, () => {
     light.color[eid] = vec3.create();
@@ -119,14 +134,21 @@ export function setEmissive(world: GhostlightWorld, eid: number, color: Vec3): v
   vec3.set(emissive.color[eid]!, ...checked);
 }
 
+/** An index into the world's mesh library (MeshRef.mesh). */
+export function checkMeshIndex(world: GhostlightWorld, at: string, field: string, mesh: unknown): number {
+  const count = world.meshes.geometries.length;
+  if (typeof mesh !== 'number' || !Number.isInteger(mesh) || mesh < 0 || mesh >= count) {
+    throw new GhostlightInputError(`${at}: ${field} is ${describeValue(mesh)}; expected a whole number below ${count}, an index into the mesh library`, field, mesh);
+  }
+  return mesh;
+}
+
 /** Something drawn: a mesh, and the matrices BuildTransformationMatrix keeps for it. */
 export function setMesh(world: GhostlightWorld, eid: number, mesh: number): void {
   const at = where(world, eid, 'MeshRef');
-  if (!Number.isInteger(mesh) || mesh < 0 || mesh >= world.meshes.geometries.length) {
-    throw new GhostlightInputError(`${at}: mesh is ${mesh}; expected an index below ${world.meshes.geometries.length} into the mesh library`);
-  }
+  checkMeshIndex(world, at, 'mesh', mesh);
   const c = world.components;
-  if (!hasComponent(world, eid, c.Transformation)) throw new GhostlightInputError(`${at}: needs a Transformation first, to be drawn somewhere`);
+  if (!hasComponent(world, eid, c.Transformation)) throw new GhostlightInputError(`${at}: needs a Transformation first, to be drawn somewhere`, 'mesh', mesh);
   ensure(world, eid, c.TransformationMatrix, () => {
     c.TransformationMatrix.model[eid] = mat4.create();
     c.TransformationMatrix.normal[eid] = mat3.create();
@@ -143,7 +165,7 @@ export function setVelocity(world: GhostlightWorld, eid: number, velocity: Vec3)
 }
 
 export function setSteering(world: GhostlightWorld, eid: number, responsiveness: number): void {
-  const checked = positive(where(world, eid, 'Steering'), 'responsiveness', responsiveness);
+  const checked = checkPositive(where(world, eid, 'Steering'), 'responsiveness', responsiveness);
   const s = world.components.Steering;
   ensure(world, eid, s, () => (s.desired[eid] = vec3.create()));
   s.responsiveness[eid] = checked;
@@ -151,8 +173,8 @@ export function setSteering(world: GhostlightWorld, eid: number, responsiveness:
 
 export function setCollider(world: GhostlightWorld, eid: number, radius: number, bounce: boolean): void {
   const at = where(world, eid, 'Collider');
-  const checked = positive(at, 'radius', radius);
-  if (typeof bounce !== 'boolean') throw new GhostlightInputError(`${at}: bounce is ${JSON.stringify(bounce)}; expected true or false`);
+  const checked = checkPositive(at, 'radius', radius);
+  checkBoolean(at, 'bounce', bounce);
   const collider = world.components.Collider;
   ensure(world, eid, collider, () => {});
   collider.radius[eid] = checked;
@@ -161,22 +183,22 @@ export function setCollider(world: GhostlightWorld, eid: number, radius: number,
 
 export function setStaticCollider(world: GhostlightWorld, eid: number, halfExtents: Vec3): void {
   const at = where(world, eid, 'StaticCollider');
-  const checked = checkVec3(at, 'halfExtents', halfExtents);
-  checked.forEach((h, k) => positive(at, `halfExtents[${k}]`, h));
+  const checked = checkPositiveVec3(at, 'halfExtents', halfExtents);
   const s = world.components.StaticCollider;
   ensure(world, eid, s, () => (s.halfExtents[eid] = vec3.create()));
   vec3.set(s.halfExtents[eid]!, ...checked);
 }
 
 export function setPlayer(world: GhostlightWorld, eid: number, speed: number): void {
-  const checked = positive(where(world, eid, 'Player'), 'speed', speed);
+  const checked = checkPositive(where(world, eid, 'Player'), 'speed', speed);
   ensure(world, eid, world.components.Player, () => {});
   world.components.Player.speed[eid] = checked;
 }
 
 export function setGhost(world: GhostlightWorld, eid: number): void {
+  const at = where(world, eid, 'Ghost');
   if (!hasComponent(world, eid, world.components.Light)) {
-    throw new GhostlightInputError(`Ghost of ${describeEntity(eid, world.components.Name[eid])}: needs a Light for the GhostSystem to switch`);
+    throw new GhostlightInputError(`${at}: needs a Light for the GhostSystem to switch`);
   }
   ensure(world, eid, world.components.Ghost, () => {});
 }
@@ -190,11 +212,12 @@ export interface CameraValues {
 
 export function setCamera(world: GhostlightWorld, eid: number, values: CameraValues): void {
   const at = where(world, eid, 'Camera');
+  checkValues(at, values);
   const fovY = checkGpuNumber(at, 'fovY', values.fovY ?? 60);
-  if (!(fovY >= 1 && fovY <= 179)) throw new GhostlightInputError(`${at}: fovY is ${fovY}; expected degrees from 1 to 179`);
-  const near = positive(at, 'near', values.near ?? 0.05);
-  const far = positive(at, 'far', values.far ?? 200);
-  if (!(far > near)) throw new GhostlightInputError(`${at}: far is ${far}; expected more than near (${near})`);
+  if (!(fovY >= 1 && fovY <= 179)) throw new GhostlightInputError(`${at}: fovY is ${fovY}; expected degrees from 1 to 179`, 'fovY', fovY);
+  const near = checkPositive(at, 'near', values.near ?? 0.05);
+  const far = checkPositive(at, 'far', values.far ?? 200);
+  if (!(far > near)) throw new GhostlightInputError(`${at}: far is ${far}; expected more than near (${near})`, 'far', far);
   const camera = world.components.Camera;
   ensure(world, eid, camera, () => {});
   camera.fovY[eid] = (fovY * Math.PI) / 180;

@@ -1,5 +1,7 @@
 // The frame, in one place: every system in the seed's order. Data flows one way, from input
-// through the simulation to the LightSetup, the matrices and the draw.
+// through the simulation to the LightSetup, the matrices and the draw. IsolateBadValues stands
+// between the steps that write values and those that build GPU uploads from them: a step list that
+// leaves it out uploads what it is given unchecked.
 
 import { buildTransformationMatrixSystem } from './systems/buildTransformationMatrix';
 import { cameraSystem } from './systems/cameras';
@@ -8,6 +10,7 @@ import { gameControlSystem } from './systems/gameControl';
 import { ghostBrainSystem } from './systems/ghostBrain';
 import { ghostSystem } from './systems/ghostSystem';
 import { gridMovementSystem } from './systems/gridMovement';
+import { isolateBadValuesSystem } from './systems/isolateBadValues';
 import { mazeControlSystem } from './systems/mazeControl';
 import { mazeLookSystem } from './systems/mazeLook';
 import { mazeRulesSystem } from './systems/mazeRules';
@@ -39,6 +42,7 @@ export const SIMULATION: readonly PipelineStep[] = [
   { name: 'Movement', run: movementSystem },
   { name: 'MazeRules', run: mazeRulesSystem },
   { name: 'MazeLook', run: mazeLookSystem },
+  { name: 'IsolateBadValues', run: isolateBadValuesSystem },
   { name: 'Cameras', run: cameraSystem },
   { name: 'UpdateLightSetup', run: updateLightSetupSystem },
   { name: 'BuildTransformationMatrix', run: buildTransformationMatrixSystem },
@@ -60,8 +64,10 @@ function refuseIfStopped(world: GhostlightWorld): void {
 }
 
 /**
- * Runs one frame that advances time by `delta` seconds. A step that throws leaves the frame half
- * done, so the world is marked stopped rather than run on from a state no frame ever finished.
+ * Runs one frame that advances time by `delta` seconds. A bad value in a component does not throw:
+ * IsolateBadValues takes its entity out and the frame goes on (ecs/isolation.ts). A step that does
+ * throw (a GL error in checked mode, a bug) leaves the frame half done, so the world is marked
+ * stopped rather than run on from a state no frame ever finished.
  */
 export function runFrame(world: GhostlightWorld, delta: number, steps: readonly PipelineStep[] = PIPELINE): void {
   if (!(delta >= 0) || !Number.isFinite(delta)) {
@@ -84,8 +90,13 @@ export function runFrame(world: GhostlightWorld, delta: number, steps: readonly 
   world.time.frame++;
 }
 
-/** Draws the current state again without advancing it (into whatever target the renderer has). */
+/**
+ * Draws the current state again without advancing it (into whatever target the renderer has).
+ * The values are checked first: game code may have written some since the last frame, and the draw
+ * reads materials and emission straight from the components.
+ */
 export function redraw(world: GhostlightWorld): void {
   refuseIfStopped(world);
+  isolateBadValuesSystem(world);
   for (const step of DRAW) step.run(world);
 }

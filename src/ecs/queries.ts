@@ -1,8 +1,9 @@
 // Every query the systems run, registered once per world. bitecs' query() builds a hash string and
 // filters its terms on each call; a registered query's dense list is read directly, so running a
-// query builds no strings or arrays.
+// query builds no strings or arrays. Every one leaves out an Isolated entity (ecs/isolation.ts):
+// that is what takes it out of the frame, so no system needs to ask.
 
-import { commitRemovals, registerQuery, type World } from 'bitecs';
+import { commitRemovals, Not, registerQuery, type World } from 'bitecs';
 import type { Components } from './components';
 
 type QueryReader = () => readonly number[];
@@ -16,19 +17,22 @@ function cachedQuery(world: World, terms: unknown[]): QueryReader {
 }
 
 export function createQueries(world: World, c: Components) {
+  const running = Not(c.Isolated);
   return {
     /** Every Light that has a Transformation: what UpdateLightSetup collects from. */
-    lights: cachedQuery(world, [c.Light, c.Transformation]),
-    ghosts: cachedQuery(world, [c.Ghost, c.Light]),
-    players: cachedQuery(world, [c.Player, c.Steering]),
-    steering: cachedQuery(world, [c.Steering, c.Velocity]),
-    colliders: cachedQuery(world, [c.Collider, c.Transformation, c.Velocity]),
-    staticColliders: cachedQuery(world, [c.StaticCollider, c.Transformation]),
-    moving: cachedQuery(world, [c.Transformation, c.Velocity]),
-    transformed: cachedQuery(world, [c.Transformation, c.TransformationMatrix]),
-    litDrawables: cachedQuery(world, [c.MeshRef, c.TransformationMatrix, c.ObjectMaterial]),
-    gridMovers: cachedQuery(world, [c.GridMover, c.Transformation]),
-    emissiveDrawables: cachedQuery(world, [c.MeshRef, c.TransformationMatrix, c.Emissive]),
+    lights: cachedQuery(world, [c.Light, c.Transformation, running]),
+    ghosts: cachedQuery(world, [c.Ghost, c.Light, running]),
+    players: cachedQuery(world, [c.Player, c.Steering, running]),
+    steering: cachedQuery(world, [c.Steering, c.Velocity, running]),
+    colliders: cachedQuery(world, [c.Collider, c.Transformation, c.Velocity, running]),
+    staticColliders: cachedQuery(world, [c.StaticCollider, c.Transformation, running]),
+    moving: cachedQuery(world, [c.Transformation, c.Velocity, running]),
+    /** Everything placed in the world: what IsolateBadValues checks each frame. */
+    placed: cachedQuery(world, [c.Transformation, running]),
+    transformed: cachedQuery(world, [c.Transformation, c.TransformationMatrix, running]),
+    litDrawables: cachedQuery(world, [c.MeshRef, c.TransformationMatrix, c.ObjectMaterial, running]),
+    gridMovers: cachedQuery(world, [c.GridMover, c.Transformation, running]),
+    emissiveDrawables: cachedQuery(world, [c.MeshRef, c.TransformationMatrix, c.Emissive, running]),
   };
 }
 

@@ -10,6 +10,7 @@ import { createMeshLibrary, type MeshLibrary } from '../render/geometry';
 import { createComponents, type Components } from './components';
 import { createInput, type Input } from './input';
 import { createQueries, type Queries } from './queries';
+import { warnIsolated, type IsolationReport } from './isolation';
 import type { Maze } from '../game/maze';
 
 export interface Time {
@@ -73,6 +74,13 @@ export interface Resources {
   renderer: Renderer | null;
   /** The error that stopped a frame part-way; such a world runs no further frames. */
   failure: Error | null;
+  /** Every entity isolated so far for a bad value, in order, one report each (ecs/isolation.ts). */
+  isolated: IsolationReport[];
+  /**
+   * Called once per isolated entity, as it is isolated, inside the frame; by default a
+   * console.warn of the report's message. A page that reports problems its own way replaces it.
+   */
+  onIsolated: (report: IsolationReport) => void;
 }
 
 export type GhostlightWorld = World<Resources>;
@@ -106,6 +114,8 @@ export function createGhostlightWorld(options: WorldOptions): GhostlightWorld {
     maze: null,
     renderer: null,
     failure: null,
+    isolated: [],
+    onIsolated: warnIsolated,
   });
   world.queries = createQueries(world, components);
   return world;

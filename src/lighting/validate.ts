@@ -1,11 +1,61 @@
 // Checks lighting values at the API boundary, before they can reach a component or the GPU.
 // Every error says which entity and field, what was wrong, and what would be right.
 
-import { FLOAT32_MAX, FLOAT32_MIN_NORMAL, MAX_COLOR, MAX_COORDINATE, MIN_ATT_FACTOR, UINT32_MAX } from './limits';
+import { FLOAT32_MAX, FLOAT32_MIN_NORMAL, MAX_COLOR, MAX_COORDINATE, MAX_SCALE, MIN_ATT_FACTOR, MIN_SCALE, UINT32_MAX } from './limits';
 import type { Vec3 } from './model';
 
 export class GhostlightInputError extends Error {
   override name = 'GhostlightInputError';
+  /**
+   * The field to blame ("position[1]", "attenuation") and the value it held, where a single field
+   * is to blame: what a program reads instead of parsing the message (the isolation reports do).
+   */
+  readonly field: string | undefined;
+  readonly value: unknown;
+
+  constructor(message: string, field?: string, value?: unknown) {
+    super(message);
+    this.field = field;
+    this.value = value;
+  }
+}
+
+/**
+ * A value as an error message shows it, whatever it is: numbers as JavaScript writes them (NaN,
+ * -Infinity; JSON would write null), strings quoted, arrays element by element with holes shown.
+ * Never throws, so a hostile value (a symbol, a BigInt, a cycle) still gets its message.
+ */
+export function describeValue(value: unknown): string {
+  switch (typeof value) {
+    case 'number':
+    case 'boolean':
+    case 'undefined':
+      return String(value);
+    case 'string':
+      return JSON.stringify(value);
+    case 'bigint':
+      return `${value.toString()}n`;
+    case 'symbol':
+      return value.toString();
+    case 'function':
+      return 'a function';
+  }
+  if (value === null) return 'null';
+  if (Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView))) {
+    const list = value as ArrayLike<unknown>;
+    const shown: string[] = [];
+    for (let i = 0; i < Math.min(list.length, 8); i++) shown.push(i in list ? describeValue(list[i]) : '<empty>');
+    if (list.length > 8) shown.push(`... (${list.length} in all)`);
+    const kind = Array.isArray(value) ? '' : `${Object.prototype.toString.call(value).slice(8, -1)} `;
+    return `${kind}[${shown.join(',')}]`;
+  }
+  try {
+    const json = JSON.stringify(value);
+    if (json !== undefined) return json;
+  } catch {
+    // A cycle or a BigInt inside: fall through to the object's kind.
+  }
+  return Object.prototype.toString.call(value);
 }
 
 /** "entity 12 ("ghost-2")": how errors name the thing they are about. */
@@ -13,24 +63,25 @@ export function describeEntity(eid: number, name?: string): string {
   return name ? `entity ${eid} ("${name}")` : `entity ${eid}`;
 }
 
-function fail(where: string, field: string, message: string): never {
-  throw new GhostlightInputError(`${where}: ${field} ${message}`);
+function fail(where: string, field: string, value: unknown, message: string): never {
+  throw new GhostlightInputError(`${where}: ${field} ${message}`, field, value);
 }
 
 /** A number the GPU can hold: finite in float64 and still finite once rounded to float32. */
 export function checkGpuNumber(where: string, field: string, value: unknown): number {
   if (typeof value !== 'number' || !Number.isFinite(value)) {
-    fail(where, field, `is ${String(value)}; expected a finite number`);
+    // A string is shown bare, as it always was here (the messages of level and scene files rely on it).
+    fail(where, field, value, `is ${typeof value === 'string' ? value : describeValue(value)}; expected a finite number`);
   }
   if (!Number.isFinite(Math.fround(value))) {
-    fail(where, field, `is ${value}, beyond float32 (±${FLOAT32_MAX.toExponential(4)}); the GPU would see Infinity`);
+    fail(where, field, value, `is ${value}, beyond float32 (±${FLOAT32_MAX.toExponential(4)}); the GPU would see Infinity`);
   }
   return value;
 }
 
 export function checkVec3(where: string, field: string, value: unknown): Vec3 {
   if (!isVec3Like(value)) {
-    fail(where, field, `is ${JSON.stringify(value)}; expected three numbers [x, y, z]`);
+    fail(where, field, value, `is ${describeValue(value)}; expected three numbers [x, y, z]`);
   }
   return [
     checkGpuNumber(where, `${field}[0]`, value[0]),
@@ -52,8 +103,8 @@ function isVec3Like(value: unknown): value is ArrayLike<unknown> {
 export function checkColor(where: string, field: string, value: unknown): Vec3 {
   const color = checkVec3(where, field, value);
   color.forEach((channel, index) => {
-    if (channel < 0) fail(where, `${field}[${index}]`, `is ${channel}; a colour must be >= 0`);
-    if (channel > MAX_COLOR) fail(where, `${field}[${index}]`, `is ${channel}; a colour channel must be <= ${MAX_COLOR}`);
+    if (channel < 0) fail(where, `${field}[${index}]`, channel, `is ${channel}; a colour must be >= 0`);
+    if (channel > MAX_COLOR) fail(where, `${field}[${index}]`, channel, `is ${channel}; a colour channel must be <= ${MAX_COLOR}`);
   });
   return color;
 }
@@ -63,17 +114,65 @@ export function checkPosition(where: string, field: string, value: unknown): Vec
   const position = checkVec3(where, field, value);
   position.forEach((coordinate, index) => {
     if (Math.abs(coordinate) > MAX_COORDINATE) {
-      fail(where, `${field}[${index}]`, `is ${coordinate}; expected a coordinate from -${MAX_COORDINATE} to ${MAX_COORDINATE}`);
+      fail(where, `${field}[${index}]`, coordinate, `is ${coordinate}; expected a coordinate from -${MAX_COORDINATE} to ${MAX_COORDINATE}`);
     }
   });
   return position;
+}
+
+/** A number > 0 that the GPU can hold (a radius, a speed, a half extent). */
+export function checkPositive(where: string, field: string, value: unknown): number {
+  const number = checkGpuNumber(where, field, value);
+  if (!(number > 0)) fail(where, field, number, `is ${number}; expected a number > 0`);
+  return number;
+}
+
+/**
+ * A scale per axis, each from MIN_SCALE to MAX_SCALE: its inverse is the normal matrix, and both
+ * must stay well inside float32.
+ */
+export function checkScale(where: string, field: string, value: unknown): Vec3 {
+  const scale = checkVec3(where, field, value);
+  scale.forEach((s, k) => {
+    if (!(s >= MIN_SCALE && s <= MAX_SCALE)) fail(where, `${field}[${k}]`, s, `is ${s}; expected a number from ${MIN_SCALE} to ${MAX_SCALE}`);
+  });
+  return scale;
+}
+
+/**
+ * How far a stored rotation's squared length may be from 1. The entity API stores unit quaternions
+ * (float32 rounding leaves them within about 1e-7); a rotation written directly may drift when game
+ * code composes rotations without normalising, so the margin is generous. Within it, the model
+ * matrix is a rotation and scale skewed by at most a few per cent, invertible, and its entries and
+ * its normal matrix's stay within about 1.03 times the scale's limits.
+ */
+export const ROTATION_NORM_TOLERANCE = 0.01;
+
+/** A stored rotation: a quaternion [x, y, z, w] of length 1 (within ROTATION_NORM_TOLERANCE). */
+export function checkRotationQuaternion(where: string, field: string, value: unknown): number[] {
+  const list = value as ArrayLike<unknown> | null | undefined;
+  if (!(Array.isArray(value) || ArrayBuffer.isView(value)) || list!.length !== 4) {
+    fail(where, field, value, `is ${describeValue(value)}; expected a quaternion of four numbers [x, y, z, w]`);
+  }
+  const q = [0, 1, 2, 3].map((k) => checkGpuNumber(where, `${field}[${k}]`, list![k]));
+  const squared = q[0]! * q[0]! + q[1]! * q[1]! + q[2]! * q[2]! + q[3]! * q[3]!;
+  if (!(Math.abs(squared - 1) <= ROTATION_NORM_TOLERANCE)) {
+    fail(
+      where,
+      field,
+      q,
+      `is ${describeValue(q)}, of squared length ${squared}; expected a unit quaternion (squared length within ` +
+        `${ROTATION_NORM_TOLERANCE} of 1): normalise it (quat.normalize) after composing rotations`,
+    );
+  }
+  return q;
 }
 
 /** The seed's shininess: a GLSL uint, so a whole number from 0 to 2^32 - 1. */
 export function checkShininess(where: string, value: unknown): number {
   const shininess = checkGpuNumber(where, 'shininess', value);
   if (!Number.isInteger(shininess) || shininess < 0 || shininess > UINT32_MAX) {
-    fail(where, 'shininess', `is ${shininess}; expected a whole number from 0 to ${UINT32_MAX} (a GLSL uint)`);
+    fail(where, 'shininess', shininess, `is ${shininess}; expected a whole number from 0 to ${UINT32_MAX} (a GLSL uint)`);
   }
   return shininess;
 }
@@ -158,18 +257,72 @@ export function checkAttenuation(where: string, value: unknown): Vec3 {
   const exact = attFactorMinimum(attenuation);
   const onGpu = attFactorMinimum(attenuationOnGpu(attenuation));
   const prefix = `is (${x}, ${y}, ${z}): ${formula}`;
-  if (!Number.isFinite(exact.minimum)) fail(where, 'attenuation', `${prefix} falls below 0 for large d; ${expected}`);
-  if (exact.minimum <= 0) fail(where, 'attenuation', `${prefix} reaches ${exact.minimum} at d = ${exact.at}; ${expected}`);
+  if (!Number.isFinite(exact.minimum)) fail(where, 'attenuation', attenuation, `${prefix} falls below 0 for large d; ${expected}`);
+  if (exact.minimum <= 0) fail(where, 'attenuation', attenuation, `${prefix} reaches ${exact.minimum} at d = ${exact.at}; ${expected}`);
   if (!Number.isFinite(onGpu.minimum) || onGpu.minimum <= 0) {
     const [gx, gy, gz] = attenuationOnGpu(attenuation);
-    fail(where, 'attenuation', `${prefix} becomes (${gx}, ${gy}, ${gz}) in float32 on the GPU, which reaches 0 or below; ${expected}`);
+    fail(where, 'attenuation', attenuation, `${prefix} becomes (${gx}, ${gy}, ${gz}) in float32 on the GPU, which reaches 0 or below; ${expected}`);
   }
   // Positive both ways but too close to 0 in one of them: name the closer one.
   const closer = minimumIsSafe(attenuation) ? onGpu : exact;
   fail(
     where,
     'attenuation',
+    attenuation,
     `${prefix} comes within ${closer.minimum} of 0 at d = ${closer.at}; keep its minimum at least ${MIN_ATT_FACTOR} ` +
       `and above ${ATT_FACTOR_RELATIVE_MARGIN} of its terms' size there, so float32 cannot round it to 0; ${expected}`,
   );
+}
+
+// The same rules in numbers only, for the values stored in components, which the frame checks every
+// frame (src/ecs/systems/isolateBadValues.ts): no message, no allocation, a yes or no (V8 boxes a
+// fractional number returned from a call it does not inline, never a boolean). Each is written so
+// that NaN and a missing element fail it, and each is at most as strict as its check above, so a
+// value these refuse always gets that check's message. Components store float32, and a limit that
+// float32 cannot hold exactly rounds outward there: a position set to exactly 1e20 is stored as
+// 1.00000002e20 and still passes.
+
+const MAX_COORDINATE_STORED = Math.max(MAX_COORDINATE, Math.fround(MAX_COORDINATE));
+const MAX_COLOR_STORED = Math.max(MAX_COLOR, Math.fround(MAX_COLOR));
+const MIN_SCALE_STORED = Math.min(MIN_SCALE, Math.fround(MIN_SCALE));
+const MAX_SCALE_STORED = Math.max(MAX_SCALE, Math.fround(MAX_SCALE));
+
+/** checkPosition's rule: three coordinates within ±MAX_COORDINATE (a velocity too). */
+export function isPositionSafe(v: ArrayLike<number> | undefined): boolean {
+  if (v == null) return false;
+  return Math.abs(v[0]!) <= MAX_COORDINATE_STORED && Math.abs(v[1]!) <= MAX_COORDINATE_STORED && Math.abs(v[2]!) <= MAX_COORDINATE_STORED;
+}
+
+/** checkColor's rule: three channels from 0 to MAX_COLOR. */
+export function isColorSafe(v: ArrayLike<number> | undefined): boolean {
+  if (v == null) return false;
+  return v[0]! >= 0 && v[0]! <= MAX_COLOR_STORED && v[1]! >= 0 && v[1]! <= MAX_COLOR_STORED && v[2]! >= 0 && v[2]! <= MAX_COLOR_STORED;
+}
+
+/** checkScale's rule: three factors from MIN_SCALE to MAX_SCALE. */
+export function isScaleSafe(v: ArrayLike<number> | undefined): boolean {
+  if (v == null) return false;
+  for (let k = 0; k < 3; k++) if (!(v[k]! >= MIN_SCALE_STORED && v[k]! <= MAX_SCALE_STORED)) return false;
+  return true;
+}
+
+/** checkRotationQuaternion's rule: a quaternion of squared length within ROTATION_NORM_TOLERANCE of 1. */
+export function isRotationSafe(q: ArrayLike<number> | undefined): boolean {
+  if (q == null) return false;
+  const squared = q[0]! * q[0]! + q[1]! * q[1]! + q[2]! * q[2]! + q[3]! * q[3]!;
+  return Math.abs(squared - 1) <= ROTATION_NORM_TOLERANCE;
+}
+
+/** checkPositive's rule for each of three numbers (a static box's half extents). */
+export function isPositiveVec3Safe(v: ArrayLike<number> | undefined): boolean {
+  if (v == null) return false;
+  for (let k = 0; k < 3; k++) if (!(v[k]! > 0 && Math.fround(v[k]!) < Infinity)) return false;
+  return true;
+}
+
+/** checkVec3 then checkPositive on each element: a static box's half extents. */
+export function checkPositiveVec3(where: string, field: string, value: unknown): Vec3 {
+  const checked = checkVec3(where, field, value);
+  checked.forEach((h, k) => checkPositive(where, `${field}[${k}]`, h));
+  return checked;
 }

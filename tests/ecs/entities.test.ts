@@ -7,6 +7,7 @@ import {
   createNamedEntity, setCamera, setCollider, setEmissive, setGhost, setLight, setMaterial, setMesh, setPlayer,
   setStaticCollider, setSteering, setTransformation, setVelocity,
 } from '../../src/ecs/entities';
+import { runFrame } from '../../src/ecs/pipeline';
 import { buildTransformationMatrixSystem } from '../../src/ecs/systems/buildTransformationMatrix';
 import { updateLightSetupSystem } from '../../src/ecs/systems/updateLightSetup';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
@@ -155,13 +156,33 @@ describe('entity ranges that keep the shader finite', () => {
     );
   });
 
-  it('BuildTransformationMatrix names the entity whose scale was written to 0 directly', () => {
+  it('a scale written to 0 directly isolates the entity, naming it: the frame check by the field, BuildTransformationMatrix alone by the matrix', () => {
     const world = createGhostlightWorld({ seed: 1 });
-    const eid = createNamedEntity(world, 'flattened');
-    setTransformation(world, eid, { position: [0, 0, 0] });
-    setMesh(world, eid, addGeometry(world.meshes, boxGeometry()));
-    world.components.Transformation.scale[eid]![1] = 0;
-    expect(() => buildTransformationMatrixSystem(world)).toThrow(`Transformation of entity ${eid} ("flattened"): its matrix has no inverse`);
+    world.onIsolated = () => {};
+    const box = addGeometry(world.meshes, boxGeometry());
+    const flattened = createNamedEntity(world, 'flattened');
+    const squashed = createNamedEntity(world, 'squashed');
+    for (const eid of [flattened, squashed]) {
+      setTransformation(world, eid, { position: [0, 0, 0] });
+      setMesh(world, eid, box);
+      world.components.Transformation.scale[eid]![1] = 0;
+    }
+    // Run on its own (no frame check before it), the matrix step still catches the inverse it cannot take.
+    buildTransformationMatrixSystem(world);
+    expect(world.isolated.map((r) => r.entity)).toEqual([flattened, squashed]);
+    expect(world.isolated[0]!.message).toContain(`Transformation of entity ${flattened} ("flattened"): its matrix has no inverse`);
+    expect(world.isolated[0]!.field).toBe('matrix');
+
+    const world2 = createGhostlightWorld({ seed: 1 });
+    world2.onIsolated = () => {};
+    const eid = createNamedEntity(world2, 'flattened');
+    setTransformation(world2, eid, { position: [0, 0, 0] });
+    setMesh(world2, eid, addGeometry(world2.meshes, boxGeometry()));
+    world2.components.Transformation.scale[eid]![1] = 0;
+    runFrame(world2, 1 / 60);
+    expect(world2.isolated).toHaveLength(1);
+    expect(world2.isolated[0]).toMatchObject({ entity: eid, component: 'Transformation', field: 'scale[1]', value: 0 });
+    expect(world2.isolated[0]!.message).toContain(`Transformation of entity ${eid} ("flattened"): scale[1] is 0; expected a number from 0.000001 to 1000000`);
   });
 });
 

@@ -1,4 +1,4 @@
-// Checks the frame pipeline: the seed's system order, runFrame's bookkeeping (time, input), and that a bad time step is refused before anything runs.
+// Checks the frame pipeline: the seed's system order, runFrame's bookkeeping (time, input), that a bad time step is refused before anything runs, and that a step that throws stops the world.
 
 import { describe, expect, it } from 'vitest';
 import { pressAction } from '../../src/ecs/input';
@@ -22,12 +22,16 @@ const SEED_ORDER = [
   'Stop3DDraw',
 ];
 
-/** The maze game's steps, in their places among the seed's: input first, rules after movement. */
+/**
+ * The maze game's steps, in their places among the seed's: input first, rules after movement; and
+ * the check of every value after the last step that writes one, before the first that builds an
+ * upload from them (the camera's view).
+ */
 const FULL_ORDER = [
   'GameControl', 'MazeControl', 'GhostBrain', 'GhostSystem', 'GridMovement', 'Velocity', 'Collision', 'Movement',
-  'MazeRules', 'MazeLook', 'Cameras', 'UpdateLightSetup', 'BuildTransformationMatrix', 'Start3DDraw', 'Render', 'Stop3DDraw',
+  'MazeRules', 'MazeLook', 'IsolateBadValues', 'Cameras', 'UpdateLightSetup', 'BuildTransformationMatrix', 'Start3DDraw', 'Render', 'Stop3DDraw',
 ];
-const MAZE_STEPS = ['MazeControl', 'GhostBrain', 'GridMovement', 'MazeRules', 'MazeLook'];
+const ADDED_STEPS = ['MazeControl', 'GhostBrain', 'GridMovement', 'MazeRules', 'MazeLook', 'IsolateBadValues'];
 
 function roomWorld(seed = 7): { world: GhostlightWorld; ids: Map<string, number> } {
   const world = createGhostlightWorld({ seed });
@@ -63,11 +67,11 @@ function recording(steps: readonly PipelineStep[], calls: Call[]): PipelineStep[
 describe('PIPELINE', () => {
   it('keeps the seed order of systems, with the maze steps in between', () => {
     expect(PIPELINE.map((step) => step.name)).toEqual(FULL_ORDER);
-    expect(PIPELINE.map((step) => step.name).filter((name) => !MAZE_STEPS.includes(name))).toEqual(SEED_ORDER);
+    expect(PIPELINE.map((step) => step.name).filter((name) => !ADDED_STEPS.includes(name))).toEqual(SEED_ORDER);
   });
 
   it('is the simulation followed by the draw', () => {
-    expect(SIMULATION.map((s) => s.name)).toEqual(FULL_ORDER.slice(0, 13));
+    expect(SIMULATION.map((s) => s.name)).toEqual(FULL_ORDER.slice(0, 14));
     expect(DRAW.map((s) => s.name)).toEqual(['Start3DDraw', 'Render', 'Stop3DDraw']);
     expect(PIPELINE.map((s) => s.run)).toEqual([...SIMULATION, ...DRAW].map((s) => s.run));
   });
@@ -165,6 +169,33 @@ describe('runFrame', () => {
     expect(calls).toEqual([]);
     expect(toArray(world.components.Transformation.position[player]!)).toEqual(before);
     expect(world.time.frame).toBe(1);
+  });
+});
+
+describe('a step that throws', () => {
+  it('stops the world: no later step of that frame runs, and no further frame, even once the cause is gone', () => {
+    const { world } = roomWorld();
+    runFrame(world, DT);
+    let broken = true;
+    const calls: Call[] = [];
+    const failing: PipelineStep = {
+      name: 'Failing',
+      run: () => {
+        if (broken) throw new Error('a bug in a step');
+      },
+    };
+    const steps = recording([...SIMULATION.slice(0, 3), failing, ...SIMULATION.slice(3)], calls);
+    world.input.pressed.add('toggleCamera');
+    expect(() => runFrame(world, DT, steps)).toThrow('a bug in a step');
+    expect(calls.map((c) => c.name)).toEqual([...SIMULATION.slice(0, 3).map((s) => s.name), 'Failing']);
+    expect(world.time.frame, 'the frame did not count').toBe(1);
+    expect(world.input.pressed.size, 'a press is not seen again by the next frame').toBe(0);
+    expect(world.failure?.message).toBe('a bug in a step');
+
+    // Repairing the cause does not revive a world that stopped part-way through a frame.
+    broken = false;
+    expect(() => runFrame(world, DT, steps)).toThrow('this world stopped at frame 1 (a bug in a step); load a new scene to go on');
+    expect(() => redraw(world)).toThrow('this world stopped at frame 1');
   });
 });
 

@@ -1,4 +1,4 @@
-// Checks the seed's UpdateLightSetup: which Lights reach the LightSetup each frame, how they are packed, which 8 are kept when more shine, and that bad values written straight into a Light stop the frame naming the entity.
+// Checks the seed's UpdateLightSetup: which Lights reach the LightSetup each frame, how they are packed, which 8 are kept when more shine, and that a bad value written straight into a Light isolates that light alone, reported once naming the entity and field.
 
 import { addComponent, addEntity } from 'bitecs';
 import { vec3 } from 'gl-matrix';
@@ -9,7 +9,7 @@ import { updateLightSetupSystem } from '../../src/ecs/systems/updateLightSetup';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
 import { MAX_LIGHT_COUNT, SCENE_LIGHT_LIMIT } from '../../src/lighting/limits';
 import { setLightCapacity } from '../../src/lighting/lightSetup';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import type { IsolationReport } from '../../src/ecs/isolation';
 import { DT } from './helpers';
 
 type V3 = [number, number, number];
@@ -237,61 +237,58 @@ describe('UpdateLightSetup: more lights than the LightSetup\'s capacity (here 8)
 });
 
 describe('UpdateLightSetup: values written directly into a Light', () => {
-  const cases: Array<{ what: string; write: (world: GhostlightWorld, eid: number) => void; field: RegExp }> = [
-    { what: 'a NaN colour', write: (w, e) => (w.components.Light.color[e]![0] = Number.NaN), field: /color\[0\]/ },
-    { what: 'a negative colour', write: (w, e) => (w.components.Light.color[e]![1] = -0.5), field: /color\[1\] is -0\.5/ },
-    { what: 'an infinite colour', write: (w, e) => (w.components.Light.color[e]![2] = Number.POSITIVE_INFINITY), field: /color\[2\]/ },
+  const cases: Array<{ what: string; write: (world: GhostlightWorld, eid: number) => void; field: string; message: RegExp }> = [
+    { what: 'a NaN colour', write: (w, e) => (w.components.Light.color[e]![0] = Number.NaN), field: 'color[0]', message: /color\[0\] is NaN/ },
+    { what: 'a negative colour', write: (w, e) => (w.components.Light.color[e]![1] = -0.5), field: 'color[1]', message: /color\[1\] is -0\.5; a colour must be >= 0/ },
+    { what: 'an infinite colour', write: (w, e) => (w.components.Light.color[e]![2] = Number.POSITIVE_INFINITY), field: 'color[2]', message: /color\[2\] is Infinity/ },
     {
       what: 'an attenuation that reaches zero',
       write: (w, e) => vec3.set(w.components.Light.attenuation[e]!, 0, -1, 1),
-      field: /attenuation/,
+      field: 'attenuation',
+      message: /attenuation is \(0, -1, 1\)/,
     },
     {
       what: 'a NaN position',
       write: (w, e) => (w.components.Transformation.position[e]![2] = Number.NaN),
-      field: /position\[2\]/,
+      field: 'position[2]',
+      message: /position\[2\] is NaN/,
     },
   ];
 
-  it.each(cases)('$what makes the system throw naming the entity and the field', ({ write, field }) => {
+  it.each(cases)('$what: the light is isolated and reported once, naming the entity and field; the other light still shines', ({ write, field, message }) => {
     const world = createGhostlightWorld({ seed: 1 });
-    lamp(world, 'fine', [0, 1, 0], [1, 1, 1]);
+    const reports: IsolationReport[] = [];
+    world.onIsolated = (report) => reports.push(report);
+    const fine = lamp(world, 'fine', [0, 1, 0], [1, 1, 1]);
     const eid = lamp(world, 'ghost-2', [1, 1, 1], [0.5, 0.5, 0.5], [0.25, 0.3, 1]);
-    write(world, eid);
-    let caught: unknown;
-    try {
-      updateLightSetupSystem(world);
-    } catch (error) {
-      caught = error;
-    }
-    expect(caught).toBeInstanceOf(GhostlightInputError);
-    const message = (caught as Error).message;
-    expect(message).toContain(`entity ${eid} ("ghost-2")`);
-    expect(message).toMatch(field);
-    // Through the pipeline too: the frame stops.
-    expect(() => runFrame(world, DT)).toThrow(`entity ${eid} ("ghost-2")`);
-    expect(world.time.frame).toBe(0);
-  });
-});
-
-describe('a frame stopped by a bad light', () => {
-  it('leaves the last good LightSetup whole and stops the world instead of running on half a frame', () => {
-    const world = createGhostlightWorld({ seed: 1 });
-    lamp(world, 'fine', [0, 1, 0], [1, 1, 1]);
-    const bad = lamp(world, 'lamp-2', [2, 1, 0], [0.5, 0.5, 0.5]);
     runFrame(world, DT);
-    const before = { count: world.lightSetup.count, color: Array.from(world.lightSetup.color) };
-    expect(before.count).toBe(2);
+    expect(sources(world).sort()).toEqual([fine, eid].sort());
+    write(world, eid);
+    for (let i = 0; i < 3; i++) runFrame(world, DT);
+    expect(world.time.frame, 'the world runs on').toBe(4);
+    expect(world.failure).toBeNull();
+    expect(sources(world)).toEqual([fine]);
+    expect(reports).toHaveLength(1);
+    expect(reports[0]).toMatchObject({ entity: eid, name: 'ghost-2', field, frame: 1 });
+    expect(reports[0]!.message).toContain(`entity ${eid} ("ghost-2")`);
+    expect(reports[0]!.message).toMatch(message);
+    expect(world.isolated).toEqual(reports);
+    // Only finite numbers in what goes to the GPU.
+    for (const array of [world.lightSetup.position, world.lightSetup.color, world.lightSetup.attenuation]) {
+      expect(Array.from(array.subarray(0, world.lightSetup.count * 3)).every(Number.isFinite)).toBe(true);
+    }
+  });
 
-    world.components.Light.color[bad]![1] = Number.NaN;
-    world.input.pressed.add('toggleCamera');
-    expect(() => runFrame(world, DT)).toThrow(`Light of entity ${bad} ("lamp-2"): color[1] is NaN`);
-    expect({ count: world.lightSetup.count, color: Array.from(world.lightSetup.color) }).toEqual(before);
-    expect(world.input.pressed.size, 'a press is not seen again by the next frame').toBe(0);
-    expect(world.time.frame).toBe(1);
-
-    // Repairing the value does not revive a world that stopped part-way through a frame.
-    world.components.Light.color[bad]![1] = 0.5;
-    expect(() => runFrame(world, DT)).toThrow('this world stopped at frame 1');
+  it('a light switched off is not checked until it shines', () => {
+    const world = createGhostlightWorld({ seed: 1 });
+    world.onIsolated = () => {};
+    const dark = lamp(world, 'dark', [0, 1, 0], [1, 1, 1], [0, 0, 1], false);
+    world.components.Light.color[dark]![0] = Number.NaN;
+    runFrame(world, DT);
+    expect(world.isolated).toEqual([]);
+    world.components.Light.enabled[dark] = true;
+    runFrame(world, DT);
+    expect(world.isolated.map((r) => [r.entity, r.field])).toEqual([[dark, 'color[0]']]);
+    expect(world.lightSetup.count).toBe(0);
   });
 });

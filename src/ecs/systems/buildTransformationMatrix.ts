@@ -2,7 +2,8 @@
 // (the inverse transpose of its upper 3×3) that keeps normals perpendicular under uneven scale.
 
 import { mat3, mat4 } from 'gl-matrix';
-import { describeEntity, GhostlightInputError } from '../../lighting/validate';
+import { GhostlightInputError } from '../../lighting/validate';
+import { isolate } from '../isolation';
 import type { GhostlightWorld } from '../world';
 
 export function buildTransformationMatrixSystem(world: GhostlightWorld): void {
@@ -13,11 +14,13 @@ export function buildTransformationMatrixSystem(world: GhostlightWorld): void {
     const eid = transformed[i]!;
     const model = TransformationMatrix.model[eid]!;
     mat4.fromRotationTranslationScale(model, Transformation.rotation[eid]!, Transformation.position[eid]!, Transformation.scale[eid]!);
-    // Scale is held to [1e-6, 1e6] when set, so the inverse exists; a direct write may break that.
-    if (!mat3.normalFromMat4(TransformationMatrix.normal[eid]!, model)) {
-      throw new GhostlightInputError(
-        `Transformation of ${describeEntity(eid, world.components.Name[eid])}: its matrix has no inverse (a scale of 0?), so normals cannot be transformed`,
-      );
-    }
+    // IsolateBadValues holds scale to [1e-6, 1e6] and rotation to unit length, so the inverse
+    // exists; this is the last guard, should a step after it break that. The render system's
+    // query leaves the entity out from this frame on.
+    if (!mat3.normalFromMat4(TransformationMatrix.normal[eid]!, model)) isolate(world, eid, 'Transformation', 'matrix', model, noInverse);
   }
+}
+
+function noInverse(where: string, field: string, value: unknown): never {
+  throw new GhostlightInputError(`${where}: its ${field} has no inverse (a scale of 0?), so normals cannot be transformed`, field, value);
 }

@@ -1,21 +1,38 @@
 // Cameras: the follow camera eases toward its spot behind and above its target and looks at it;
 // the free camera flies on the movement keys while active. The active camera's view, projection
 // and position (the seed's camera_position) are written to the world's View.
+//
+// The view goes up to the GPU with every draw, and this step runs after IsolateBadValues, so it
+// checks what it computes itself: a camera whose settings or new position would make the view
+// non-finite is isolated, and the view stays as the last good frame left it. A follow camera
+// whose target was isolated holds still rather than follow it out of the world.
 
 import { mat4, vec3 } from 'gl-matrix';
+import { FLOAT32_MAX } from '../../lighting/limits';
+import { checkPosition, checkPositive, GhostlightInputError, isPositionSafe } from '../../lighting/validate';
 import { axis } from '../input';
+import { isIsolated, isolate } from '../isolation';
 import type { GhostlightWorld } from '../world';
 
 const goal = vec3.create();
 const lookAt = vec3.create();
 const up = vec3.fromValues(0, 1, 0);
+// The view is built here first and copied into the world's only once it is known to be finite.
+const nextView = mat4.create();
+const nextProjection = mat4.create();
+const nextViewProjection = mat4.create();
+
+/** The setter's limits on fovY (1° to 179°), in the radians the component holds. */
+const MIN_FOV_Y = Math.PI / 180;
+const MAX_FOV_Y = (179 * Math.PI) / 180;
 
 export function cameraSystem(world: GhostlightWorld): void {
   const { components: c, cameras, view, input } = world;
   const delta = world.time.delta;
 
   const follow = cameras.follow;
-  if (follow >= 0) {
+  const following = follow >= 0 && !isIsolated(world, follow) && !isIsolated(world, c.FollowCamera.target[follow]!);
+  if (following) {
     const target = c.Transformation.position[c.FollowCamera.target[follow]!]!;
     const yaw = c.FollowCamera.yaw[follow]!;
     const distance = c.FollowCamera.distance[follow]!;
@@ -27,7 +44,7 @@ export function cameraSystem(world: GhostlightWorld): void {
   }
 
   const free = cameras.free;
-  if (free >= 0 && cameras.active === free) {
+  if (free >= 0 && cameras.active === free && !isIsolated(world, free)) {
     const FreeCamera = c.FreeCamera;
     FreeCamera.yaw[free]! -= axis(input, 'left', 'right') * FreeCamera.turnSpeed[free]! * delta;
     const yaw = FreeCamera.yaw[free]!;
@@ -41,17 +58,101 @@ export function cameraSystem(world: GhostlightWorld): void {
   }
 
   const active = cameras.active;
-  if (active < 0) return;
+  // An isolated camera, or a follow camera holding still, leaves last frame's view as it is.
+  if (active < 0 || isIsolated(world, active) || (active === follow && !following)) return;
+  if (isolatedForSettings(world, active)) return;
+  aimView(world, active);
+}
+
+/**
+ * The active camera's view, built aside and copied into the world's View only if it is finite.
+ * Every helper here takes entities and objects, never a fractional number: V8 boxes one passed to
+ * a call it does not inline, and how much it inlines into one function is limited.
+ */
+function aimView(world: GhostlightWorld, active: number): void {
+  const { components: c, cameras, view } = world;
   const position = c.Transformation.position[active]!;
-  if (active === follow) {
-    vec3.copy(lookAt, c.Transformation.position[c.FollowCamera.target[follow]!]!);
+  if (active === cameras.follow) {
+    vec3.copy(lookAt, c.Transformation.position[c.FollowCamera.target[active]!]!);
   } else {
     const yaw = c.FreeCamera.yaw[active]!;
     const pitch = c.FreeCamera.pitch[active]!;
     vec3.set(lookAt, position[0]! - Math.sin(yaw) * Math.cos(pitch), position[1]! + Math.sin(pitch), position[2]! - Math.cos(yaw) * Math.cos(pitch));
   }
+  mat4.lookAt(nextView, position, lookAt, up);
+  writeProjection(world, active);
+  mat4.multiply(nextViewProjection, nextProjection, nextView);
+  if (!nextViewIsFinite()) {
+    isolate(world, active, 'Camera', 'view', nextViewProjection, viewRule);
+    return;
+  }
   vec3.copy(view.cameraPosition, position);
-  mat4.lookAt(view.view, position, lookAt, up);
-  mat4.perspective(view.projection, c.Camera.fovY[active]!, view.aspect, c.Camera.near[active]!, c.Camera.far[active]!);
-  mat4.multiply(view.viewProjection, view.projection, view.view);
+  mat4.copy(view.view, nextView);
+  mat4.copy(view.projection, nextProjection);
+  mat4.copy(view.viewProjection, nextViewProjection);
+}
+
+/**
+ * mat4.perspective (OpenGL's clip depth, a finite far plane) into nextProjection, written out so
+ * that the camera's numbers are read here instead of passed: a call V8 does not inline would box
+ * each of the four.
+ */
+function writeProjection(world: GhostlightWorld, active: number): void {
+  const { Camera } = world.components;
+  const near = Camera.near[active]!;
+  const far = Camera.far[active]!;
+  const f = 1 / Math.tan(Camera.fovY[active]! / 2);
+  const depth = 1 / (near - far);
+  for (let k = 0; k < 16; k++) nextProjection[k] = 0;
+  nextProjection[0] = f / world.view.aspect;
+  nextProjection[5] = f;
+  nextProjection[10] = (far + near) * depth;
+  nextProjection[11] = -1;
+  nextProjection[14] = 2 * far * near * depth;
+}
+
+/** Whether every number of the view built aside stays finite once the GPU holds it as float32. */
+function nextViewIsFinite(): boolean {
+  for (let k = 0; k < 16; k++) {
+    if (!(Math.abs(nextView[k]!) <= FLOAT32_MAX && Math.abs(nextProjection[k]!) <= FLOAT32_MAX && Math.abs(nextViewProjection[k]!) <= FLOAT32_MAX)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/**
+ * Whether the active camera's position or settings are out of the entity API's limits, isolating
+ * it if so. Its own function, returning a yes or no: the numbers it reads stay inside it (V8 boxes
+ * a fractional number passed to a call it does not inline, such as mat4.perspective in a larger
+ * caller).
+ */
+function isolatedForSettings(world: GhostlightWorld, active: number): boolean {
+  const { Camera, Transformation } = world.components;
+  const position = Transformation.position[active]!;
+  const fovY = Camera.fovY[active]!;
+  const near = Camera.near[active]!;
+  const far = Camera.far[active]!;
+  if (!isPositionSafe(position)) isolate(world, active, 'Transformation', 'position', position, checkPosition);
+  else if (!(fovY >= MIN_FOV_Y && fovY <= MAX_FOV_Y)) isolate(world, active, 'Camera', 'fovY', fovY, fovYRule);
+  else if (!(near > 0 && near <= FLOAT32_MAX)) isolate(world, active, 'Camera', 'near', near, checkPositive);
+  else if (!(far > near && far <= FLOAT32_MAX)) isolate(world, active, 'Camera', 'far', far, farRule);
+  else return false;
+  return true;
+}
+
+function fovYRule(where: string, field: string, value: unknown): never {
+  throw new GhostlightInputError(`${where}: ${field} is ${String(value)} radians; expected 1° to 179° (${MIN_FOV_Y} to ${MAX_FOV_Y} radians)`, field, value);
+}
+
+function farRule(where: string, field: string, value: unknown): never {
+  throw new GhostlightInputError(`${where}: ${field} is ${String(value)}; expected a finite distance beyond the camera's near one`, field, value);
+}
+
+function viewRule(where: string, field: string, value: unknown): never {
+  throw new GhostlightInputError(
+    `${where}: its ${field} matrix came out beyond float32 (its follow or free-look settings, or its aspect?); expected finite numbers`,
+    field,
+    value,
+  );
 }

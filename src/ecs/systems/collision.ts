@@ -4,6 +4,7 @@
 // box. A sphere already overlapping a box is first pushed out of it.
 
 import { vec3 } from 'gl-matrix';
+import { MAX_COORDINATE } from '../../lighting/limits';
 import type { GhostlightWorld } from '../world';
 
 const next = vec3.create();
@@ -74,7 +75,12 @@ export function collisionSystem(world: GhostlightWorld): void {
   }
 }
 
-/** The centre is inside the box: leave through the nearest face; normalOut gets that face's normal. */
+/**
+ * The centre is inside the box: leave through the nearest face; normalOut gets that face's normal.
+ * Where that face lies out of the world (a box written this frame with an infinite or enormous
+ * size, not yet isolated), the sphere stays put and normalOut is zero: a bad box must not carry
+ * its bad value into the sphere.
+ */
 function pushOutOfBox(position: vec3, center: vec3, half: vec3, radius: number, normalOut: vec3): void {
   let bestAxis = 0;
   let bestGap = Infinity;
@@ -87,6 +93,8 @@ function pushOutOfBox(position: vec3, center: vec3, half: vec3, radius: number, 
   }
   const sign = position[bestAxis]! >= center[bestAxis]! ? 1 : -1;
   vec3.set(normalOut, 0, 0, 0);
+  const outside = center[bestAxis]! + sign * (half[bestAxis]! + radius);
+  if (!(Math.abs(outside) <= MAX_COORDINATE)) return;
   normalOut[bestAxis] = sign;
-  position[bestAxis] = center[bestAxis]! + sign * (half[bestAxis]! + radius);
+  position[bestAxis] = outside;
 }
