@@ -45,6 +45,10 @@ function ensure(world: GhostlightWorld, eid: number, component: object, create: 
 }
 
 export function createNamedEntity(world: GhostlightWorld, name: string): number {
+  // Checked before the entity exists: a refused name leaves the world without a new entity.
+  if (typeof name !== 'string') {
+    throw new GhostlightInputError(`createNamedEntity: name is ${describeValue(name)}; expected a string (errors name the entity by it)`, 'name', name);
+  }
   const eid = addEntity(world);
   world.components.Name[eid] = name;
   return eid;

@@ -120,10 +120,14 @@ export function checkPosition(where: string, field: string, value: unknown): Vec
   return position;
 }
 
-/** A number > 0 that the GPU can hold (a radius, a speed, a half extent). */
+/**
+ * A number > 0 that the GPU can hold (a radius, a speed, a half extent): one so small that float32
+ * rounds it to 0 (below about 7e-46) is refused too, as a component holding float32 would store 0.
+ */
 export function checkPositive(where: string, field: string, value: unknown): number {
   const number = checkGpuNumber(where, field, value);
   if (!(number > 0)) fail(where, field, number, `is ${number}; expected a number > 0`);
+  if (!(Math.fround(number) > 0)) fail(where, field, number, `is ${number}, which float32 rounds to 0; expected a number > 0 of at least 1.4e-45`);
   return number;
 }
 
@@ -210,10 +214,13 @@ function flushToGpu(value: number): number {
 }
 
 /**
- * Whether attFactor stays >= MIN_ATT_FACTOR for every d >= 0, with the float32 margin, both as
- * written (float64, as the CPU reference evaluates it) and as the GPU evaluates it (rounded to
- * float32, subnormals flushed): flushing can turn an attenuation that reaches 0 at some huge d into a
- * safe one on the GPU alone, e.g. (5e-324, -4.4e-162, 1), which reaches 0 at d = 4.5e161 in float64.
+ * Whether attFactor stays >= MIN_ATT_FACTOR for every d >= 0, with the float32 margin, as written
+ * (float64, as the CPU reference evaluates it), as a component stores it (rounded to float32, so
+ * the frame's recheck judges what a setter accepted the same way), and as the GPU evaluates it
+ * (rounded, subnormals flushed): flushing can turn an attenuation that reaches 0 at some huge d
+ * into a safe one on the GPU alone, e.g. (5e-324, -4.4e-162, 1), which reaches 0 at d = 4.5e161
+ * in float64; and rounding alone can make x 0 while a subnormal y stays below it, e.g.
+ * (3.6e-130, -7e-46, 3.4e38), which falls without bound once stored.
  * Numbers only, no allocation: cheap enough to recheck every light every frame. False for NaN.
  */
 export function isAttenuationSafe(attenuation: ArrayLike<number>): boolean {
@@ -222,11 +229,13 @@ export function isAttenuationSafe(attenuation: ArrayLike<number>): boolean {
   // the frame loop checks every light this way every frame.
   for (let k = 0; k < 3; k++) {
     const rounded = Math.fround(attenuation[k]!);
+    attenuationStoredScratch[k] = rounded;
     attenuationOnGpuScratch[k] = Math.abs(rounded) < FLOAT32_MIN_NORMAL ? 0 : rounded;
   }
-  return minimumIsSafe(attenuation) && minimumIsSafe(attenuationOnGpuScratch);
+  return minimumIsSafe(attenuation) && minimumIsSafe(attenuationStoredScratch) && minimumIsSafe(attenuationOnGpuScratch);
 }
 
+const attenuationStoredScratch = new Float64Array(3);
 const attenuationOnGpuScratch = new Float64Array(3);
 
 /** The cases of attFactorMinimum, as a yes/no with the margin; false for NaN and for terms beyond float32. */
@@ -263,8 +272,13 @@ export function checkAttenuation(where: string, value: unknown): Vec3 {
     const [gx, gy, gz] = attenuationOnGpu(attenuation);
     fail(where, 'attenuation', attenuation, `${prefix} becomes (${gx}, ${gy}, ${gz}) in float32 on the GPU, which reaches 0 or below; ${expected}`);
   }
-  // Positive both ways but too close to 0 in one of them: name the closer one.
-  const closer = minimumIsSafe(attenuation) ? onGpu : exact;
+  const stored: Vec3 = [Math.fround(x), Math.fround(y), Math.fround(z)];
+  const inStorage = attFactorMinimum(stored);
+  if (!Number.isFinite(inStorage.minimum) || inStorage.minimum <= 0) {
+    fail(where, 'attenuation', attenuation, `${prefix} becomes (${stored.join(', ')}) once stored as float32, which reaches 0 or below; ${expected}`);
+  }
+  // Positive every way but too close to 0 in one of them: name the first such.
+  const closer = !minimumIsSafe(attenuation) ? exact : !minimumIsSafe(stored) ? inStorage : onGpu;
   fail(
     where,
     'attenuation',
@@ -316,7 +330,7 @@ export function isRotationSafe(q: ArrayLike<number> | undefined): boolean {
 /** checkPositive's rule for each of three numbers (a static box's half extents). */
 export function isPositiveVec3Safe(v: ArrayLike<number> | undefined): boolean {
   if (v == null) return false;
-  for (let k = 0; k < 3; k++) if (!(v[k]! > 0 && Math.fround(v[k]!) < Infinity)) return false;
+  for (let k = 0; k < 3; k++) if (!(Math.fround(v[k]!) > 0 && Math.fround(v[k]!) < Infinity)) return false;
   return true;
 }
 

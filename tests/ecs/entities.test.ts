@@ -14,7 +14,7 @@ import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world
 import { GhostlightInputError } from '../../src/lighting/validate';
 import { addGeometry, boxGeometry } from '../../src/render/geometry';
 import type { Vec3 } from '../../src/lighting/model';
-import { toArray } from './helpers';
+import { fullEntity, toArray } from './helpers';
 
 const f32 = (values: number[]): number[] => Array.from(new Float32Array(values));
 
@@ -33,23 +33,6 @@ function snapshot(world: GhostlightWorld, eid: number): Record<string, unknown> 
     }
   }
   return out;
-}
-
-/** An entity with every component the API can give it, set to ordinary values. */
-function fullEntity(world: GhostlightWorld, name: string): number {
-  const eid = createNamedEntity(world, name);
-  setTransformation(world, eid, { position: [1, 2, 3], rotation: [10, 20, 30], scale: [1, 2, 3] });
-  setMaterial(world, eid, { diffuse: [0.8, 0.1, 0.1], specular: [0.5, 0.5, 0.5], shininess: 32 });
-  setLight(world, eid, { color: [0.6, 0.3, 1.2], attenuation: [0.1, 0, 1] });
-  setEmissive(world, eid, [1, 0.5, 0.2]);
-  setMesh(world, eid, addGeometry(world.meshes, boxGeometry()));
-  setVelocity(world, eid, [0.5, 0, -0.5]);
-  setSteering(world, eid, 10);
-  setCollider(world, eid, 0.3, false);
-  setStaticCollider(world, eid, [1, 1, 1]);
-  setPlayer(world, eid, 3);
-  setCamera(world, eid, { fovY: 60, near: 0.1, far: 100 });
-  return eid;
 }
 
 function thrown(action: () => void): Error {

@@ -1,9 +1,14 @@
 // Shared helpers for the ECS and scene tests: small scenes spawned into fresh worlds, frame stepping,
 // and the geometry the physics checks measure with. Not a test file itself.
 
+import {
+  createNamedEntity, setCamera, setCollider, setEmissive, setLight, setMaterial, setMesh, setPlayer, setStaticCollider, setSteering,
+  setTransformation, setVelocity,
+} from '../../src/ecs/entities';
 import { PIPELINE, runFrame, type PipelineStep } from '../../src/ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
 import type { CameraDescription, EntityDescription, SceneDescription } from '../../src/scene/description';
+import { addGeometry, boxGeometry } from '../../src/render/geometry';
 import { spawnScene } from '../../src/scene/spawn';
 
 /** The fixed time step the tests simulate with. */
@@ -81,3 +86,20 @@ export function toArray(values: ArrayLike<number>): number[] {
 
 /** Plain material, so that a mesh has something to draw it with. */
 export const GREY = { diffuse: [0.5, 0.5, 0.5] as [number, number, number] };
+
+/** An entity with every component the API can give it, set to ordinary values. */
+export function fullEntity(world: GhostlightWorld, name: string): number {
+  const eid = createNamedEntity(world, name);
+  setTransformation(world, eid, { position: [1, 2, 3], rotation: [10, 20, 30], scale: [1, 2, 3] });
+  setMaterial(world, eid, { diffuse: [0.8, 0.1, 0.1], specular: [0.5, 0.5, 0.5], shininess: 32 });
+  setLight(world, eid, { color: [0.6, 0.3, 1.2], attenuation: [0.1, 0, 1] });
+  setEmissive(world, eid, [1, 0.5, 0.2]);
+  setMesh(world, eid, addGeometry(world.meshes, boxGeometry()));
+  setVelocity(world, eid, [0.5, 0, -0.5]);
+  setSteering(world, eid, 10);
+  setCollider(world, eid, 0.3, false);
+  setStaticCollider(world, eid, [1, 1, 1]);
+  setPlayer(world, eid, 3);
+  setCamera(world, eid, { fovY: 60, near: 0.1, far: 100 });
+  return eid;
+}

@@ -1,4 +1,4 @@
-// Holds src/lighting/validate.ts (API-boundary checks of lighting values) to what it refuses, what it accepts, and what its errors say.
+// Holds src/lighting/validate.ts (API-boundary checks of lighting values) to what it refuses, what it accepts, and what its errors say; and its numbers-only twins, which the frame runs, to the same rules.
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
@@ -9,12 +9,24 @@ import {
   checkAttenuation,
   checkColor,
   checkGpuNumber,
+  checkPosition,
+  checkPositive,
+  checkPositiveVec3,
+  checkRotationQuaternion,
+  checkScale,
   checkShininess,
   checkVec3,
   describeEntity,
+  describeValue,
   isAttenuationSafe,
+  isColorSafe,
+  isPositionSafe,
+  isPositiveVec3Safe,
+  isRotationSafe,
+  isScaleSafe,
+  ROTATION_NORM_TOLERANCE,
 } from '../../src/lighting/validate';
-import { FLOAT32_MAX, UINT32_MAX } from '../../src/lighting/limits';
+import { FLOAT32_MAX, MAX_COORDINATE, MIN_SCALE, UINT32_MAX } from '../../src/lighting/limits';
 
 const WHERE = 'entity 7 ("ghost-2")';
 
@@ -343,5 +355,162 @@ describe('attFactorMinimum', () => {
     expect(attFactorMinimum([-1, 0, 1]).minimum).toBe(-Infinity);
     expect(attFactorMinimum([-1, 5, 1]).minimum).toBe(-Infinity);
     expect(attFactorMinimum([0, -1, 1]).minimum).toBe(-Infinity);
+  });
+});
+
+describe('GhostlightInputError from a check', () => {
+  it('carries the field to blame and the value it held', () => {
+    const cases: Array<[() => unknown, string, unknown]> = [
+      [() => checkVec3(WHERE, 'color', [0, NaN, 0]), 'color[1]', NaN],
+      [() => checkColor(WHERE, 'color', [0, 0, -2]), 'color[2]', -2],
+      [() => checkPosition(WHERE, 'position', [2e20, 0, 0]), 'position[0]', 2e20],
+      [() => checkShininess(WHERE, 0.5), 'shininess', 0.5],
+      [() => checkAttenuation(WHERE, [0, -1, 1]), 'attenuation', [0, -1, 1]],
+      [() => checkVec3(WHERE, 'scale', 'big'), 'scale', 'big'],
+    ];
+    for (const [check, field, value] of cases) {
+      let caught: unknown;
+      try {
+        check();
+      } catch (error) {
+        caught = error;
+      }
+      expect(caught).toBeInstanceOf(GhostlightInputError);
+      expect((caught as GhostlightInputError).field).toBe(field);
+      expect((caught as GhostlightInputError).value).toEqual(value);
+    }
+  });
+});
+
+describe('describeValue', () => {
+  it('shows any value, hostile ones included, without throwing', () => {
+    const cycle: Record<string, unknown> = {};
+    cycle.self = cycle;
+    const cases: Array<[unknown, string]> = [
+      [NaN, 'NaN'], [-Infinity, '-Infinity'], [-0, '0'], ['1', '"1"'], [true, 'true'], [undefined, 'undefined'], [null, 'null'],
+      [5n, '5n'], [Symbol('s'), 'Symbol(s)'], [() => 1, 'a function'], [[1, NaN, 3], '[1,NaN,3]'],
+      // eslint-disable-next-line no-sparse-arrays
+      [[1, , 3], '[1,<empty>,3]'], [new Float32Array([0.5, 2]), 'Float32Array [0.5,2]'], [{ x: 1 }, '{"x":1}'],
+      [cycle, '[object Object]'], [Object.create(null), '{}'], [new Array(10).fill(0), '[0,0,0,0,0,0,0,0,... (10 in all)]'],
+    ];
+    for (const [value, shown] of cases) expect(describeValue(value)).toBe(shown);
+  });
+
+  it('property: never throws, whatever it is given', () => {
+    fc.assert(fc.property(fc.anything({ withBigInt: true, withNullPrototype: true, withTypedArray: true, withSparseArray: true }), (value) => {
+      expect(typeof describeValue(value)).toBe('string');
+    }));
+  });
+});
+
+describe('checkPositive, checkScale, checkRotationQuaternion', () => {
+  it('checkPositive refuses 0, negatives and what float32 rounds to 0', () => {
+    expect(checkPositive(WHERE, 'radius', 1e-45)).toBe(1e-45);
+    expect(errorOf(() => checkPositive(WHERE, 'radius', 0))).toBe('entity 7 ("ghost-2"): radius is 0; expected a number > 0');
+    expect(errorOf(() => checkPositive(WHERE, 'radius', -1))).toContain('radius is -1; expected a number > 0');
+    expect(errorOf(() => checkPositive(WHERE, 'halfExtents[1]', 5e-324))).toBe(
+      'entity 7 ("ghost-2"): halfExtents[1] is 5e-324, which float32 rounds to 0; expected a number > 0 of at least 1.4e-45',
+    );
+  });
+
+  it('checkScale takes factors from MIN_SCALE to MAX_SCALE, naming the axis out of range', () => {
+    expect(checkScale(WHERE, 'scale', [1e-6, 1, 1e6])).toEqual([1e-6, 1, 1e6]);
+    expect(errorOf(() => checkScale(WHERE, 'scale', [1, 0, 1]))).toBe('entity 7 ("ghost-2"): scale[1] is 0; expected a number from 0.000001 to 1000000');
+    expect(errorOf(() => checkScale(WHERE, 'scale', [1, 1, 1.000001e6]))).toContain('scale[2] is 1000001');
+  });
+
+  it('checkRotationQuaternion takes four numbers of squared length within the tolerance of 1', () => {
+    expect(checkRotationQuaternion(WHERE, 'rotation', new Float32Array([0, 0, 0, 1]))).toEqual([0, 0, 0, 1]);
+    expect(checkRotationQuaternion(WHERE, 'rotation', [0, Math.sqrt(1 + ROTATION_NORM_TOLERANCE), 0, 0])).toHaveLength(4);
+    expect(errorOf(() => checkRotationQuaternion(WHERE, 'rotation', [0, 0, 0, 0]))).toBe(
+      'entity 7 ("ghost-2"): rotation is [0,0,0,0], of squared length 0; expected a unit quaternion (squared length within 0.01 of 1): ' +
+        'normalise it (quat.normalize) after composing rotations',
+    );
+    expect(errorOf(() => checkRotationQuaternion(WHERE, 'rotation', [0, 0, 1]))).toContain('expected a quaternion of four numbers');
+    expect(errorOf(() => checkRotationQuaternion(WHERE, 'rotation', [0, 0, NaN, 1]))).toContain('rotation[2] is NaN');
+  });
+});
+
+describe('the numbers-only twins the frame runs', () => {
+  /** Whether a throwing check accepts the value. */
+  function passes(check: () => unknown): boolean {
+    try {
+      check();
+      return true;
+    } catch (error) {
+      expect(error).toBeInstanceOf(GhostlightInputError);
+      return false;
+    }
+  }
+
+  const hostile = fc.oneof(
+    fc.constantFrom(NaN, Infinity, -Infinity, -0, 0, 1e-45, 5e-324, 1e-6, Math.fround(1e-6), 1e6, 1e20, Math.fround(1e20), 1e21, 1e39, FLOAT32_MAX),
+    fc.double(),
+    fc.double({ min: -2, max: 2, noNaN: true }),
+    fc.double({ min: 1e-3, max: 10, noNaN: true }),
+    fc.double({ min: 1e-3, max: 10, noNaN: true }),
+  );
+  const vec = fc.oneof(fc.tuple(hostile, hostile, hostile), fc.array(hostile, { maxLength: 4 }));
+  const quaternion = fc.oneof(fc.tuple(hostile, hostile, hostile, hostile), fc.array(hostile, { minLength: 3, maxLength: 5 }),
+    fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }))
+      .map(([x, y, z]): number[] => {
+        const w = Math.sqrt(Math.max(0, 1 - x * x - y * y - z * z));
+        return [x, y, z, w];
+      }));
+
+  const pairs: Array<{ name: string; values: fc.Arbitrary<number[]>; twin: (v: number[]) => boolean; check: (v: number[]) => unknown }> = [
+    { name: 'position', values: vec, twin: isPositionSafe, check: (v) => checkPosition(WHERE, 'position', v) },
+    { name: 'colour', values: vec, twin: isColorSafe, check: (v) => checkColor(WHERE, 'color', v) },
+    { name: 'scale', values: vec, twin: isScaleSafe, check: (v) => checkScale(WHERE, 'scale', v) },
+    { name: 'half extents', values: vec, twin: isPositiveVec3Safe, check: (v) => checkPositiveVec3(WHERE, 'halfExtents', v) },
+    { name: 'rotation', values: quaternion, twin: isRotationSafe, check: (v) => checkRotationQuaternion(WHERE, 'rotation', v) },
+    { name: 'attenuation', values: vec, twin: isAttenuationSafe, check: (v) => checkAttenuation(WHERE, v) },
+  ];
+
+  it.each(pairs)('$name: what the twin refuses, the check refuses with its message; what the check accepts, stored as float32, the twin accepts', ({ values, twin, check }) => {
+    let refused = 0;
+    let accepted = 0;
+    fc.assert(
+      fc.property(values, (value) => {
+        if (!twin(value)) {
+          refused++;
+          expect(passes(() => check(value))).toBe(false);
+        }
+        if (value.length >= 3 && passes(() => check(value))) {
+          accepted++;
+          // As a component holds it: a Float32Array of the same numbers.
+          expect(twin(Array.from(new Float32Array(value)))).toBe(true);
+        }
+      }),
+      { numRuns: 500 },
+    );
+    expect(refused).toBeGreaterThan(20);
+    expect(accepted).toBeGreaterThan(5);
+  });
+
+  it('limits that float32 cannot hold exactly are rounded outward: the setter\'s own boundary values still pass once stored', () => {
+    expect(Math.fround(MAX_COORDINATE)).toBeGreaterThan(MAX_COORDINATE);
+    expect(Math.fround(MIN_SCALE)).toBeLessThan(MIN_SCALE);
+    expect(isPositionSafe(new Float32Array([MAX_COORDINATE, -MAX_COORDINATE, 0]))).toBe(true);
+    expect(isScaleSafe(new Float32Array([MIN_SCALE, MIN_SCALE, 1]))).toBe(true);
+    // And the next float32 outward is refused.
+    expect(isPositionSafe([Math.fround(MAX_COORDINATE) * (1 + 2 ** -23), 0, 0])).toBe(false);
+    expect(isScaleSafe([Math.fround(MIN_SCALE) * (1 - 2 ** -23), 1, 1])).toBe(false);
+  });
+
+  it('an attenuation safe as written and on the GPU, but not once stored as float32, is refused at the setter (found by fuzzing)', () => {
+    // x rounds to 0 while y stays a subnormal below it: once stored, attFactor falls without bound.
+    const attenuation: [number, number, number] = [3.606776754286773e-130, -7.006492321624087e-46, FLOAT32_MAX];
+    expect(errorOf(() => checkAttenuation(WHERE, attenuation))).toContain(
+      'becomes (0, -1.401298464324817e-45, 3.4028234663852886e+38) once stored as float32, which reaches 0 or below',
+    );
+    expect(isAttenuationSafe(new Float32Array(attenuation))).toBe(false);
+  });
+
+  it('refuse a missing vector and a missing element', () => {
+    for (const twin of [isPositionSafe, isColorSafe, isScaleSafe, isPositiveVec3Safe, isRotationSafe]) {
+      expect(twin(undefined)).toBe(false);
+      expect(twin([1, 1])).toBe(false);
+    }
   });
 });

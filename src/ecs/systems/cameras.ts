@@ -135,8 +135,9 @@ function isolatedForSettings(world: GhostlightWorld, active: number): boolean {
   const far = Camera.far[active]!;
   if (!isPositionSafe(position)) isolate(world, active, 'Transformation', 'position', position, checkPosition);
   else if (!(fovY >= MIN_FOV_Y && fovY <= MAX_FOV_Y)) isolate(world, active, 'Camera', 'fovY', fovY, fovYRule);
-  else if (!(near > 0 && near <= FLOAT32_MAX)) isolate(world, active, 'Camera', 'near', near, checkPositive);
-  else if (!(far > near && far <= FLOAT32_MAX)) isolate(world, active, 'Camera', 'far', far, farRule);
+  // Math.fround as checkPositive judges it: what float32 holds as a finite number.
+  else if (!(Math.fround(near) > 0 && Math.fround(near) < Infinity)) isolate(world, active, 'Camera', 'near', near, checkPositive);
+  else if (!(far > near && Math.fround(far) < Infinity)) isolate(world, active, 'Camera', 'far', far, farRule);
   else return false;
   return true;
 }

@@ -36,7 +36,8 @@ function checkPhysics(world: GhostlightWorld): void {
   for (let i = 0; i < colliders.length; i++) {
     const eid = colliders[i]!;
     const radius = Collider.radius[eid]!;
-    if (!(radius > 0 && Math.fround(radius) < Infinity)) isolate(world, eid, 'Collider', 'radius', radius, checkPositive);
+    // checkPositive's rule, in numbers: > 0 and finite as float32 holds it.
+    if (!(Math.fround(radius) > 0 && Math.fround(radius) < Infinity)) isolate(world, eid, 'Collider', 'radius', radius, checkPositive);
   }
   const boxes = world.queries.staticColliders();
   for (let i = 0; i < boxes.length; i++) {
