@@ -7,13 +7,14 @@ import {
   createNamedEntity, setCamera, setCollider, setEmissive, setGhost, setLight, setMaterial, setMesh, setPlayer,
   setStaticCollider, setSteering, setTransformation, setVelocity,
 } from '../../src/ecs/entities';
+import { runFrame } from '../../src/ecs/pipeline';
 import { buildTransformationMatrixSystem } from '../../src/ecs/systems/buildTransformationMatrix';
 import { updateLightSetupSystem } from '../../src/ecs/systems/updateLightSetup';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
 import { GhostlightInputError } from '../../src/lighting/validate';
 import { addGeometry, boxGeometry } from '../../src/render/geometry';
 import type { Vec3 } from '../../src/lighting/model';
-import { toArray } from './helpers';
+import { fullEntity, toArray } from './helpers';
 
 const f32 = (values: number[]): number[] => Array.from(new Float32Array(values));
 
@@ -32,23 +33,6 @@ function snapshot(world: GhostlightWorld, eid: number): Record<string, unknown> 
     }
   }
   return out;
-}
-
-/** An entity with every component the API can give it, set to ordinary values. */
-function fullEntity(world: GhostlightWorld, name: string): number {
-  const eid = createNamedEntity(world, name);
-  setTransformation(world, eid, { position: [1, 2, 3], rotation: [10, 20, 30], scale: [1, 2, 3] });
-  setMaterial(world, eid, { diffuse: [0.8, 0.1, 0.1], specular: [0.5, 0.5, 0.5], shininess: 32 });
-  setLight(world, eid, { color: [0.6, 0.3, 1.2], attenuation: [0.1, 0, 1] });
-  setEmissive(world, eid, [1, 0.5, 0.2]);
-  setMesh(world, eid, addGeometry(world.meshes, boxGeometry()));
-  setVelocity(world, eid, [0.5, 0, -0.5]);
-  setSteering(world, eid, 10);
-  setCollider(world, eid, 0.3, false);
-  setStaticCollider(world, eid, [1, 1, 1]);
-  setPlayer(world, eid, 3);
-  setCamera(world, eid, { fovY: 60, near: 0.1, far: 100 });
-  return eid;
 }
 
 function thrown(action: () => void): Error {
@@ -155,13 +139,33 @@ describe('entity ranges that keep the shader finite', () => {
     );
   });
 
-  it('BuildTransformationMatrix names the entity whose scale was written to 0 directly', () => {
+  it('a scale written to 0 directly isolates the entity, naming it: the frame check by the field, BuildTransformationMatrix alone by the matrix', () => {
     const world = createGhostlightWorld({ seed: 1 });
-    const eid = createNamedEntity(world, 'flattened');
-    setTransformation(world, eid, { position: [0, 0, 0] });
-    setMesh(world, eid, addGeometry(world.meshes, boxGeometry()));
-    world.components.Transformation.scale[eid]![1] = 0;
-    expect(() => buildTransformationMatrixSystem(world)).toThrow(`Transformation of entity ${eid} ("flattened"): its matrix has no inverse`);
+    world.onIsolated = () => {};
+    const box = addGeometry(world.meshes, boxGeometry());
+    const flattened = createNamedEntity(world, 'flattened');
+    const squashed = createNamedEntity(world, 'squashed');
+    for (const eid of [flattened, squashed]) {
+      setTransformation(world, eid, { position: [0, 0, 0] });
+      setMesh(world, eid, box);
+      world.components.Transformation.scale[eid]![1] = 0;
+    }
+    // Run on its own (no frame check before it), the matrix step still catches the inverse it cannot take.
+    buildTransformationMatrixSystem(world);
+    expect(world.isolated.map((r) => r.entity)).toEqual([flattened, squashed]);
+    expect(world.isolated[0]!.message).toContain(`Transformation of entity ${flattened} ("flattened"): its matrix has no inverse`);
+    expect(world.isolated[0]!.field).toBe('matrix');
+
+    const world2 = createGhostlightWorld({ seed: 1 });
+    world2.onIsolated = () => {};
+    const eid = createNamedEntity(world2, 'flattened');
+    setTransformation(world2, eid, { position: [0, 0, 0] });
+    setMesh(world2, eid, addGeometry(world2.meshes, boxGeometry()));
+    world2.components.Transformation.scale[eid]![1] = 0;
+    runFrame(world2, 1 / 60);
+    expect(world2.isolated).toHaveLength(1);
+    expect(world2.isolated[0]).toMatchObject({ entity: eid, component: 'Transformation', field: 'scale[1]', value: 0 });
+    expect(world2.isolated[0]!.message).toContain(`Transformation of entity ${eid} ("flattened"): scale[1] is 0; expected a number from 0.000001 to 1000000`);
   });
 });
 
