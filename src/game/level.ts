@@ -111,6 +111,14 @@ const NUMBER_KEYS: Readonly<Record<string, NumberKey>> = {
 const KEYS = ['name', ...Object.keys(NUMBER_KEYS)];
 /** Longest name: enough for a title, short enough to show on one line. */
 const MAX_NAME_LENGTH = 60;
+/**
+ * Most characters of the file's own text an error message quotes: a 60,000-character header line
+ * is named by its start and its length, so no message grows with the file (each stays under
+ * MAX_LEVEL_PROBLEM_LENGTH characters besides the file's name).
+ */
+export const MAX_QUOTED_CHARACTERS = 40;
+/** Longest `problem` of a LevelError (the message is `file:line:column: problem`). */
+export const MAX_LEVEL_PROBLEM_LENGTH = 320;
 
 /** One line of the file without its line ending, and its 1-based number. */
 interface Line {
@@ -123,9 +131,14 @@ interface Line {
  * base name is the level's name when the header gives none.
  */
 export function parseLevel(text: string, file: string): Level {
+  // Called from JavaScript too (the library exports it): a wrong type is named, not a TypeError.
+  if (typeof file !== 'string') {
+    throw new GhostlightInputError(`parseLevel: file is ${typeof file}; expected a string naming the level in error messages, like "levels/mine.txt"`);
+  }
   function fail(line: number, column: number, problem: string): never {
     throw new LevelError(file, line, column, problem);
   }
+  if (typeof text !== 'string') fail(1, 1, `the level's text is ${text === null ? 'null' : typeof text}; expected the file's text as a string`);
 
   // text.length never exceeds the UTF-8 byte count, so the cheap test refuses a huge string
   // before encoding it.
@@ -139,6 +152,10 @@ export function parseLevel(text: string, file: string): Level {
 
   // An editor does not show a byte-order mark, so columns are counted after it.
   const body = text.startsWith('\uFEFF') ? text.slice(1) : text;
+  // Old Mac line endings: the whole file would be one line, and its first error a riddle.
+  if (!body.includes('\n') && body.includes('\r')) {
+    fail(1, body.indexOf('\r') + 1, 'a carriage return (\\r) with no line feed after it: the file has CR-only line endings; expected lines to end in \\n or \\r\\n (save it with LF or CRLF line endings)');
+  }
   const lines: Line[] = body.split('\n').map((raw, index) => ({
     number: index + 1,
     text: raw.endsWith('\r') ? raw.slice(0, -1) : raw,
@@ -151,10 +168,14 @@ export function parseLevel(text: string, file: string): Level {
     name = parseHeader(lines.slice(0, separator), settings, fail) ?? name;
   }
 
-  const gridLines = lines.slice(separator + 1);
-  while (gridLines.length > 0 && isBlank(gridLines[gridLines.length - 1]!.text)) gridLines.pop();
-  // A blank line between the header's --- and the maze reads naturally; skip it.
-  while (gridLines.length > 0 && isBlank(gridLines[0]!.text)) gridLines.shift();
+  // Blank lines around the maze are skipped (a blank line between the header's --- and the maze
+  // reads naturally). Found by index, not shifted off one by one: 60,000 blank lines in a row
+  // would otherwise cost seconds.
+  let end = lines.length;
+  while (end > separator + 1 && isBlank(lines[end - 1]!.text)) end -= 1;
+  let start = separator + 1;
+  while (start < end && isBlank(lines[start]!.text)) start += 1;
+  const gridLines = lines.slice(start, end);
   if (gridLines.length === 0) {
     if (separator < 0) fail(1, 1, `empty file; expected a maze grid, rows of ${TILE_CHARACTERS}`);
     fail(lines[separator]!.number, 1, `no maze grid after the header's ---; expected rows of ${TILE_CHARACTERS}`);
@@ -167,11 +188,22 @@ export function parseLevel(text: string, file: string): Level {
     if (row === MAX_LEVEL_SIDE) {
       fail(line.number, 1, `the maze is more than ${MAX_LEVEL_SIDE} rows high; expected ${MIN_LEVEL_SIDE} to ${MAX_LEVEL_SIDE} rows`);
     }
+    if (line.text.trim() === '---') {
+      fail(
+        line.number,
+        line.text.indexOf('-') + 1,
+        `a second --- (the header ended at line ${lines[separator]!.number}); expected the maze grid, rows of ${TILE_CHARACTERS}`,
+      );
+    }
     // Characters before lengths: a tab or a stray character is the likelier cause of a ragged row.
     for (let index = 0; index < line.text.length; index += 1) {
       const character = String.fromCodePoint(line.text.codePointAt(index)!);
       const tile = TILE_OF_CHARACTER[character];
-      if (tile === undefined) fail(line.number, index + 1, `unknown character ${describeCharacter(character)}; expected one of ${TILE_CHARACTERS}`);
+      if (tile === undefined) {
+        // A header without its --- is read as grid; say so rather than only refusing its first letter.
+        const hint = separator < 0 && looksLikeHeaderLine(line.text) ? ' (this looks like a header line: a header ends with a line of ---)' : '';
+        fail(line.number, index + 1, `unknown character ${describeCharacter(character)}; expected one of ${TILE_CHARACTERS}${hint}`);
+      }
       tiles.push(tile);
     }
     if (row === 0 && width > MAX_LEVEL_SIDE) {
@@ -297,11 +329,11 @@ function parseHeader(
     const keyColumn = line.text.length - line.text.trimStart().length + 1;
     const colon = line.text.indexOf(':');
     if (colon < 0) {
-      fail(line.number, keyColumn, `header line ${JSON.stringify(trimmed)} has no ":"; expected "key: value", a ; comment, or --- to end the header`);
+      fail(line.number, keyColumn, `header line ${quoteText(trimmed)} has no ":"; expected "key: value", a ; comment, or --- to end the header`);
     }
     const key = line.text.slice(0, colon).trim();
     if (!KEYS.includes(key)) {
-      fail(line.number, keyColumn, `unknown key ${JSON.stringify(key)}; expected one of ${KEYS.join(', ')}`);
+      fail(line.number, keyColumn, `unknown key ${quoteText(key)}; expected one of ${KEYS.join(', ')}`);
     }
     const firstLine = seen.get(key);
     if (firstLine !== undefined) {
@@ -314,7 +346,20 @@ function parseHeader(
     const value = afterColon.trim();
     if (key === 'name') {
       if (value === '' || value.length > MAX_NAME_LENGTH) {
-        fail(line.number, valueColumn, `name is ${JSON.stringify(value)}; expected text of 1 to ${MAX_NAME_LENGTH} characters`);
+        fail(line.number, valueColumn, `name is ${quoteText(value)}; expected text of 1 to ${MAX_NAME_LENGTH} characters`);
+      }
+      // The name is shown as the level's title: no control character or line break in it, and
+      // something that shows (a name of zero-width spaces would be a blank title).
+      const unshowable = UNSHOWABLE_IN_NAME.exec(value);
+      if (unshowable) {
+        fail(
+          line.number,
+          valueColumn + unshowable.index,
+          `name has ${describeCharacter(unshowable[0])}; expected text without control characters, line breaks or broken surrogates`,
+        );
+      }
+      if (!SHOWS_SOMETHING.test(value)) {
+        fail(line.number, valueColumn, `name is ${quoteText(value)}, which shows nothing; expected text with at least one visible character`);
       }
       name = value;
       continue;
@@ -324,7 +369,7 @@ function parseHeader(
     const number = Number(value);
     if (!pattern.test(value) || number < spec.min || number > spec.max) {
       const kind = spec.whole ? 'a whole number' : 'a number';
-      fail(line.number, valueColumn, `${key} is ${JSON.stringify(value)}; expected ${kind} from ${spec.min} to ${spec.max} (${spec.meaning})`);
+      fail(line.number, valueColumn, `${key} is ${quoteText(value)}; expected ${kind} from ${spec.min} to ${spec.max} (${spec.meaning})`);
     }
     settings[spec.field] = number;
   }
@@ -360,9 +405,81 @@ function isBlank(text: string): boolean {
   return /^ *$/.test(text);
 }
 
+/** A header line before any ---: a ; comment or "key:". */
+function looksLikeHeaderLine(text: string): boolean {
+  return /^\s*(;|[A-Za-z][\w-]*\s*:)/.test(text);
+}
+
+/** Control characters, line and paragraph separators, and lone surrogates. */
+const UNSHOWABLE_IN_NAME = /[\p{Cc}\p{Zl}\p{Zp}\p{Cs}]/u;
+/** Anything but format characters, spaces and combining marks on their own. */
+const SHOWS_SOMETHING = /[^\p{Cf}\p{Z}\p{M}\p{Cc}]/u;
+
+/** Characters that show nothing, or not themselves, in a message: named by their code point. */
+const NAMED_BY_CODE_POINT: readonly { pattern: RegExp; what: string }[] = [
+  { pattern: /^\p{Cs}$/u, what: 'a lone surrogate: the text is not valid Unicode' },
+  { pattern: /^\uFFFD$/u, what: 'the replacement character: the file is probably not UTF-8 text' },
+  { pattern: /^\uFEFF$/u, what: 'a byte-order mark, allowed only as the first character of the file' },
+  { pattern: /^[\p{Zl}\p{Zp}\u0085]$/u, what: 'a Unicode line break; expected lines to end in \\n or \\r\\n' },
+  { pattern: /^\p{Cc}$/u, what: 'a control character' },
+  { pattern: /^\p{Cf}$/u, what: 'an invisible formatting character' },
+  { pattern: /^\p{Zs}$/u, what: 'a space other than the plain space' },
+  { pattern: /^\p{M}$/u, what: 'a combining mark' },
+];
+
+/**
+ * Past what JSON escapes: DEL, the C1 controls, invisible formatting characters, Unicode line
+ * breaks, and spaces other than the plain one (a no-break space would look like a space).
+ */
+const ESCAPED_IN_MESSAGES = /^(?:[\u007f-\u009f\p{Cf}\p{Zl}\p{Zp}]|(?! )\p{Zs})$/u;
+
+/** "\u200b" or "\u{e0001}": a code point as a message writes it when it would not show as itself. */
+function escapeCodePoint(character: string): string {
+  const code = character.codePointAt(0)!;
+  return code <= 0xffff ? `\\u${code.toString(16).padStart(4, '0')}` : `\\u{${code.toString(16)}}`;
+}
+
+/**
+ * One code point as a message shows it inside quotes: itself, or an escape when it would not
+ * show (or would break the line): JSON's for quotes, backslashes, C0 controls and lone surrogates
+ * ("\r", "\ud800"), escapeCodePoint's for ESCAPED_IN_MESSAGES.
+ */
+function showCodePoint(character: string): string {
+  return ESCAPED_IN_MESSAGES.test(character) ? escapeCodePoint(character) : JSON.stringify(character).slice(1, -1);
+}
+
 function describeCharacter(character: string): string {
   if (character === '\t') return '"\\t" (a tab; use spaces)';
-  return JSON.stringify(character);
+  const code = character.codePointAt(0)!;
+  // A combining mark on its own would combine with the quote before it.
+  const shown = `"${/^\p{M}$/u.test(character) ? escapeCodePoint(character) : showCodePoint(character)}"`;
+  // Printable ASCII, and the C0 controls JSON escapes readably ("\r", "\u0001"), speak for themselves.
+  if (code < 0x7f) return shown;
+  const named = NAMED_BY_CODE_POINT.find(({ pattern }) => pattern.test(character));
+  return named ? `${shown} (U+${code.toString(16).toUpperCase().padStart(4, '0')}, ${named.what})` : shown;
+}
+
+/**
+ * Some of the input's own text, quoted for a message: invisible characters escaped, and cut after
+ * MAX_QUOTED_CHARACTERS characters of the quotation (escapes counted as written, never a surrogate
+ * pair split), the text's length given when it was cut. The embedding API quotes its options with
+ * it too: they can be just as long.
+ */
+export function quoteText(text: string): string {
+  let shown = '';
+  let cut = false;
+  // Only the start is split into code points (a megabyte string whole would cost more than the
+  // parse): every character shows as at least as many characters as it has UTF-16 units, so this
+  // start always reaches the cut when the text is longer.
+  for (const character of Array.from(text.slice(0, MAX_QUOTED_CHARACTERS + 1))) {
+    const next = showCodePoint(character);
+    if (shown.length + next.length > MAX_QUOTED_CHARACTERS) {
+      cut = true;
+      break;
+    }
+    shown += next;
+  }
+  return cut ? `"${shown}…" (${text.length} characters)` : `"${shown}"`;
 }
 
 /** "levels/level1.txt" → "level1". */
