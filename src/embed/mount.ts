@@ -10,63 +10,233 @@ import type { LevelSource } from '../app/levelLoader';
 import { QUALITY_NAMES, type QualityName } from '../app/quality';
 import { BUNDLED_LEVELS } from '../game/bundledLevels';
 import { BUNDLED_LEVEL_TEXTS } from '../game/bundledLevelTexts';
+import { quoteText } from '../game/level';
+import { UINT32_MAX } from '../lighting/limits';
 import { GhostlightInputError } from '../lighting/validate';
 import type { GhostlightEventMap, GhostlightEventType, GhostlightGame, GhostlightMountOptions } from './api';
 
 const OPTION_NAMES = [
   'level', 'seed', 'quality', 'muted', 'controls', 'maxPixelRatio', 'deterministic', 'fixedStep', 'size', 'skipTitle', 'storage',
 ] as const satisfies readonly (keyof GhostlightMountOptions)[];
+type OptionName = (typeof OPTION_NAMES)[number];
+
+/** The events a game fires, for on() and off() to refuse a misspelt one. */
+const EVENT_TYPES: readonly GhostlightEventType[] = ['score', 'life-lost', 'level-complete', 'game-over', 'error'];
+
+/** Longest level URL: the fetch error names it (twice), so its length bounds the message's. */
+export const MAX_LEVEL_URL_LENGTH = 2048;
+/** Widest and highest fixed drawing buffer, as the renderer's mount takes it. */
+const MAX_SIZE = 8192;
 
 const bundledName = (file: string): string => file.replace(/^levels\/|\.txt$/g, '');
 
+/**
+ * How a message shows a value a page passed: never by calling the page's code (no toString, no
+ * JSON.stringify, which throws on a cycle or a BigInt), never at length (quoteText cuts strings).
+ */
+export function describeValue(value: unknown): string {
+  switch (typeof value) {
+    case 'string':
+      return quoteText(value);
+    case 'number':
+      return Object.is(value, -0) ? '-0' : String(value);
+    case 'bigint': {
+      const digits = value.toString();
+      return digits.length > 24 ? `a BigInt of ${digits.length} digits` : `${digits}n (a BigInt)`;
+    }
+    case 'symbol':
+      return `a symbol (${quoteText(value.description ?? '')})`;
+    case 'function':
+      return 'a function';
+    case 'object':
+      if (value === null) return 'null';
+      try {
+        return Array.isArray(value) ? 'an array' : 'an object';
+      } catch {
+        return 'a revoked Proxy';
+      }
+    default:
+      return String(value); // undefined, booleans
+  }
+}
+
+/** What a page's own code threw, for a message: its name and message, cut short; never rethrown. */
+function describeThrown(error: unknown): string {
+  try {
+    if (error instanceof Error) return `${quoteText(String(error.name)).slice(1, -1)}: ${quoteText(String(error.message))}`;
+  } catch {
+    // A Proxy or a getter that throws again: described as a value instead.
+  }
+  return describeValue(error);
+}
+
 function optionError(field: string, value: unknown, expected: string): GhostlightInputError {
-  const shown = typeof value === 'string' ? JSON.stringify(value) : String(value);
-  return new GhostlightInputError(`mount options: ${field} is ${shown}; expected ${expected}`);
+  return new GhostlightInputError(`mount options: ${field} is ${describeValue(value)}; expected ${expected}`);
+}
+
+/**
+ * Runs code of the page's (a getter, a Proxy trap) that reads `what`; anything it throws becomes a
+ * GhostlightInputError naming what was being read.
+ */
+function readSafely<T>(what: string, read: () => T): T {
+  try {
+    return read();
+  } catch (error) {
+    throw new GhostlightInputError(`mount options: reading ${what} threw (${describeThrown(error)}); expected plain values`);
+  }
+}
+
+/**
+ * An option's value, read once: an own property (enumerable or not). An inherited one is refused,
+ * except from Object.prototype itself, where it is another script's pollution and not this page's
+ * options: it is never read.
+ */
+function ownValue(object: object, name: string, where: string): unknown {
+  const found = readSafely(where, () => {
+    if (Object.prototype.hasOwnProperty.call(object, name)) return { value: (object as Record<string, unknown>)[name] };
+    const inherited = name in object && !Object.prototype.hasOwnProperty.call(Object.prototype, name);
+    return { value: undefined, inherited };
+  });
+  if ('inherited' in found && found.inherited) {
+    throw new GhostlightInputError(`mount options: ${where} is inherited from the object's prototype; expected it as the object's own property`);
+  }
+  return found.value;
+}
+
+/** An object that is not an array; `what` names it if asking throws (a revoked Proxy does). */
+function isObjectNotArray(value: unknown, what: string): value is object {
+  return typeof value === 'object' && value !== null && !readSafely(what, () => Array.isArray(value));
 }
 
 /** The levels an option names, and which of them to start at. */
-export function resolveLevels(level: string | undefined): { levels: LevelSource[]; startLevel: number } {
+export function resolveLevels(
+  level: string | undefined,
+  refuse: (value: unknown, expected: string) => Error = (value, expected) => optionError('level', value, expected),
+): { levels: LevelSource[]; startLevel: number } {
   const bundled = BUNDLED_LEVELS.map(({ file }) => ({ file, text: BUNDLED_LEVEL_TEXTS[file]! }));
   if (level === undefined) return { levels: bundled, startLevel: 0 };
   if (typeof level !== 'string' || level.trim() === '') {
-    throw optionError('level', level, 'a bundled level\'s name (level1, level2, level3), a URL of a level file, or a level\'s text');
+    throw refuse(level, 'a bundled level\'s name (level1, level2, level3), a URL of a level file, or a level\'s text');
   }
   // A level's own text has several lines; a name or a URL has one.
   if (/[\r\n]/.test(level)) return { levels: [{ file: 'inline level', text: level }], startLevel: 0 };
   const index = bundled.findIndex(({ file }) => bundledName(file) === level);
   if (index >= 0) return { levels: bundled, startLevel: index };
   if (/^level\d+$/.test(level)) {
-    throw optionError('level', level, `a bundled level's name: ${bundled.map(({ file }) => bundledName(file)).join(', ')}`);
+    throw refuse(level, `a bundled level's name: ${bundled.map(({ file }) => bundledName(file)).join(', ')}`);
+  }
+  if (level.length > MAX_LEVEL_URL_LENGTH) {
+    throw refuse(level, `a URL of at most ${MAX_LEVEL_URL_LENGTH} characters, or a level's text (which has a line break)`);
   }
   return { levels: [{ file: level, url: level }], startLevel: 0 };
 }
 
+/**
+ * The mount options as checked: a new object holding each option given, read once (a getter or a
+ * Proxy cannot show one value to the check and another to the game), or a GhostlightInputError
+ * naming the first bad option and what it takes. Whatever the page passes (cyclic objects,
+ * BigInts, symbols, Proxies, getters that throw, megabyte strings), nothing else is thrown.
+ */
 export function checkMountOptions(options: unknown): GhostlightMountOptions {
   if (options === undefined) return {};
-  if (!options || typeof options !== 'object' || Array.isArray(options)) {
-    throw new GhostlightInputError(`mount options: is ${JSON.stringify(options)}; expected an object such as { level: 'level1' }`);
+  if (!isObjectNotArray(options, 'the options')) {
+    throw new GhostlightInputError(`mount options: is ${describeValue(options)}; expected an object such as { level: 'level1' }`);
   }
-  const given = options as Record<string, unknown>;
-  for (const key of Object.keys(given)) {
+  const keys = readSafely('the option names', () => Object.keys(options));
+  for (const key of keys) {
     if (!(OPTION_NAMES as readonly string[]).includes(key)) {
-      throw new GhostlightInputError(`mount options: unknown option "${key}"; expected one of ${OPTION_NAMES.join(', ')}`);
+      throw new GhostlightInputError(`mount options: unknown option ${quoteText(key)}; expected one of ${OPTION_NAMES.join(', ')}`);
     }
   }
-  const seed = given.seed;
-  if (seed !== undefined && !(typeof seed === 'number' && Number.isInteger(seed) && seed >= 0 && seed <= 0xffffffff)) {
-    throw optionError('seed', seed, 'a whole number from 0 to 4294967295');
+  const given = {} as Record<OptionName, unknown>;
+  for (const name of OPTION_NAMES) given[name] = ownValue(options, name, name);
+  const checked: GhostlightMountOptions = {};
+
+  const { level, seed, quality, maxPixelRatio, fixedStep, size, storage } = given;
+  if (level !== undefined) {
+    if (typeof level !== 'string') throw optionError('level', level, 'a bundled level\'s name (level1, level2, level3), a URL of a level file, or a level\'s text');
+    checked.level = level;
   }
-  if (given.quality !== undefined && !QUALITY_NAMES.includes(given.quality as QualityName)) {
-    throw optionError('quality', given.quality, `one of ${QUALITY_NAMES.join(', ')}`);
+  if (seed !== undefined) {
+    if (!(typeof seed === 'number' && Number.isInteger(seed) && seed >= 0 && seed <= UINT32_MAX)) throw optionError('seed', seed, `a whole number from 0 to ${UINT32_MAX}`);
+    checked.seed = seed;
+  }
+  if (quality !== undefined) {
+    if (!QUALITY_NAMES.includes(quality as QualityName)) throw optionError('quality', quality, `one of ${QUALITY_NAMES.join(', ')}`);
+    checked.quality = quality as QualityName;
   }
   for (const flag of ['muted', 'controls', 'deterministic', 'skipTitle'] as const) {
-    if (given[flag] !== undefined && typeof given[flag] !== 'boolean') throw optionError(flag, given[flag], 'true or false');
+    const value = given[flag];
+    if (value === undefined) continue;
+    if (typeof value !== 'boolean') throw optionError(flag, value, 'true or false');
+    checked[flag] = value;
   }
-  // fixedStep, size and maxPixelRatio are checked by the renderer's mount, with the same wording.
-  return given as GhostlightMountOptions;
+  // The renderer's mount checks these too, but only after the levels have loaded, and it would
+  // take a string for a number ("2" >= 0.25): here they must be numbers, with its wording.
+  if (maxPixelRatio !== undefined) {
+    if (!(typeof maxPixelRatio === 'number' && maxPixelRatio >= 0.25 && maxPixelRatio <= 8)) throw optionError('maxPixelRatio', maxPixelRatio, 'a number from 0.25 to 8');
+    checked.maxPixelRatio = maxPixelRatio;
+  }
+  if (fixedStep !== undefined) {
+    if (!(typeof fixedStep === 'number' && fixedStep > 0 && fixedStep <= 1)) throw optionError('fixedStep', fixedStep, 'seconds in (0, 1]');
+    checked.fixedStep = fixedStep;
+  }
+  if (size !== undefined) checked.size = checkSize(size);
+  if (storage !== undefined) {
+    const usable = storage === null || (isObjectNotArray(storage, 'storage') && ['getItem', 'setItem'].every((method) => typeof readSafely(`storage.${method}`, () => (storage as Record<string, unknown>)[method]) === 'function'));
+    if (!usable) throw optionError('storage', storage, 'a Storage such as localStorage (getItem and setItem), or null for nowhere');
+    checked.storage = storage as Storage | null;
+  }
+  return checked;
+}
+
+function checkSize(size: unknown): { width: number; height: number } {
+  const expected = `{ width, height } in whole pixels from 1 to ${MAX_SIZE}`;
+  if (!isObjectNotArray(size, 'size')) throw optionError('size', size, expected);
+  for (const key of readSafely('the names in size', () => Object.keys(size))) {
+    if (key !== 'width' && key !== 'height') throw new GhostlightInputError(`mount options: size has unknown key ${quoteText(key)}; expected only width and height`);
+  }
+  const sides = { width: ownValue(size, 'width', 'size.width'), height: ownValue(size, 'height', 'size.height') };
+  for (const side of ['width', 'height'] as const) {
+    const value = sides[side];
+    if (!(typeof value === 'number' && Number.isInteger(value) && value >= 1 && value <= MAX_SIZE)) throw optionError(`size.${side}`, value, `whole pixels from 1 to ${MAX_SIZE}`);
+  }
+  return sides as { width: number; height: number };
 }
 
 type Listener = (detail: never) => void;
+
+function checkListener(call: string, type: unknown, listener: unknown): void {
+  if (!(EVENT_TYPES as readonly unknown[]).includes(type)) {
+    throw new GhostlightInputError(`${call}: event type ${describeValue(type)} is not one a game fires; expected one of ${EVENT_TYPES.join(', ')}`);
+  }
+  if (typeof listener !== 'function') throw new GhostlightInputError(`${call}: listener is ${describeValue(listener)}; expected a function`);
+}
+
+/** "[object Text]", "null": what was passed instead of an element, without calling its code. */
+function describeContainer(container: unknown): string {
+  if (typeof container !== 'object' || container === null) return describeValue(container);
+  try {
+    return Object.prototype.toString.call(container);
+  } catch {
+    return describeValue(container);
+  }
+}
+
+/**
+ * Shows why the game does not run, inside the container and nowhere else. It replaces any panel
+ * there (the game's own for a bad level says the same; an earlier failed mount's is out of date).
+ * The panel covers a positioned container's box; in a static one it would cover the nearest
+ * positioned ancestor, perhaps the whole host page, so there it is laid out in the container's
+ * flow instead, and the container's own style stays as the page set it.
+ */
+function showFailure(container: HTMLElement, error: unknown): HTMLElement {
+  const panel = showErrorPanel(container, error);
+  if (getComputedStyle(container).position === 'static') {
+    Object.assign(panel.style, { position: 'relative', inset: 'auto', minHeight: '100%', boxSizing: 'border-box' });
+  }
+  return panel;
+}
 
 export function mount(container: HTMLElement, options?: GhostlightMountOptions): GhostlightGame {
   const listeners = new Map<GhostlightEventType, Set<Listener>>();
@@ -84,7 +254,7 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
     }
   }
   const fail = (error: unknown): Error => {
-    const failure = error instanceof Error ? error : new Error(String(error));
+    const failure = error instanceof Error ? error : new Error(describeThrown(error));
     emit('error', { error: failure, message: failure.message });
     return failure;
   };
@@ -117,11 +287,13 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
       listeners.clear();
     },
     on(type, listener) {
+      checkListener('on', type, listener);
       if (!listeners.has(type)) listeners.set(type, new Set());
       listeners.get(type)!.add(listener as Listener);
       return () => handle.off(type, listener);
     },
     off(type, listener) {
+      checkListener('off', type, listener);
       listeners.get(type)?.delete(listener as Listener);
     },
     step: (frames) => live('step').step(frames),
@@ -136,7 +308,7 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
     // One turn of the event loop first: listeners added right after mount() hear everything.
     await Promise.resolve();
     if (!(container instanceof HTMLElement)) {
-      throw new GhostlightInputError(`mount: container is ${String(container)}; expected an HTML element to draw into`);
+      throw new GhostlightInputError(`mount: container is ${describeContainer(container)}; expected an HTML element to draw into`);
     }
     const checked = checkMountOptions(options);
     const { levels, startLevel } = resolveLevels(checked.level);
@@ -162,17 +334,17 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
       started.destroy();
       throw new Error('mount: the game was destroyed before it was ready');
     }
+    // A panel an earlier mount into this container left (it failed and was never destroyed) would
+    // cover this game: it is about a game that is not running.
+    container.querySelectorAll(':scope > .ghostlight-error').forEach((stale) => stale.remove());
     game = started;
     if (started.deterministic) started.step(1); // a first frame, so the canvas is never blank
     return handle;
   };
   let panel: HTMLElement | null = null;
   const ready = start().catch((error: unknown) => {
-    // The game shows its own panel for a level that fails; options refused before it get one here.
-    // Either is taken away by destroy(), which leaves the container as it found it.
-    if (container instanceof HTMLElement && !destroyed) {
-      panel = container.querySelector<HTMLElement>('.ghostlight-error') ?? showErrorPanel(container, error);
-    }
+    // This mount's own panel, taken away by destroy(), which leaves the container as it found it.
+    if (container instanceof HTMLElement && !destroyed) panel = showFailure(container, error);
     throw fail(error);
   });
   // Handled here (by `error`), so a page that only listens for events sees no unhandled rejection.

@@ -59,7 +59,7 @@ describe('checkMountOptions', () => {
 
   it.each([
     [null, 'mount options: is null; expected an object such as { level: \'level1\' }'],
-    [[], 'mount options: is []; expected an object such as { level: \'level1\' }'],
+    [[], 'mount options: is an array; expected an object such as { level: \'level1\' }'],
     [{ seed: 'abc' }, 'mount options: seed is "abc"; expected a whole number from 0 to 4294967295'],
     [{ seed: -1 }, 'mount options: seed is -1; expected a whole number from 0 to 4294967295'],
     [{ seed: 1.5 }, 'mount options: seed is 1.5; expected a whole number from 0 to 4294967295'],
