@@ -26,13 +26,20 @@
 // the default they fall back to (the saved setting) is only worked out by mount.
 //
 // A bad attribute fires `error` and is otherwise ignored: the game mounted with the last good
-// attributes goes on (or, if there never were good ones, the element stays empty).
+// attributes goes on (or, if there never were good ones, the element stays empty). A level named
+// or given as its text is judged before the game is replaced (a bad one is a bad attribute); a
+// level URL can be judged only by fetching it, which the new game does, so a URL that fails to
+// load leaves the element with the new game's error panel instead of the old game.
+//
+// Error messages quote at most the start of a value (quoteText): a megabyte attribute is named by
+// its first characters and its length.
 
 import { QUALITY_NAMES, type QualityName } from '../app/quality';
+import { parseLevel, quoteText } from '../game/level';
 import { UINT32_MAX } from '../lighting/limits';
 import { GhostlightInputError } from '../lighting/validate';
 import type { GhostlightEventMap, GhostlightEventType, GhostlightGame, GhostlightMountOptions, GhostlightState } from './api';
-import { mount } from './mount';
+import { mount, resolveLevels } from './mount';
 
 export const DEFAULT_TAG_NAME = 'ghostlight-game';
 
@@ -55,8 +62,12 @@ export const DEFAULT_MIN_HEIGHT = '240px';
 const WHERE = 'ghostlight-game';
 
 function attributeError(name: GameAttributeName, value: string, expected: string): GhostlightInputError {
-  return new GhostlightInputError(`${WHERE}: attribute ${name} is ${JSON.stringify(value)}; expected ${expected}`);
+  // quoteText: a megabyte attribute is named by its start and its length, not echoed whole.
+  return new GhostlightInputError(`${WHERE}: attribute ${name} is ${quoteText(value)}; expected ${expected}`);
 }
+
+/** How a LevelError names a level given as the level attribute's own text. */
+export const LEVEL_ATTRIBUTE_FILE = `${WHERE} attribute level`;
 
 const DECIMAL = /^(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$/;
 const FRACTION = /^(\d+)\/(\d+)$/;
@@ -108,11 +119,17 @@ function parseSize(value: string): { width: number; height: number } {
   return { width, height };
 }
 
-function parseLevel(value: string): string {
+function parseLevelAttribute(value: string): string {
   if (value.trim() === '') {
     throw attributeError('level', value, 'a bundled level\'s name (level1, level2, level3), a URL of a level file, or a level\'s text');
   }
-  // Passed on as written: mount tells a name, a URL and a level's text apart, and reports a bad level.
+  // Whatever can be judged without fetching is judged here, before a running game would be
+  // replaced by one that cannot start: a bundled level's name, a URL's length, and a level's own
+  // text (parsed now, and again by mount: a few milliseconds at most, for at most 64 KiB).
+  resolveLevels(value, (_, expected) => attributeError('level', value, expected));
+  // The same test as resolveLevels': a line break makes it a level's text.
+  if (/[\r\n]/.test(value)) parseLevel(value, LEVEL_ATTRIBUTE_FILE);
+  // Passed on as written: mount tells a name, a URL and a level's text apart.
   return value;
 }
 
@@ -128,7 +145,7 @@ export function parseGameAttributes(attributes: Readonly<Record<string, string |
     return value ?? null;
   };
   const level = get('level');
-  if (level !== null) options.level = parseLevel(level);
+  if (level !== null) options.level = parseLevelAttribute(level);
   const seed = get('seed');
   if (seed !== null) options.seed = parseSeed(seed);
   const quality = get('quality');
