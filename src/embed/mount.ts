@@ -233,7 +233,9 @@ function describeContainer(container: unknown): string {
 function showFailure(container: HTMLElement, error: unknown): HTMLElement {
   const panel = showErrorPanel(container, error);
   if (getComputedStyle(container).position === 'static') {
-    Object.assign(panel.style, { position: 'relative', inset: 'auto', minHeight: '100%', boxSizing: 'border-box' });
+    // Its height is the container's (scrolling inside, as the covering panel does), or its own
+    // content's when the container has no height of its own.
+    Object.assign(panel.style, { position: 'relative', inset: 'auto', height: '100%', boxSizing: 'border-box' });
   }
   return panel;
 }
@@ -242,6 +244,18 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
   const listeners = new Map<GhostlightEventType, Set<Listener>>();
   let game: GameHandle | null = null;
   let destroyed = false;
+  // The game positions a static container while it runs (its canvas, HUD and panels cover it),
+  // and its parts put the position back as they stop, but not quite as found: the renderer's
+  // mount, stopped after the UI, puts back the UI's "relative", and an emptied style leaves
+  // style="" on a container that had no style attribute. Both are undone here, so that a
+  // container is left exactly as it was found (a position the page set meanwhile is left alone).
+  const hadStyleAttribute = container instanceof HTMLElement && container.hasAttribute('style');
+  const positionBefore = container instanceof HTMLElement ? container.style.position : '';
+  const restoreContainerStyle = (): void => {
+    if (!(container instanceof HTMLElement)) return;
+    if (container.style.position === 'relative' && positionBefore !== 'relative') container.style.position = positionBefore;
+    if (!hadStyleAttribute && container.getAttribute('style') === '') container.removeAttribute('style');
+  };
 
   function emit<K extends GhostlightEventType>(type: K, detail: GhostlightEventMap[K]): void {
     for (const listener of [...(listeners.get(type) ?? [])]) {
@@ -284,6 +298,7 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
       game?.destroy();
       game = null;
       panel?.remove();
+      restoreContainerStyle();
       listeners.clear();
     },
     on(type, listener) {
@@ -344,7 +359,10 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
   let panel: HTMLElement | null = null;
   const ready = start().catch((error: unknown) => {
     // This mount's own panel, taken away by destroy(), which leaves the container as it found it.
-    if (container instanceof HTMLElement && !destroyed) panel = showFailure(container, error);
+    if (container instanceof HTMLElement && !destroyed) {
+      restoreContainerStyle();
+      panel = showFailure(container, error);
+    }
     throw fail(error);
   });
   // Handled here (by `error`), so a page that only listens for events sees no unhandled rejection.
