@@ -83,7 +83,7 @@ function outcomeOf(name: GameAttributeName, value: string): Outcome {
   }
 }
 
-describe('parseGameAttributes on any string', () => {
+describe('parseGameAttributes on any string', { timeout: 60_000 }, () => {
   it.each(GAME_ATTRIBUTES.map((name) => [name]))('%s: accepted meaning what the value says, or refused naming the attribute', (name) => {
     fc.assert(
       fc.property(fc.oneof({ weight: 30, arbitrary: anyAttributeValue() }, fc.constantFrom(...HUGE_VALUES)), (value) => {

@@ -124,7 +124,7 @@ function optionObjects(): fc.Arbitrary<Record<string, unknown>> {
   });
 }
 
-describe('checkMountOptions on anything', () => {
+describe('checkMountOptions on anything', { timeout: 60_000 }, () => {
   it('anything at all as the options: accepted exactly as the reference says, or refused clearly', () => {
     fc.assert(
       fc.property(fc.oneof(anyValue(), optionObjects()), (options) => {
@@ -276,7 +276,7 @@ describe('checkMountOptions on anything', () => {
   });
 });
 
-describe('describeValue', () => {
+describe('describeValue', { timeout: 60_000 }, () => {
   it('describes anything without calling its code and without growing with it', () => {
     fc.assert(
       fc.property(anyValue(), (value) => {
@@ -292,7 +292,7 @@ describe('describeValue', () => {
   });
 });
 
-describe('resolveLevels on any string', () => {
+describe('resolveLevels on any string', { timeout: 60_000 }, () => {
   it('is the bundled levels, an inline level, a URL of bounded length, or a short clear refusal', () => {
     const level = fc.oneof(
       fc.string({ unit: 'binary', maxLength: 100 }),
