@@ -249,10 +249,12 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
   // mount, stopped after the UI, puts back the UI's "relative", and an emptied style leaves
   // style="" on a container that had no style attribute. Both are undone here, so that a
   // container is left exactly as it was found (a position the page set meanwhile is left alone).
-  const hadStyleAttribute = container instanceof HTMLElement && container.hasAttribute('style');
-  const positionBefore = container instanceof HTMLElement ? container.style.position : '';
+  // (No HTMLElement at all outside a browser: mount() still returns, and `ready` says why.)
+  const isElement = typeof HTMLElement !== 'undefined' && container instanceof HTMLElement;
+  const hadStyleAttribute = isElement && container.hasAttribute('style');
+  const positionBefore = isElement ? container.style.position : '';
   const restoreContainerStyle = (): void => {
-    if (!(container instanceof HTMLElement)) return;
+    if (!isElement) return;
     if (container.style.position === 'relative' && positionBefore !== 'relative') container.style.position = positionBefore;
     if (!hadStyleAttribute && container.getAttribute('style') === '') container.removeAttribute('style');
   };
@@ -322,7 +324,7 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
   const start = async (): Promise<GhostlightGame> => {
     // One turn of the event loop first: listeners added right after mount() hear everything.
     await Promise.resolve();
-    if (!(container instanceof HTMLElement)) {
+    if (!isElement) {
       throw new GhostlightInputError(`mount: container is ${describeContainer(container)}; expected an HTML element to draw into`);
     }
     const checked = checkMountOptions(options);
@@ -359,7 +361,7 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
   let panel: HTMLElement | null = null;
   const ready = start().catch((error: unknown) => {
     // This mount's own panel, taken away by destroy(), which leaves the container as it found it.
-    if (container instanceof HTMLElement && !destroyed) {
+    if (isElement && !destroyed) {
       restoreContainerStyle();
       panel = showFailure(container, error);
     }

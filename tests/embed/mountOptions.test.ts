@@ -6,7 +6,8 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { BUNDLED_LEVELS } from '../../src/game/bundledLevels';
 import { BUNDLED_LEVEL_TEXTS } from '../../src/game/bundledLevelTexts';
-import { checkMountOptions, resolveLevels } from '../../src/embed/mount';
+import { checkMountOptions, mount, resolveLevels } from '../../src/embed/mount';
+import { GhostlightInputError } from '../../src/lighting/validate';
 
 describe('BUNDLED_LEVEL_TEXTS', () => {
   it('holds exactly the bundled level files, as they are on disk', () => {
@@ -70,5 +71,37 @@ describe('checkMountOptions', () => {
     [{ levels: ['a'] }, 'mount options: unknown option "levels"; expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, storage'],
   ])('refuses %j', (options, message) => {
     expect(() => checkMountOptions(options)).toThrow(message);
+  });
+});
+
+describe('mount() given no element (here in Node, where there is no DOM at all)', () => {
+  it('returns a handle, then rejects ready and fires error naming what it got; it never throws at the page', async () => {
+    for (const [container, shown] of [
+      [{}, '[object Object]'],
+      [null, 'null'],
+      ['#game', '"#game"'],
+      [Object.create(null), '[object Object]'],
+    ] as const) {
+      const game = mount(container as unknown as HTMLElement, { seed: 1 });
+      const events: string[] = [];
+      game.on('error', ({ message }) => events.push(message));
+      const message = `mount: container is ${shown}; expected an HTML element to draw into`;
+      await expect(game.ready).rejects.toThrow(new GhostlightInputError(message));
+      expect(events).toEqual([message]);
+      game.destroy();
+    }
+  });
+
+  it('on() and off() refuse an event a game does not fire, or a listener that is not a function', async () => {
+    const game = mount({} as HTMLElement);
+    await game.ready.catch(() => {});
+    const types = 'expected one of score, life-lost, level-complete, game-over, error';
+    expect(() => game.on('scroe' as 'score', () => {})).toThrow(new GhostlightInputError(`on: event type "scroe" is not one a game fires; ${types}`));
+    expect(() => game.off(42 as unknown as 'score', () => {})).toThrow(new GhostlightInputError(`off: event type 42 is not one a game fires; ${types}`));
+    expect(() => game.on('score', undefined as unknown as () => void)).toThrow(new GhostlightInputError('on: listener is undefined; expected a function'));
+    expect(() => game.on('score', {} as unknown as () => void)).toThrow(new GhostlightInputError('on: listener is an object; expected a function'));
+    const off = game.on('score', () => {});
+    expect(typeof off).toBe('function');
+    off();
   });
 });
