@@ -39,7 +39,7 @@ import { parseLevel, quoteText } from '../game/level';
 import { UINT32_MAX } from '../lighting/limits';
 import { GhostlightInputError } from '../lighting/validate';
 import type { GhostlightEventMap, GhostlightEventType, GhostlightGame, GhostlightMountOptions, GhostlightState } from './api';
-import { mount, resolveLevels } from './mount';
+import { EVENT_TYPES, mount, resolveLevels } from './mount';
 
 export const DEFAULT_TAG_NAME = 'ghostlight-game';
 
@@ -50,11 +50,6 @@ export const GAME_ATTRIBUTES = [
 
 export type GameAttributeName = (typeof GAME_ATTRIBUTES)[number];
 
-/** Every event the game fires, re-dispatched on the element; `satisfies` plus the check below keep it complete. */
-const GAME_EVENTS = ['score', 'life-lost', 'level-complete', 'game-over', 'context-lost', 'context-restored', 'error'] as const satisfies readonly GhostlightEventType[];
-type MissingEvents = Exclude<GhostlightEventType, (typeof GAME_EVENTS)[number]>;
-const allEventsForwarded: MissingEvents extends never ? true : never = true;
-void allEventsForwarded;
 
 /** The min-height given to an element that has no height of its own (and no `size`). */
 export const DEFAULT_MIN_HEIGHT = '240px';
@@ -445,7 +440,7 @@ export class GhostlightGameElement extends ElementBase {
     this.#game = game;
     this.#ready = false;
     // mount() returns before it fires anything, so these hear every event of this game.
-    this.#unsubscribe = GAME_EVENTS.map((type) =>
+    this.#unsubscribe = EVENT_TYPES.map((type) =>
       game.on(type, (detail: GhostlightEventMap[typeof type]) => {
         if (this.#game === game) this.#dispatch(type, detail);
       }),

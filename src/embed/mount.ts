@@ -20,8 +20,16 @@ const OPTION_NAMES = [
 ] as const satisfies readonly (keyof GhostlightMountOptions)[];
 type OptionName = (typeof OPTION_NAMES)[number];
 
-/** The events a game fires, for on() and off() to refuse a misspelt one. */
-const EVENT_TYPES: readonly GhostlightEventType[] = ['score', 'life-lost', 'level-complete', 'game-over', 'error'];
+/**
+ * Every event a game fires: for on() and off() to refuse a misspelt one, and for the element to
+ * re-dispatch. `satisfies` plus the check below keep it complete as events are added to the API.
+ */
+export const EVENT_TYPES = [
+  'score', 'life-lost', 'level-complete', 'game-over', 'context-lost', 'context-restored', 'error',
+] as const satisfies readonly GhostlightEventType[];
+type MissingEvents = Exclude<GhostlightEventType, (typeof EVENT_TYPES)[number]>;
+const everyEventListed: MissingEvents extends never ? true : never = true;
+void everyEventListed;
 
 /** Longest level URL: the fetch error names it (twice), so its length bounds the message's. */
 export const MAX_LEVEL_URL_LENGTH = 2048;
