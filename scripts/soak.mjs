@@ -48,13 +48,21 @@ try {
 
 const { module: soak } = await runnerImport(fileURLToPath(new URL('../tests/support/soak.ts', import.meta.url)));
 console.log(`soak: ${options.steps} steps after ${options['warm-up']} of warm-up, seed ${options.seed}, a sample every ${options['sample-every']} steps`);
-const report = await soak.runSoak({
-  steps: options.steps,
-  warmUpSteps: options['warm-up'],
-  seed: options.seed,
-  sampleEvery: options['sample-every'],
-  onSample: (sample) => console.log(soak.formatSoakSample(sample)),
-});
+let report;
+try {
+  report = await soak.runSoak({
+    steps: options.steps,
+    warmUpSteps: options['warm-up'],
+    seed: options.seed,
+    sampleEvery: options['sample-every'],
+    onSample: (sample) => console.log(soak.formatSoakSample(sample)),
+  });
+} catch (error) {
+  // A refused option is the caller's to fix: its message says what and what is expected.
+  if (error?.name !== 'GhostlightInputError') throw error;
+  console.error(error.message);
+  process.exit(2);
+}
 console.log(soak.formatSoakReport(report));
 const problems = soak.soakProblems(report);
 if (problems.length > 0) {
