@@ -3,7 +3,7 @@
 // itself plays inside the world (game/ and the Maze systems); this file decides which screen is
 // up, when the world runs, and what the page shows and plays about it.
 
-import { redraw, runFrame } from '../ecs/pipeline';
+import { redraw, runFrame, SIMULATION } from '../ecs/pipeline';
 import { pressAction, releaseAction, type Action } from '../ecs/input';
 import type { GhostlightEventMap, GhostlightEventType } from '../embed/api';
 import { captureFrame } from './capture';
@@ -20,7 +20,7 @@ import { mountGhostlight, type GhostlightInstance, type GhostlightOptions } from
 import { QUALITY_PRESETS, type QualityName } from './quality';
 import { browserStorage, checkSettings, loadSettings, saveSettings, type Settings } from './settings';
 import { attachTouchControls, type TouchpadMode } from './touch';
-import { startFrameLoop } from './frameLoop';
+import { drawSteppedWorld, startFrameLoop } from './frameLoop';
 import { showErrorPanel } from './errorPanel';
 import { GhostlightInputError } from '../lighting/validate';
 
@@ -258,13 +258,23 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   }
 
   const hud: HudValues = { score: 0, lives: 0, level: 0, levelCount: levels.length, levelName: '', pelletsLeft: 0 };
-  function frame(delta: number): void {
+  /** One fixed step of the game: the world runs in play and under the level-complete banner. */
+  function simulate(delta: number): void {
     devices.gamepad.poll();
     const world = instance.world;
     if (screen === null || screen.kind === 'levelComplete') {
-      runFrame(world, delta);
+      runFrame(world, delta, SIMULATION);
       playEvents();
       afterFrame(delta);
+    } else {
+      world.input.pressed.clear();
+    }
+  }
+  /** Once per animation frame, after its steps: the world as they left it, and the HUD. */
+  function draw(): void {
+    const world = instance.world;
+    if (screen === null || screen.kind === 'levelComplete') {
+      drawSteppedWorld(world);
     } else {
       // Behind a menu the world stands still; it is drawn again only when the picture could have
       // changed (a new screen, a resize, another quality), not every frame.
@@ -273,7 +283,6 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
         redraw(world);
         drawnSize = size;
       }
-      world.input.pressed.clear();
     }
     const current = maze();
     // One object, refilled each frame; the HUD writes to the page only what changed.
@@ -283,6 +292,11 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     hud.levelName = current.level.name;
     hud.pelletsLeft = current.pelletsLeft;
     ui.setHud(hud);
+  }
+  /** A deterministic frame: one step, drawn. */
+  function frame(delta: number): void {
+    simulate(delta);
+    draw();
   }
 
   const onKeyDown = (event: Event): void => {
@@ -423,6 +437,6 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   };
 
   show(options.skipTitle ? null : titleScreen());
-  if (!deterministic) stopLoop = startFrameLoop(frame, onFrameError);
+  if (!deterministic) stopLoop = startFrameLoop({ step: simulate, draw }, onFrameError, { step: options.fixedStep ?? DEFAULT_FIXED_STEP });
   return handle;
 }

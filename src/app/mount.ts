@@ -5,7 +5,7 @@
 import { attachKeyboard } from './keyboard';
 import { applyCanvasSize, watchContainerSize, type CanvasSizing } from './canvasSize';
 import { showErrorPanel } from './errorPanel';
-import { startFrameLoop } from './frameLoop';
+import { startFrameLoop, worldLoopCallbacks } from './frameLoop';
 import { createInstruments, type Instruments } from './instruments';
 import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from './quality';
 import { runFrame } from '../ecs/pipeline';
@@ -226,7 +226,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     start() {
       refuseIfDestroyed('start');
       if (deterministic) throw new Error('start: deterministic mode advances only by step(n)');
-      if (!stopLoop) stopLoop = startFrameLoop((delta) => runFrame(world, delta), onFrameError);
+      if (!stopLoop) stopLoop = startFrameLoop(worldLoopCallbacks(() => world), onFrameError, { step: fixedStep });
     },
     stop() {
       stopLoop?.();
