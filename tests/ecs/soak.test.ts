@@ -12,8 +12,8 @@ import { formatSoakReport, runSoak, soakProblems, SOAK_BUFFER_GROWTH_LIMIT, SOAK
 
 /**
  * V8 is still compiling and optimising the systems for the first tens of thousands of steps, and
- * what it adds shows as heap growth (about 1.1 MB over the first 100,000 steps when measured from a
- * cold start, measured); a warm-up as long as the frame-allocation test's takes most of that away.
+ * what it adds shows as heap growth (1.1 to 1.3 MB over the first 100,000 steps measured from a
+ * cold start); a warm-up as long as the frame-allocation test's takes most of that away.
  */
 const WARM_UP_STEPS = 20_000;
 const SHORT_STEPS = 20_000;

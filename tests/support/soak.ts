@@ -33,7 +33,7 @@ export const SOAK_STEP = 1 / 60;
  * How much the heap after full collections may grow between the start and the end of a soak run,
  * in bytes. Without a leak it still moves: V8 goes on compiling, optimising and flushing code, and
  * keeps caches of its own, so that runs measured from 130 to 330 KB of growth over 20,000 steps
- * after the warm-up and -270 to -230 KB over 200,000. What the bound is there to catch is a level's
+ * after the warm-up and -280 to -230 KB over 200,000. What the bound is there to catch is a level's
  * world kept alive after the next one replaced it: a level-1 world holds about 0.5 MB of heap, a
  * level-3 world about 0.95 MB (measured by holding twenty of each), and the short run starts about
  * seven levels, the long one over fifty. In the long run it also catches the smallest steady leak,
