@@ -68,3 +68,33 @@ test('a NaN written into the pillar and the lamp isolates those two: the rest of
   expect(warnings.filter((text) => text.includes('is isolated'))).toHaveLength(2);
   await ghostlight.expectClean();
 });
+
+test('an embedder hears of an isolated entity once, as an entity-isolated event, and the game plays on', async ({ page }) => {
+  await page.goto('/e2e/pages/embed.html');
+  await page.waitForFunction(() => document.body.dataset.embed === 'loaded');
+  const result = await page.evaluate(async () => {
+    const level = ['player-speed: 8', 'ghost-speed: 1', '---', '###########', '#...P    G#', '###########'].join('\n');
+    const events: { type: string; detail: unknown }[] = [];
+    const game = await window.GhostlightGameLayer!.mountGame(document.getElementById('one')!, {
+      deterministic: true, skipTitle: true, size: { width: 96, height: 64 }, storage: null,
+      levels: [{ file: 'inline level', text: level }],
+      onEvent: (type, detail) => events.push({ type, detail }),
+    });
+    game.step(2);
+    const world = game.instance.world;
+    const pellet = world.queries.litDrawables().find((eid) => world.components.Name[eid]?.startsWith('pickup-'))!;
+    world.components.Transformation.position[pellet]![1] = Number.NaN;
+    game.step(5);
+    world.components.Transformation.position[pellet]![1] = Number.NaN;
+    game.step(5);
+    const state = game.state();
+    game.destroy();
+    return { events: events.filter((event) => event.type === 'entity-isolated'), pellet: world.components.Name[pellet], phase: state.phase, frame: world.time.frame };
+  });
+  expect(result.events).toEqual([{
+    type: 'entity-isolated',
+    detail: { name: result.pellet, component: 'Transformation', field: 'position[1]', frame: expect.any(Number), message: expect.stringContaining('is isolated') },
+  }]);
+  expect(result.phase).toBe('playing');
+  expect(result.frame).toBeGreaterThanOrEqual(12);
+});

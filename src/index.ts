@@ -5,6 +5,7 @@ export type { Instruments, PixelReadback, SurfaceProbeReadback, ShadingInputsRea
 export { createGhostlightWorld, type GhostlightWorld } from './ecs/world';
 export { PIPELINE, SIMULATION, DRAW, runFrame, redraw } from './ecs/pipeline';
 export * from './ecs/entities';
+export type { IsolationReport } from './ecs/isolation';
 export type { SceneDescription, EntityDescription, CameraDescription } from './scene/description';
 export { spawnScene } from './scene/spawn';
 export { roomScene, PLAYER_LIGHT } from './scene/room';

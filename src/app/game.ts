@@ -142,6 +142,8 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
       onError: (error) => options.onError?.(asError(error)),
       onContextLost: () => onContextLost(),
       onContextRestored: () => onContextRestored(),
+      onIsolated: ({ name, entity, component, field, frame, message }) =>
+        options.onEvent?.('entity-isolated', { name: name ?? `entity ${entity}`, component, field, frame, message }),
       quality: QUALITY_PRESETS[settings.quality],
       scene: mazeScene(first),
       setupWorld: (world, names) => attachMaze(world, names, first, progress0),

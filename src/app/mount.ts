@@ -10,6 +10,7 @@ import { createInstruments, type Instruments } from './instruments';
 import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from './quality';
 import { runFrame } from '../ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
+import { warnIsolated, type IsolationReport } from '../ecs/isolation';
 import { GhostlightInputError } from '../lighting/validate';
 import { createRenderer, destroyRenderer, useLitVariant, useSceneFeatures, type Renderer } from '../render/renderer';
 import { sceneFeatureSets } from '../render/sceneFeatures';
@@ -53,6 +54,11 @@ export interface GhostlightOptions {
   onContextLost?: () => void;
   /** Called once every GL resource has been rebuilt in the restored context, before the next frame. */
   onContextRestored?: () => void;
+  /**
+   * Told of each entity isolated for a bad value at run time (ecs/isolation.ts), once, inside the
+   * frame, after the console warning every world gives; in every world this instance builds.
+   */
+  onIsolated?: (report: IsolationReport) => void;
 }
 
 /** Adds to a freshly spawned world; `names` maps each scene entity's name to its entity id. */
@@ -110,7 +116,7 @@ function checkOptions(options: GhostlightOptions): void {
   for (const flag of ['deterministic', 'antialias', 'keyboard'] as const) {
     if (options[flag] !== undefined && typeof options[flag] !== 'boolean') fail(flag, `is ${JSON.stringify(options[flag])}; expected true or false`);
   }
-  for (const hook of ['onError', 'setupWorld', 'onContextLost', 'onContextRestored'] as const) {
+  for (const hook of ['onError', 'setupWorld', 'onContextLost', 'onContextRestored', 'onIsolated'] as const) {
     if (options[hook] !== undefined && typeof options[hook] !== 'function') fail(hook, 'is not a function');
   }
   if (options.quality !== undefined) checkRenderQuality('mountGhostlight options', options.quality);
@@ -175,6 +181,13 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
 
   const buildWorld = (scene: SceneDescription, setup = options.setupWorld): GhostlightWorld => {
     const next = createGhostlightWorld({ seed });
+    const toldOfIsolation = options.onIsolated;
+    if (toldOfIsolation) {
+      next.onIsolated = (report) => {
+        warnIsolated(report);
+        toldOfIsolation(report);
+      };
+    }
     // Tessellation is geometry, built as the scene spawns: a new quality's takes effect with the next scene.
     next.sphereDetail = TESSELLATIONS[quality.tessellation];
     const names = spawnScene(next, scene);

@@ -17,6 +17,11 @@ export interface GhostlightEventMap {
   'context-lost': Record<string, never>;
   /** The context is back and every GL resource rebuilt; the game shows its pause screen. */
   'context-restored': Record<string, never>;
+  /**
+   * A value went bad while the game ran (NaN, Infinity, out of its limits): that one entity is no
+   * longer drawn, lit or simulated, and the game goes on. Once per entity; a console warning too.
+   */
+  'entity-isolated': { name: string; component: string; field: string; frame: number; message: string };
   /** Mounting failed (bad options, a bad level) or a frame failed; the host page goes on. */
   error: { error: Error; message: string };
 }

@@ -25,7 +25,7 @@ type OptionName = (typeof OPTION_NAMES)[number];
  * re-dispatch. `satisfies` plus the check below keep it complete as events are added to the API.
  */
 export const EVENT_TYPES = [
-  'score', 'life-lost', 'level-complete', 'game-over', 'context-lost', 'context-restored', 'error',
+  'score', 'life-lost', 'level-complete', 'game-over', 'context-lost', 'context-restored', 'entity-isolated', 'error',
 ] as const satisfies readonly GhostlightEventType[];
 type MissingEvents = Exclude<GhostlightEventType, (typeof EVENT_TYPES)[number]>;
 const everyEventListed: MissingEvents extends never ? true : never = true;

@@ -95,7 +95,7 @@ describe('mount() given no element (here in Node, where there is no DOM at all)'
   it('on() and off() refuse an event a game does not fire, or a listener that is not a function', async () => {
     const game = mount({} as HTMLElement);
     await game.ready.catch(() => {});
-    const types = 'expected one of score, life-lost, level-complete, game-over, context-lost, context-restored, error';
+    const types = 'expected one of score, life-lost, level-complete, game-over, context-lost, context-restored, entity-isolated, error';
     expect(() => game.on('scroe' as 'score', () => {})).toThrow(new GhostlightInputError(`on: event type "scroe" is not one a game fires; ${types}`));
     expect(() => game.off(42 as unknown as 'score', () => {})).toThrow(new GhostlightInputError(`off: event type 42 is not one a game fires; ${types}`));
     expect(() => game.on('score', undefined as unknown as () => void)).toThrow(new GhostlightInputError('on: listener is undefined; expected a function'));
