@@ -121,7 +121,8 @@ test.beforeEach(async ({ page }) => {
 });
 
 test('50 mount/destroy cycles leave no context, listener, GL object, frame or observer behind', async ({ page }) => {
-  // About 1.5 s a cycle here when the machine is idle, 2.8 s at a load average of 10: room for both.
+  // The whole test took 1.4 and 1.9 min on a quieter machine; at a load average of 10 a cycle took
+  // 2.8 s (2.3 min for 50), past the default 2 min.
   test.setTimeout(300_000);
   await page.goto('/e2e/pages/embed.html');
   await page.waitForFunction(() => document.body.dataset.embed === 'loaded');
