@@ -135,3 +135,38 @@ test('the bare engine shows a notice while its context is lost, and draws again 
   expect(await read()).toEqual(before);
   expect(problems).toEqual([]);
 });
+
+test('the real-time loop stands still while the context is lost and runs again when it is back', async ({ page }) => {
+  await page.goto('/?scene=room&size=96x64');
+  await page.waitForFunction(() => document.body.dataset.ghostlight === 'ready');
+  const frame = () => page.evaluate(() => window.ghostlight!.world.time.frame);
+  // Whether the world's clock moves over 20 animation frames (counted by a chain of the test's
+  // own: headless Chromium here stops delivering frames to a page that merely waits).
+  const advances = async (): Promise<boolean> => {
+    const before = await frame();
+    await page.evaluate(() => new Promise<void>((done) => {
+      let frames = 0;
+      const next = (): void => {
+        if (++frames >= 20) done();
+        else requestAnimationFrame(next);
+      };
+      requestAnimationFrame(next);
+    }));
+    return (await frame()) > before;
+  };
+  expect(await advances()).toBe(true);
+  await page.evaluate(() => {
+    const ext = window.ghostlight!.canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+    Object.assign(window, { loseContext: ext, restored: false });
+    window.ghostlight!.canvas.addEventListener('webglcontextrestored', () => Object.assign(window, { restored: true }));
+    ext.loseContext();
+  });
+  await expect(page.locator('.ghostlight-notice')).toBeVisible();
+  expect(await advances()).toBe(false);
+  // A start() asked for meanwhile waits for the context too.
+  await page.evaluate(() => window.ghostlight!.start());
+  expect(await advances()).toBe(false);
+  await page.evaluate(() => (window as unknown as ContextWindow).loseContext.restoreContext());
+  await page.waitForFunction(() => (window as unknown as { restored: boolean }).restored);
+  expect(await advances()).toBe(true);
+});

@@ -71,7 +71,7 @@ export interface GhostlightInstance {
   readonly deterministic: boolean;
   /** Advances `frames` fixed steps and draws each (deterministic mode, or while stopped). */
   step(frames?: number): void;
-  /** Starts the real-time loop (play mode). */
+  /** Starts the real-time loop (play mode); while the WebGL context is lost, as soon as it is back. */
   start(): void;
   stop(): void;
   /**
@@ -284,11 +284,17 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     start() {
       refuseIfDestroyed('start');
       if (deterministic) throw new Error('start: deterministic mode advances only by step(n)');
+      // Paused while the context is lost: the loop starts when it is back.
+      if (contextLost) {
+        resumeLoopOnRestore = true;
+        return;
+      }
       if (!stopLoop) stopLoop = startFrameLoop(worldLoopCallbacks(() => world), onFrameError, { step: fixedStep });
     },
     stop() {
       stopLoop?.();
       stopLoop = null;
+      resumeLoopOnRestore = false;
     },
     loadScene(scene, setup) {
       refuseIfDestroyed('loadScene');
