@@ -4,6 +4,7 @@
 // functions are wrapped before anything loads, to count what is taken and what is given back.
 
 import { expect, test } from '@playwright/test';
+import { countGlObjects } from './support/glObjectCounts';
 
 interface Counts {
   contexts: number;
@@ -20,6 +21,8 @@ declare global {
 }
 
 test.beforeEach(async ({ page }) => {
+  // GL objects: created minus deleted, over every kind (e2e/support/glObjectCounts.ts).
+  await countGlObjects(page);
   await page.addInitScript(() => {
     // Listeners: keyed by target, type, function and capture, as the browser keys them.
     const live = new Map<EventTarget, Set<string>>();
@@ -59,23 +62,6 @@ test.beforeEach(async ({ page }) => {
       return context;
     } as typeof getContext;
 
-    // GL objects: created minus deleted, over every kind the renderer makes.
-    let glObjects = 0;
-    const proto = WebGL2RenderingContext.prototype as unknown as Record<string, (...args: unknown[]) => unknown>;
-    for (const kind of ['Buffer', 'VertexArray', 'Program', 'Shader', 'Texture', 'Framebuffer', 'Renderbuffer']) {
-      const create = proto[`create${kind}`]!;
-      const destroy = proto[`delete${kind}`]!;
-      proto[`create${kind}`] = function (this: unknown, ...args: unknown[]) {
-        const made = create.apply(this, args);
-        if (made) glObjects++;
-        return made;
-      };
-      proto[`delete${kind}`] = function (this: unknown, ...args: unknown[]) {
-        if (args[0]) glObjects--;
-        return destroy.apply(this, args);
-      };
-    }
-
     // Animation frames asked for and not yet run or cancelled.
     const pending = new Set<number>();
     const request = window.requestAnimationFrame.bind(window);
@@ -113,7 +99,7 @@ test.beforeEach(async ({ page }) => {
     window.ghostlightCounts = () => ({
       contexts,
       listeners: [...live.values()].reduce((sum, set) => sum + set.size, 0),
-      glObjects,
+      glObjects: Object.values(window.liveGlObjects!()).reduce((sum, count) => sum + count, 0),
       animationFrames: pending.size,
       observers,
     });

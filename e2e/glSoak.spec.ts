@@ -9,42 +9,13 @@
 
 import { expect, test, type Page } from '@playwright/test';
 import { openGame } from './support/gamePage';
+import { countGlObjects } from './support/glObjectCounts';
 import { heapSummary, largestGrowth, type HeapSummary } from './support/heapSnapshot';
 
 const FRAMES = Number(process.env.GHOSTLIGHT_GL_SOAK_FRAMES ?? 1200);
 if (!(Number.isInteger(FRAMES) && FRAMES >= 600)) throw new Error(`GHOSTLIGHT_GL_SOAK_FRAMES is ${process.env.GHOSTLIGHT_GL_SOAK_FRAMES}; expected a whole number of frames >= 600`);
 /** Frames between restarts: long enough to finish both tiny levels (and lose some lives). */
 const CYCLE = 300;
-const GL_KINDS = ['Buffer', 'VertexArray', 'Program', 'Shader', 'Texture', 'Framebuffer', 'Renderbuffer', 'Query', 'Sampler'] as const;
-
-declare global {
-  interface Window {
-    liveGlObjects?: () => Record<string, number>;
-  }
-}
-
-async function countGlObjects(page: Page): Promise<void> {
-  await page.addInitScript((kinds) => {
-    const live: Record<string, number> = {};
-    const proto = WebGL2RenderingContext.prototype as unknown as Record<string, (...args: unknown[]) => unknown>;
-    for (const kind of kinds) {
-      live[kind] = 0;
-      const create = proto[`create${kind}`]!;
-      const destroy = proto[`delete${kind}`]!;
-      proto[`create${kind}`] = function (this: unknown, ...args: unknown[]) {
-        const made = create.apply(this, args);
-        if (made) live[kind]!++;
-        return made;
-      };
-      proto[`delete${kind}`] = function (this: unknown, ...args: unknown[]) {
-        if (args[0]) live[kind]!--;
-        return destroy.apply(this, args);
-      };
-    }
-    window.liveGlObjects = () => ({ ...live });
-  }, GL_KINDS);
-}
-
 interface Checkpoint {
   frame: number;
   gl: Record<string, number>;
@@ -131,7 +102,8 @@ test(`${FRAMES} frames of play through level changes and restarts leave the GL o
   }
   // What the page keeps, V8's own aside: within 32 KB from the second restart to the last (one
   // scene kept a cycle, entities, meshes and all, is far more). V8's code and caches grow for a
-  // while as it re-optimises, then stop (about 450 KB over 32 cycles, most in the first ten).
+  // while as it re-optimises, then stop (520 to 535 KB over 32 cycles in two 10,000-frame runs,
+  // two thirds of it in the first ten).
   expect(objectGrowth, largestGrowth(warmHeap!, lastHeap)).toBeLessThan(32 * 1024);
   await game.expectClean();
 });

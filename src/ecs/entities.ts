@@ -8,6 +8,7 @@ import {
   checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkPositive, checkPositiveVec3, checkScale, checkShininess, checkVec3,
   describeEntity, describeValue, GhostlightInputError,
 } from '../lighting/validate';
+import { MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES } from '../lighting/limits';
 import type { Vec3 } from '../lighting/model';
 import type { GhostlightWorld } from './world';
 
@@ -218,7 +219,9 @@ export function setCamera(world: GhostlightWorld, eid: number, values: CameraVal
   const at = where(world, eid, 'Camera');
   checkValues(at, values);
   const fovY = checkGpuNumber(at, 'fovY', values.fovY ?? 60);
-  if (!(fovY >= 1 && fovY <= 179)) throw new GhostlightInputError(`${at}: fovY is ${fovY}; expected degrees from 1 to 179`, 'fovY', fovY);
+  if (!(fovY >= MIN_FOV_Y_DEGREES && fovY <= MAX_FOV_Y_DEGREES)) {
+    throw new GhostlightInputError(`${at}: fovY is ${fovY}; expected degrees from ${MIN_FOV_Y_DEGREES} to ${MAX_FOV_Y_DEGREES}`, 'fovY', fovY);
+  }
   const near = checkPositive(at, 'near', values.near ?? 0.05);
   const far = checkPositive(at, 'far', values.far ?? 200);
   if (!(far > near)) throw new GhostlightInputError(`${at}: far is ${far}; expected more than near (${near})`, 'far', far);

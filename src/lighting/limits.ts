@@ -47,3 +47,7 @@ export const MAX_COORDINATE = 1e20;
 /** Scale per axis, so that the normal matrix (the inverse scale) stays well inside float32. */
 export const MIN_SCALE = 1e-6;
 export const MAX_SCALE = 1e6;
+
+/** A camera's vertical field of view, in degrees: past these the projection degenerates. */
+export const MIN_FOV_Y_DEGREES = 1;
+export const MAX_FOV_Y_DEGREES = 179;

@@ -8,7 +8,7 @@
 // whose target was isolated holds still rather than follow it out of the world.
 
 import { mat4, vec3 } from 'gl-matrix';
-import { FLOAT32_MAX } from '../../lighting/limits';
+import { FLOAT32_MAX, MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES } from '../../lighting/limits';
 import { checkPosition, checkPositive, GhostlightInputError, isPositionSafe } from '../../lighting/validate';
 import { axis } from '../input';
 import { isIsolated, isolate } from '../isolation';
@@ -22,9 +22,9 @@ const nextView = mat4.create();
 const nextProjection = mat4.create();
 const nextViewProjection = mat4.create();
 
-/** The setter's limits on fovY (1° to 179°), in the radians the component holds. */
-const MIN_FOV_Y = Math.PI / 180;
-const MAX_FOV_Y = (179 * Math.PI) / 180;
+/** The setter's limits on fovY, in the radians the component holds. */
+const MIN_FOV_Y = (MIN_FOV_Y_DEGREES * Math.PI) / 180;
+const MAX_FOV_Y = (MAX_FOV_Y_DEGREES * Math.PI) / 180;
 
 export function cameraSystem(world: GhostlightWorld): void {
   const { components: c, cameras, view, input } = world;
@@ -143,7 +143,7 @@ function isolatedForSettings(world: GhostlightWorld, active: number): boolean {
 }
 
 function fovYRule(where: string, field: string, value: unknown): never {
-  throw new GhostlightInputError(`${where}: ${field} is ${String(value)} radians; expected 1° to 179° (${MIN_FOV_Y} to ${MAX_FOV_Y} radians)`, field, value);
+  throw new GhostlightInputError(`${where}: ${field} is ${String(value)} radians; expected ${MIN_FOV_Y_DEGREES}° to ${MAX_FOV_Y_DEGREES}° (${MIN_FOV_Y} to ${MAX_FOV_Y} radians)`, field, value);
 }
 
 function farRule(where: string, field: string, value: unknown): never {
