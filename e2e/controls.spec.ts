@@ -24,7 +24,7 @@ test('arrows and WASD move the player, its light with it, and the camera follows
   await page.keyboard.up('ArrowUp');
   const forward = await playerState(page);
   expect(forward.position[2]!, 'forward is toward -z for the follow camera at yaw 0').toBeLessThan(start.position[2]! - 0.5);
-  expect(forward.light, 'the seed: the player carries its light').toEqual(forward.position.map(Math.fround));
+  expect(forward.light, 'the seed: the player carries its light (both float64)').toEqual(forward.position);
   expect(forward.camera[2]!).toBeLessThan(start.camera[2]!);
 
   await page.keyboard.down('KeyD');

@@ -4,7 +4,7 @@
 
 import { expect, test } from '@playwright/test';
 import type { Vec3 } from '../src/lighting/model';
-import { SCENE_LIGHT_LIMIT } from '../src/lighting/limits';
+import { MAX_COORDINATE, SCENE_LIGHT_LIMIT } from '../src/lighting/limits';
 import type { EntityDescription, GeometryDescription, SceneDescription } from '../src/scene/description';
 import { PROBE_KIND } from '../src/app/probeLabels';
 import { openGhostlight, type GhostlightPage } from './support/ghostlightPage';
@@ -195,7 +195,8 @@ test.describe('numerical extremes on the GPU', () => {
     expectUniform(frame, comparison.referenceBytes, AMBIENT_ONLY, 0, 'light behind the surface');
   });
 
-  for (const height of [1e-6, 1e-3, 1, 1e3, 1e6, 1e12, 1e19]) {
+  // Up to the position limit (MAX_COORDINATE); the formula itself is tested to 1e19 in tests/lighting.
+  for (const height of [1e-6, 1e-3, 1, 1e3, 1e6, MAX_COORDINATE]) {
     test(`a light at distance ${height.toExponential(0)} from the surface`, async () => {
       const { inputs } = await renderAndCheck(
         ghostlight,
@@ -205,7 +206,8 @@ test.describe('numerical extremes on the GPU', () => {
           { position: [-0.3, height, -0.2], color: [0.2, 0.9, 0.4], attenuation: [1, 0, 1] },
         ]),
       );
-      expect(inputs.lights.map((light) => light.position[1])).toEqual([Math.fround(height), Math.fround(height)]);
+      // Positions are float64 (camera-relative rendering): held exactly as given.
+      expect(inputs.lights.map((light) => light.position[1])).toEqual([height, height]);
     });
   }
 

@@ -120,7 +120,7 @@ function drawProbePass(world: GhostlightWorld, renderer: Renderer, probe: Linked
   probeSelection.count = slot >= 0 ? 1 : 0;
   probeSelection.indices[0] = Math.max(slot, 0);
   probeSelection.leading = slot === 0;
-  uploadSelectedLights(gl, probe, world.lightSetup, probeSelection);
+  uploadSelectedLights(gl, probe, world.lightSetup, probeSelection, world.view.cameraPosition);
   gl.uniform1i(probe.uniforms.probe_slot, slot >= 0 ? 0 : -1);
   const { MeshRef } = world.components;
   // Emitters are drawn too, so they hide what they hide in the real frame.

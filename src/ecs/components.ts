@@ -5,11 +5,28 @@
 
 import type { mat3, mat4, quat, vec3 } from 'gl-matrix';
 
+/**
+ * A position in float64: far from the origin float32 keeps too few digits (a unit step at 1e7),
+ * and the draw subtracts the camera in float64 before anything becomes float32 (docs/precision.md).
+ */
+export function createPosition(from?: ArrayLike<number>): vec3 {
+  const position = new Float64Array(3);
+  if (from) position.set([from[0]!, from[1]!, from[2]!]);
+  return position as unknown as vec3;
+}
+
+/** A model matrix in float64, identity: its translation is an absolute position (createPosition). */
+export function createWorldMatrix(): mat4 {
+  const matrix = new Float64Array(16);
+  matrix[0] = matrix[5] = matrix[10] = matrix[15] = 1;
+  return matrix as unknown as mat4;
+}
+
 export function createComponents() {
   return {
     /** A readable name, used by error messages ("entity 12 ("ghost-2")"). */
     Name: [] as string[],
-    /** Where a thing is: position, rotation (a quaternion) and scale. */
+    /** Where a thing is: position (float64, createPosition), rotation (a quaternion) and scale. */
     Transformation: { position: [] as vec3[], rotation: [] as quat[], scale: [] as vec3[] },
     /** World units per second. */
     Velocity: { linear: [] as vec3[] },
@@ -26,7 +43,10 @@ export function createComponents() {
     Light: { color: [] as vec3[], attenuation: [] as vec3[], enabled: [] as boolean[] },
     /** Drawn unlit in its own colour: a thing that is a light source itself (the player's orb). */
     Emissive: { color: [] as vec3[] },
-    /** The model matrix and its normal matrix, rebuilt from Transformation every frame. */
+    /**
+     * The model matrix (float64, absolute: createWorldMatrix) and its normal matrix, rebuilt from
+     * Transformation every frame; the draw uploads the model matrix relative to the camera.
+     */
     TransformationMatrix: { model: [] as mat4[], normal: [] as mat3[] },
     /** Which geometry of the world's mesh library the entity is drawn with. */
     MeshRef: { mesh: [] as number[] },

@@ -3,7 +3,8 @@
 // the entity, and the world, as it was. tests/ecs/hostileComponents.test.ts fuzzes every one.
 
 import { addComponent, addEntity, entityExists, hasComponent } from 'bitecs';
-import { mat3, mat4, quat, vec3 } from 'gl-matrix';
+import { mat3, quat, vec3 } from 'gl-matrix';
+import { createPosition, createWorldMatrix } from './components';
 import {
   checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkPositive, checkPositiveVec3, checkScale, checkShininess, checkVec3,
   describeEntity, describeValue, GhostlightInputError,
@@ -72,7 +73,7 @@ export function setTransformation(world: GhostlightWorld, eid: number, values: T
   const scale = checkScale(at, 'scale', typeof scaleValue === 'number' ? [scaleValue, scaleValue, scaleValue] : scaleValue);
   const c = world.components;
   ensure(world, eid, c.Transformation, () => {
-    c.Transformation.position[eid] = vec3.create();
+    c.Transformation.position[eid] = createPosition();
     c.Transformation.rotation[eid] = quat.create();
     c.Transformation.scale[eid] = vec3.create();
   });
@@ -155,7 +156,7 @@ export function setMesh(world: GhostlightWorld, eid: number, mesh: number): void
   const c = world.components;
   if (!hasComponent(world, eid, c.Transformation)) throw new GhostlightInputError(`${at}: needs a Transformation first, to be drawn somewhere`, 'mesh', mesh);
   ensure(world, eid, c.TransformationMatrix, () => {
-    c.TransformationMatrix.model[eid] = mat4.create();
+    c.TransformationMatrix.model[eid] = createWorldMatrix();
     c.TransformationMatrix.normal[eid] = mat3.create();
   });
   ensure(world, eid, c.MeshRef, () => {});

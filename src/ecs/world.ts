@@ -7,7 +7,7 @@ import { createLightSetup, type LightSetup } from '../lighting/lightSetup';
 import { createRandom, type RandomGenerator } from '../random';
 import type { Renderer } from '../render/renderer';
 import { createMeshLibrary, type MeshLibrary } from '../render/geometry';
-import { createComponents, type Components } from './components';
+import { createComponents, createPosition, createWorldMatrix, type Components } from './components';
 import { createInput, type Input } from './input';
 import { createQueries, type Queries } from './queries';
 import { warnIsolated, type IsolationReport } from './isolation';
@@ -22,12 +22,17 @@ export interface Time {
   frame: number;
 }
 
-/** What the active camera sees this frame, written by the camera system. */
+/**
+ * What the active camera sees this frame, written by the camera system, all in float64. The frame is
+ * drawn relative to the camera (docs/precision.md): `view` is the camera's rotation alone, and
+ * `viewProjection` takes a point's offset from the camera (p − cameraPosition, formed in float64)
+ * to clip space.
+ */
 export interface View {
   readonly view: mat4;
   readonly projection: mat4;
   readonly viewProjection: mat4;
-  /** The seed's camera_position. */
+  /** The seed's camera_position, absolute; the shaders see the camera at the origin. */
   readonly cameraPosition: vec3;
   /** Width / height of the drawing surface. */
   aspect: number;
@@ -99,10 +104,10 @@ export function createGhostlightWorld(options: WorldOptions): GhostlightWorld {
     input: createInput(),
     random: createRandom(options.seed),
     view: {
-      view: mat4.create(),
-      projection: mat4.create(),
-      viewProjection: mat4.create(),
-      cameraPosition: vec3.create(),
+      view: createWorldMatrix(),
+      projection: createWorldMatrix(),
+      viewProjection: createWorldMatrix(),
+      cameraPosition: createPosition(),
       aspect: 4 / 3,
     },
     globalAmbient: vec3.fromValues(0.05, 0.05, 0.06),

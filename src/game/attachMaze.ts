@@ -4,6 +4,7 @@
 
 import { addComponent } from 'bitecs';
 import { vec3 } from 'gl-matrix';
+import { createPosition } from '../ecs/components';
 import type { GhostlightWorld } from '../ecs/world';
 import { PickupKind, ghostSpeed } from '../ecs/systems/mazeRules';
 import { cellIndex, createMazeGrid, type MazeGrid } from './grid';
@@ -26,7 +27,7 @@ function addGridMover(world: GhostlightWorld, eid: number, column: number, row: 
   m.direction[eid] = 0;
   m.wanted[eid] = 0;
   m.speed[eid] = speed;
-  m.previous[eid] = vec3.clone(world.components.Transformation.position[eid]!);
+  m.previous[eid] = createPosition(world.components.Transformation.position[eid]!);
 }
 
 export function attachMaze(world: GhostlightWorld, names: ReadonlyMap<string, number>, level: Level, progress: GameProgress, grid: MazeGrid = createMazeGrid(level)): Maze {

@@ -11,8 +11,11 @@ import { GhostlightInputError } from './validate';
 export interface LightSetup {
   /** The seed's light_count: how many slots below hold a light this frame. */
   count: number;
-  /** light_position, light_color, light_attenuation: SCENE_LIGHT_LIMIT vec3s each, as uploaded. */
-  readonly position: Float32Array;
+  /**
+   * light_position (float64, absolute: the draw uploads it relative to the camera), light_color,
+   * light_attenuation: SCENE_LIGHT_LIMIT vec3s each.
+   */
+  readonly position: Float64Array;
   readonly color: Float32Array;
   readonly attenuation: Float32Array;
   /** The entity each slot came from. */
@@ -31,7 +34,7 @@ export interface LightSetup {
 export function createLightSetup(): LightSetup {
   return {
     count: 0,
-    position: new Float32Array(SCENE_LIGHT_LIMIT * 3),
+    position: new Float64Array(SCENE_LIGHT_LIMIT * 3),
     color: new Float32Array(SCENE_LIGHT_LIMIT * 3),
     attenuation: new Float32Array(SCENE_LIGHT_LIMIT * 3),
     source: new Int32Array(SCENE_LIGHT_LIMIT).fill(-1),

@@ -41,8 +41,11 @@ export const MAX_COLOR = 1e6;
 /** The smallest attFactor any attenuation may reach for d >= 0 (a light at most 1e6× its colour). */
 export const MIN_ATT_FACTOR = 1e-6;
 
-/** Largest |coordinate| of a position: just above the 1e19 distances the lighting is tested over. */
-export const MAX_COORDINATE = 1e20;
+/**
+ * Largest |coordinate| of a position: the farthest from the origin a scene still draws within 1/255
+ * of the same scene at the origin, found by e2e/translation.spec.ts at this limit (docs/precision.md).
+ */
+export const MAX_COORDINATE = 1e12;
 
 /** Scale per axis, so that the normal matrix (the inverse scale) stays well inside float32. */
 export const MIN_SCALE = 1e-6;

@@ -109,7 +109,7 @@ export function checkColor(where: string, field: string, value: unknown): Vec3 {
   return color;
 }
 
-/** A position: three numbers of magnitude up to MAX_COORDINATE (1e20). */
+/** A position: three numbers of magnitude up to MAX_COORDINATE. */
 export function checkPosition(where: string, field: string, value: unknown): Vec3 {
   const position = checkVec3(where, field, value);
   position.forEach((coordinate, index) => {
@@ -292,9 +292,9 @@ export function checkAttenuation(where: string, value: unknown): Vec3 {
 // frame (src/ecs/systems/isolateBadValues.ts): no message, no allocation, a yes or no (V8 boxes a
 // fractional number returned from a call it does not inline, never a boolean). Each is written so
 // that NaN and a missing element fail it, and each is at most as strict as its check above, so a
-// value these refuse always gets that check's message. Components store float32, and a limit that
-// float32 cannot hold exactly rounds outward there: a position set to exactly 1e20 is stored as
-// 1.00000002e20 and still passes.
+// value these refuse always gets that check's message. Most components store float32, and a limit
+// that float32 cannot hold exactly may round outward there (MIN_SCALE 1e-6 is stored as
+// 9.99999997e-7) and still passes; positions are float64 and hold their limit exactly.
 
 const MAX_COORDINATE_STORED = Math.max(MAX_COORDINATE, Math.fround(MAX_COORDINATE));
 const MAX_COLOR_STORED = Math.max(MAX_COLOR, Math.fround(MAX_COLOR));

@@ -1,6 +1,7 @@
 // Uploading uniforms: the frame's (with each lit program's first draw of a frame), each object's
 // lights (when they differ from what its program holds) and each object's transform and material.
-// Shared by the render system and the surface probe, so both see identical inputs.
+// Shared by the render system and the surface probe, so both see identical inputs. Positions go up
+// relative to the camera, subtracted in float64 first (docs/precision.md): camera_position is 0.
 
 import type { GhostlightWorld } from '../ecs/world';
 import type { LightSetup } from '../lighting/lightSetup';
@@ -15,23 +16,30 @@ import type { LinkedProgram } from './program';
  */
 export function uploadFrameUniforms(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld): void {
   const u = program.uniforms;
-  gl.uniformMatrix4fv(u.view_projection, false, world.view.viewProjection);
-  gl.uniform3fv(u.camera_position, world.view.cameraPosition);
+  viewProjection32.set(world.view.viewProjection);
+  gl.uniformMatrix4fv(u.view_projection, false, viewProjection32);
+  gl.uniform3fv(u.camera_position, CAMERA_AT_ORIGIN);
   gl.uniform3fv(u.global_ambient, world.globalAmbient);
   gl.uniform1iv(u.light_index, ALL_LIGHTS);
 }
+
+// float32 copies of the float64 matrices, made per upload: no allocation per draw.
+const viewProjection32 = new Float32Array(16);
+const model32 = new Float32Array(16);
+const CAMERA_AT_ORIGIN = new Float32Array(3);
 
 // Scratch for a selection's lights, packed into slots 0, 1, ...: no allocation per draw.
 const packedPosition = new Float32Array(MAX_LIGHT_COUNT * 3);
 const packedColor = new Float32Array(MAX_LIGHT_COUNT * 3);
 const packedAttenuation = new Float32Array(MAX_LIGHT_COUNT * 3);
 
-function pack(from: Float32Array, selection: LightSelection, into: Float32Array): Float32Array {
+/** The selection's values of `from` into slots 0, 1, ..., each less `offset` (zero but for positions). */
+function pack(from: ArrayLike<number>, selection: LightSelection, into: Float32Array, offset: ArrayLike<number> = CAMERA_AT_ORIGIN): Float32Array {
   for (let i = 0; i < selection.count; i++) {
     const slot = selection.indices[i]!;
-    into[i * 3] = from[slot * 3]!;
-    into[i * 3 + 1] = from[slot * 3 + 1]!;
-    into[i * 3 + 2] = from[slot * 3 + 2]!;
+    into[i * 3] = from[slot * 3]! - offset[0]!;
+    into[i * 3 + 1] = from[slot * 3 + 1]! - offset[1]!;
+    into[i * 3 + 2] = from[slot * 3 + 2]! - offset[2]!;
   }
   return into;
 }
@@ -40,27 +48,33 @@ function pack(from: Float32Array, selection: LightSelection, into: Float32Array)
  * The selected lights into the program's slots 0 to count - 1, in LightSetup order, and for the
  * seed's split its light_count. A selection of the first `count` slots (every light of a small
  * scene, the common case) goes up straight from the LightSetup, without packing. The seed uploaded
- * the whole LightSetup instead, which capped a scene at MAX_LIGHT_COUNT lights.
+ * the whole LightSetup instead, which capped a scene at MAX_LIGHT_COUNT lights. The positions are
+ * always packed: they go up relative to `camera`.
  */
-export function uploadSelectedLights(gl: WebGL2RenderingContext, program: LinkedProgram, setup: LightSetup, selection: LightSelection): void {
+export function uploadSelectedLights(gl: WebGL2RenderingContext, program: LinkedProgram, setup: LightSetup, selection: LightSelection, camera: ArrayLike<number>): void {
   const u = program.uniforms;
   gl.uniform1ui(u.light_count, selection.count);
   const length = selection.count * 3;
   if (length === 0) return;
+  gl.uniform3fv(u.light_position, pack(setup.position, selection, packedPosition, camera), 0, length);
   if (selection.leading) {
-    gl.uniform3fv(u.light_position, setup.position, 0, length);
     gl.uniform3fv(u.light_color, setup.color, 0, length);
     gl.uniform3fv(u.light_attenuation, setup.attenuation, 0, length);
     return;
   }
-  gl.uniform3fv(u.light_position, pack(setup.position, selection, packedPosition), 0, length);
   gl.uniform3fv(u.light_color, pack(setup.color, selection, packedColor), 0, length);
   gl.uniform3fv(u.light_attenuation, pack(setup.attenuation, selection, packedAttenuation), 0, length);
 }
 
 export function uploadObjectTransform(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld, eid: number): void {
   const { TransformationMatrix } = world.components;
-  gl.uniformMatrix4fv(program.uniforms.model, false, TransformationMatrix.model[eid]!);
+  const model = TransformationMatrix.model[eid]!;
+  const camera = world.view.cameraPosition;
+  model32.set(model);
+  model32[12] = model[12]! - camera[0]!;
+  model32[13] = model[13]! - camera[1]!;
+  model32[14] = model[14]! - camera[2]!;
+  gl.uniformMatrix4fv(program.uniforms.model, false, model32);
   gl.uniformMatrix3fv(program.uniforms.normal_matrix, false, TransformationMatrix.normal[eid]!);
 }
 

@@ -1,5 +1,6 @@
 // The Frame uniform block (frame.glsl): the camera's view-projection and position and the global
 // ambient, in one uniform buffer uploaded once per frame and bound for every instanced program.
+// The frame is drawn relative to the camera, so its camera_position is the origin.
 
 import type { GhostlightWorld } from '../ecs/world';
 import { UNIFORM_BLOCK_BINDINGS } from './bindings';
@@ -25,7 +26,7 @@ export function createFrameBlock(gl: WebGL2RenderingContext): FrameBlock {
 export function uploadFrameBlock(gl: WebGL2RenderingContext, block: FrameBlock, world: GhostlightWorld): void {
   const { data } = block;
   data.set(world.view.viewProjection, FRAME_BLOCK_OFFSETS.view_projection / 4);
-  data.set(world.view.cameraPosition, FRAME_BLOCK_OFFSETS.camera_position / 4);
+  data.fill(0, FRAME_BLOCK_OFFSETS.camera_position / 4, FRAME_BLOCK_OFFSETS.camera_position / 4 + 3);
   data.set(world.globalAmbient, FRAME_BLOCK_OFFSETS.global_ambient / 4);
   sendFrameBlock(gl, block);
 }

@@ -1,6 +1,7 @@
 // The per-object records of the instanced programs, one per object drawn this frame, in one
-// uniform buffer: the object's model and normal matrices and its ObjectMaterial (an emitter's record
-// holds its model matrix and emission colour), laid out as instance.glsl reads them. A draw binds
+// uniform buffer: the object's model matrix relative to the camera, its normal matrix and its
+// ObjectMaterial (an emitter's record holds its model matrix and emission colour), laid out as
+// instance.glsl reads them. A draw binds
 // the range of its objects' records as the Instances block. Records are compared as they are
 // written, and only the span of those that changed goes to the GPU: a still scene uploads nothing.
 
@@ -74,6 +75,22 @@ function put(floats: Float32Array, at: number, values: ArrayLike<number>, length
   return changed;
 }
 
+/**
+ * The float64 model matrix as the GPU takes it: its translation less the camera's position, formed
+ * in float64 before it becomes float32, so the shaders work with the camera at the origin.
+ */
+function putRelativeModel(floats: Float32Array, at: number, model: ArrayLike<number>, camera: ArrayLike<number>): boolean {
+  let changed = false;
+  for (let k = 0; k < 16; k++) {
+    const value = k >= 12 && k < 15 ? model[k]! - camera[k - 12]! : model[k]!;
+    if (floats[at + k] !== Math.fround(value)) {
+      floats[at + k] = value;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
 /** The normal matrix's three columns, each at the start of its vec4. */
 function putColumns(floats: Float32Array, at: number, matrix: ArrayLike<number>): boolean {
   let changed = false;
@@ -94,7 +111,7 @@ export function writeLitInstance(stream: InstanceStream, index: number, world: G
   const { TransformationMatrix, ObjectMaterial } = world.components;
   const { floats, words } = stream;
   const at = index * RECORD_WORDS;
-  let changed = put(floats, at + MODEL, TransformationMatrix.model[eid]!, 16);
+  let changed = putRelativeModel(floats, at + MODEL, TransformationMatrix.model[eid]!, world.view.cameraPosition);
   changed = putColumns(floats, at + NORMAL_MATRIX, TransformationMatrix.normal[eid]!) || changed;
   changed = put(floats, at + COLOUR, ObjectMaterial.diffuse[eid]!, 3) || changed;
   changed = put(floats, at + SPECULAR, ObjectMaterial.specular[eid]!, 3) || changed;
@@ -111,7 +128,7 @@ export function writeLitInstance(stream: InstanceStream, index: number, world: G
 export function writeEmitterInstance(stream: InstanceStream, index: number, world: GhostlightWorld, eid: number): void {
   const { TransformationMatrix, Emissive } = world.components;
   const at = index * RECORD_WORDS;
-  let changed = put(stream.floats, at + MODEL, TransformationMatrix.model[eid]!, 16);
+  let changed = putRelativeModel(stream.floats, at + MODEL, TransformationMatrix.model[eid]!, world.view.cameraPosition);
   changed = put(stream.floats, at + COLOUR, Emissive.color[eid]!, 3) || changed;
   if (changed) markChanged(stream, at + MODEL, at + COLOUR + 3);
 }

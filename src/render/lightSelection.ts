@@ -52,7 +52,7 @@ export function lightStrengthAt(setup: LightSetup, slot: number, centre: ArrayLi
   const dy = p[slot * 3 + 1]! - centre[1]!;
   const dz = p[slot * 3 + 2]! - centre[2]!;
   // Not Math.hypot, which allocates for its arguments on every call (V8); coordinates are within
-  // ±1e20, so the squares stay far inside float64.
+  // ±MAX_COORDINATE, so the squares stay far inside float64.
   const distance = Math.sqrt(dx * dx + dy * dy + dz * dz);
   const c = setup.color;
   const brightest = Math.max(c[slot * 3]!, c[slot * 3 + 1]!, c[slot * 3 + 2]!);

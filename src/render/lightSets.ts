@@ -105,9 +105,9 @@ function file(sets: LightSets, set: number, hash: number): void {
 
 /**
  * The set of this selection's lights: found if an earlier object of the frame had the same,
- * otherwise added, its lights packed from the LightSetup in slot order.
+ * otherwise added, its lights packed from the LightSetup in slot order (positions relative to `camera`).
  */
-export function lightSetOf(sets: LightSets, selection: LightSelection, setup: LightSetup): number {
+export function lightSetOf(sets: LightSets, selection: LightSelection, setup: LightSetup, camera: ArrayLike<number>): number {
   const hash = hashSelection(selection);
   const mask = sets.table.length - 1;
   for (let at = hash & mask; sets.table[at] !== 0; at = (at + 1) & mask) {
@@ -123,19 +123,22 @@ export function lightSetOf(sets: LightSets, selection: LightSelection, setup: Li
   let attenuated = false;
   for (let i = 0; i < count; i++) if (!isUnattenuated(setup.attenuation, selection.indices[i]! * 3)) attenuated = true;
   sets.features[set] = attenuated ? FEATURE_ATTENUATION : 0;
-  packLights(sets.data, sets.usedBytes / 4, selection, setup);
+  packLights(sets.data, sets.usedBytes / 4, selection, setup, camera);
   sets.usedBytes += setStride(sets.alignment, count);
   file(sets, set, hash);
   return set;
 }
 
-/** light_position[count], light_color[count], light_attenuation[count], vec4s, from float `at`. */
-function packLights(data: Float32Array, at: number, selection: LightSelection, setup: LightSetup): void {
+/**
+ * light_position[count], light_color[count], light_attenuation[count], vec4s, from float `at`; the
+ * positions relative to `camera`, subtracted in float64 before they become float32.
+ */
+function packLights(data: Float32Array, at: number, selection: LightSelection, setup: LightSetup, camera: ArrayLike<number>): void {
   const count = selection.count;
   for (let i = 0; i < count; i++) {
     const slot = selection.indices[i]! * 3;
     for (let k = 0; k < 3; k++) {
-      data[at + i * 4 + k] = setup.position[slot + k]!;
+      data[at + i * 4 + k] = setup.position[slot + k]! - camera[k]!;
       data[at + (count + i) * 4 + k] = setup.color[slot + k]!;
       data[at + (2 * count + i) * 4 + k] = setup.attenuation[slot + k]!;
     }

@@ -128,12 +128,16 @@ describe('entity ranges that keep the shader finite', () => {
     expect(() => setTransformation(world, eid, { position: [0, 0, 0], scale: [1, 1e-6, 1e6] })).not.toThrow();
   });
 
-  it('refuses positions beyond 1e20 and a mesh on an entity with no Transformation', () => {
+  it('refuses positions beyond MAX_COORDINATE (1e12) and a mesh on an entity with no Transformation', () => {
     const world = createGhostlightWorld({ seed: 1 });
     const eid = createNamedEntity(world, 'far');
-    expect(() => setTransformation(world, eid, { position: [0, 2e20, 0] })).toThrow(
-      'position[1] is 200000000000000000000; expected a coordinate from -100000000000000000000 to 100000000000000000000',
+    expect(() => setTransformation(world, eid, { position: [0, 1e12 * (1 + 2 ** -52), 0] })).toThrow(
+      'position[1] is 1000000000000.0002; expected a coordinate from -1000000000000 to 1000000000000',
     );
+    // The limit itself is held exactly (positions are float64).
+    const atLimit = createNamedEntity(world, 'at the limit');
+    setTransformation(world, atLimit, { position: [-1e12, 1e12, 0] });
+    expect(Array.from(world.components.Transformation.position[atLimit]!)).toEqual([-1e12, 1e12, 0]);
     expect(() => setMesh(world, eid, addGeometry(world.meshes, boxGeometry()))).toThrow(
       `MeshRef of entity ${eid} ("far"): needs a Transformation first`,
     );

@@ -43,9 +43,11 @@ function desired(s: Spawned): number[] {
   return toArray(s.world.components.Steering.desired[s.id('player')]!);
 }
 
-/** Clip-space x, y, z after the perspective divide, and w before it. */
+/** Clip-space x, y, z after the perspective divide, and w before it (the view-projection takes the offset from the camera). */
 function project(s: Spawned, point: ArrayLike<number>): { x: number; y: number; z: number; w: number } {
-  const clip = vec4.transformMat4(vec4.create(), [point[0]!, point[1]!, point[2]!, 1], s.world.view.viewProjection);
+  const camera = s.world.view.cameraPosition;
+  const relative = [point[0]! - camera[0]!, point[1]! - camera[1]!, point[2]! - camera[2]!, 1];
+  const clip = vec4.transformMat4(vec4.create(), relative, s.world.view.viewProjection);
   return { x: clip[0]! / clip[3]!, y: clip[1]! / clip[3]!, z: clip[2]! / clip[3]!, w: clip[3]! };
 }
 

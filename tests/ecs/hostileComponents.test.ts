@@ -90,7 +90,7 @@ const f32 = (values: ArrayLike<number>): number[] => Array.from(new Float32Array
 /** Numbers at and just past every limit the API has, and the classic troublemakers. */
 const SPECIAL_NUMBERS = [
   Number.NaN, Infinity, -Infinity, -0, 0, 1, -1, 0.5, 2, 3.7, 1e308, -1e308, 1e39, -1e39, FLOAT32_MAX, -FLOAT32_MAX,
-  3.4028235677973362e38, 1e20, -1e20, 1.0000001e20, 1e21, 5e-324, 1e-45, 1e-300, 1e-6, 9.99e-7, 1e6, 1.000001e6, UINT32_MAX,
+  3.4028235677973362e38, 1e12, -1e12, 1e12 * (1 + 2 ** -52), 1.0000001e12, 1e20, -1e20, 1e21, 5e-324, 1e-45, 1e-300, 1e-6, 9.99e-7, 1e6, 1.000001e6, UINT32_MAX,
   UINT32_MAX + 1, 1, 179, 179.0001, 0.9999, 2 ** 53,
 ];
 const hostileNumber = fc.oneof(fc.constantFrom(...SPECIAL_NUMBERS), fc.double(), fc.integer({ min: -10, max: 10 }));
@@ -176,7 +176,8 @@ const CASES: SetterCase[] = [
       const uniform = scale ?? 1;
       const euler = (rotation ?? [0, 0, 0]) as number[];
       return {
-        'Transformation.position': f32(position as number[]),
+        // float64: exactly the numbers given.
+        'Transformation.position': Array.from(position as number[]),
         'Transformation.rotation': Array.from(quat.fromEuler(quat.create(), euler[0]!, euler[1]!, euler[2]!)),
         'Transformation.scale': f32(typeof uniform === 'number' ? [uniform, uniform, uniform] : (uniform as number[])),
       };

@@ -77,7 +77,7 @@ const ROOM_CORRUPTIONS: Corruption[] = [
   { what: 'a shininess of 0.5 on a sphere', entity: 'sphere-metal', write: (w, e) => (w.components.ObjectMaterial.shininess[e] = 0.5), component: 'ObjectMaterial', field: 'shininess' },
   { what: 'a scale of 0 on the pillar', entity: 'pillar', write: (w, e) => (w.components.Transformation.scale[e]![1] = 0), component: 'Transformation', field: 'scale[1]' },
   { what: 'a zero rotation quaternion on a crate', entity: 'crate-lacquer', write: (w, e) => quat.set(w.components.Transformation.rotation[e]!, 0, 0, 0, 0), component: 'Transformation', field: 'rotation' },
-  { what: 'a position beyond 1e20 on a sphere', entity: 'sphere-gold', write: (w, e) => (w.components.Transformation.position[e]![1] = 1e25), component: 'Transformation', field: 'position[1]' },
+  { what: 'a position beyond MAX_COORDINATE on a sphere', entity: 'sphere-gold', write: (w, e) => (w.components.Transformation.position[e]![1] = 2e12), component: 'Transformation', field: 'position[1]' },
   { what: 'a NaN emission of the player orb', entity: 'player', write: (w, e) => (w.components.Emissive.color[e]![2] = NaN), component: 'Emissive', field: 'color[2]' },
 ];
 

@@ -25,7 +25,7 @@ function sources(world: GhostlightWorld): number[] {
   return Array.from(world.lightSetup.source.subarray(0, world.lightSetup.count));
 }
 
-function slot(array: Float32Array, index: number): number[] {
+function slot(array: Float32Array | Float64Array, index: number): number[] {
   return Array.from(array.subarray(index * 3, index * 3 + 3));
 }
 
@@ -88,7 +88,8 @@ describe('UpdateLightSetup: what it collects', () => {
     for (let i = 0; i < world.lightSetup.count; i++) {
       const light = lights.find((l) => l.eid === world.lightSetup.source[i]);
       expect(light, `slot ${i} names a light`).toBeDefined();
-      expect(slot(world.lightSetup.position, i)).toEqual(f32(light!.position));
+      // Positions are float64: exactly as given.
+      expect(slot(world.lightSetup.position, i)).toEqual([...light!.position]);
       expect(slot(world.lightSetup.color, i)).toEqual(f32(light!.color));
       expect(slot(world.lightSetup.attenuation, i)).toEqual(f32(light!.attenuation));
     }
@@ -199,7 +200,7 @@ describe('UpdateLightSetup: more lights than the LightSetup\'s capacity (here 8)
     // Each kept slot still carries its own light's values.
     for (let i = 0; i < MAX_LIGHT_COUNT; i++) {
       const spec = specs[eids.indexOf(world.lightSetup.source[i]!)]!;
-      expect(slot(world.lightSetup.position, i)).toEqual(f32(spec.position));
+      expect(slot(world.lightSetup.position, i)).toEqual([...spec.position]);
       expect(slot(world.lightSetup.color, i)).toEqual(f32(spec.color));
       expect(slot(world.lightSetup.attenuation, i)).toEqual(f32(spec.attenuation));
     }

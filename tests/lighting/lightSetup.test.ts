@@ -32,7 +32,7 @@ function offer(setup: LightSetup, id: number, influence: number): boolean {
 }
 
 /** The slot's vec3 out of a packed array. */
-function slot(array: Float32Array, index: number): number[] {
+function slot(array: Float32Array | Float64Array, index: number): number[] {
   return Array.from(array.subarray(index * 3, index * 3 + 3));
 }
 

@@ -489,12 +489,14 @@ describe('the numbers-only twins the frame runs', () => {
   });
 
   it('limits that float32 cannot hold exactly are rounded outward: the setter\'s own boundary values still pass once stored', () => {
-    expect(Math.fround(MAX_COORDINATE)).toBeGreaterThan(MAX_COORDINATE);
     expect(Math.fround(MIN_SCALE)).toBeLessThan(MIN_SCALE);
+    // Positions are float64: the limit itself passes, the next float64 outward does not; a velocity
+    // (float32, the same rule) at the limit rounds inward.
+    expect(isPositionSafe(new Float64Array([MAX_COORDINATE, -MAX_COORDINATE, 0]))).toBe(true);
+    expect(isPositionSafe([MAX_COORDINATE * (1 + 2 ** -52), 0, 0])).toBe(false);
     expect(isPositionSafe(new Float32Array([MAX_COORDINATE, -MAX_COORDINATE, 0]))).toBe(true);
     expect(isScaleSafe(new Float32Array([MIN_SCALE, MIN_SCALE, 1]))).toBe(true);
     // And the next float32 outward is refused.
-    expect(isPositionSafe([Math.fround(MAX_COORDINATE) * (1 + 2 ** -23), 0, 0])).toBe(false);
     expect(isScaleSafe([Math.fround(MIN_SCALE) * (1 - 2 ** -23), 1, 1])).toBe(false);
   });
 

@@ -15,6 +15,8 @@ const fakeGl = { UNIFORM_BUFFER_OFFSET_ALIGNMENT: 0x8a34, createBuffer: () => ({
 
 const setup = createLightSetup();
 for (let i = 0; i < 40; i++) offerLight(setup, i + 1, -i, [i, 2 * i, -i], [i / 40, 1, 0.5], [0.1 * i, 0, 1]);
+// Far from the origin: each light goes up relative to it, so packing must subtract it in float64.
+const CAMERA = [1e7 + 0.3, -2.5, 3.25e6 + 0.125] as const;
 
 const selectionArbitrary = fc.uniqueArray(fc.integer({ min: 0, max: 39 }), { maxLength: MAX_LIGHT_COUNT }).map((slots) => slots.sort((a, b) => a - b));
 
@@ -35,7 +37,7 @@ describe('light sets', () => {
         resetLightSets(sets);
         const idOf = new Map<string, number>();
         for (const slots of selections) {
-          const id = lightSetOf(sets, selectionOf(slots), setup);
+          const id = lightSetOf(sets, selectionOf(slots), setup, CAMERA);
           const key = slots.join(',');
           if (!idOf.has(key)) idOf.set(key, id);
           expect(id, key).toBe(idOf.get(key));
@@ -50,7 +52,8 @@ describe('light sets', () => {
           const at = offset / 4;
           slots.forEach((slot, i) => {
             for (let k = 0; k < 3; k++) {
-              expect(sets.data[at + i * 4 + k]).toBe(setup.position[slot * 3 + k]);
+              // Relative to the camera, subtracted in float64 before the float32 store.
+              expect(sets.data[at + i * 4 + k]).toBe(Math.fround(setup.position[slot * 3 + k]! - CAMERA[k]!));
               expect(sets.data[at + (count + i) * 4 + k]).toBe(setup.color[slot * 3 + k]);
               expect(sets.data[at + (2 * count + i) * 4 + k]).toBe(setup.attenuation[slot * 3 + k]);
             }
@@ -63,11 +66,11 @@ describe('light sets', () => {
 
   it('do not overlap, and hold more sets than they started with', () => {
     const sets = createLightSets(fakeGl);
-    const ids = Array.from({ length: 40 }, (_, slot) => lightSetOf(sets, selectionOf([slot]), setup));
+    const ids = Array.from({ length: 40 }, (_, slot) => lightSetOf(sets, selectionOf([slot]), setup, CAMERA));
     expect(new Set(ids).size).toBe(40);
     const offsets = ids.map((id) => sets.byteOffset[id]!);
     offsets.slice(1).forEach((offset, i) => expect(offset - offsets[i]!).toBeGreaterThanOrEqual(48));
     // Found again after the tables grew.
-    expect(lightSetOf(sets, selectionOf([3]), setup)).toBe(ids[3]);
+    expect(lightSetOf(sets, selectionOf([3]), setup, CAMERA)).toBe(ids[3]);
   });
 });

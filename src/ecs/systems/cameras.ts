@@ -10,17 +10,21 @@
 import { mat4, vec3 } from 'gl-matrix';
 import { FLOAT32_MAX, MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES } from '../../lighting/limits';
 import { checkPosition, checkPositive, GhostlightInputError, isPositionSafe } from '../../lighting/validate';
+import { createPosition, createWorldMatrix } from '../components';
 import { axis } from '../input';
 import { isIsolated, isolate } from '../isolation';
 import type { GhostlightWorld } from '../world';
 
-const goal = vec3.create();
-const lookAt = vec3.create();
-const up = vec3.fromValues(0, 1, 0);
+// float64 throughout: the view direction from float32 points snaps to their steps far from the
+// origin (26.663° instead of 26.565° at 1e5).
+const goal = createPosition();
+const direction = createPosition();
+const origin = createPosition();
+const up = createPosition([0, 1, 0]);
 // The view is built here first and copied into the world's only once it is known to be finite.
-const nextView = mat4.create();
-const nextProjection = mat4.create();
-const nextViewProjection = mat4.create();
+const nextView = createWorldMatrix();
+const nextProjection = createWorldMatrix();
+const nextViewProjection = createWorldMatrix();
 
 /** The setter's limits on fovY, in the radians the component holds. */
 const MIN_FOV_Y = (MIN_FOV_Y_DEGREES * Math.PI) / 180;
@@ -65,7 +69,8 @@ export function cameraSystem(world: GhostlightWorld): void {
 }
 
 /**
- * The active camera's view, built aside and copied into the world's View only if it is finite.
+ * The active camera's view, built aside and copied into the world's View only if it is finite: the
+ * rotation alone, looking along the direction from the camera (the frame is drawn relative to it).
  * Every helper here takes entities and objects, never a fractional number: V8 boxes one passed to
  * a call it does not inline, and how much it inlines into one function is limited.
  */
@@ -73,13 +78,13 @@ function aimView(world: GhostlightWorld, active: number): void {
   const { components: c, cameras, view } = world;
   const position = c.Transformation.position[active]!;
   if (active === cameras.follow) {
-    vec3.copy(lookAt, c.Transformation.position[c.FollowCamera.target[active]!]!);
+    vec3.subtract(direction, c.Transformation.position[c.FollowCamera.target[active]!]!, position);
   } else {
     const yaw = c.FreeCamera.yaw[active]!;
     const pitch = c.FreeCamera.pitch[active]!;
-    vec3.set(lookAt, position[0]! - Math.sin(yaw) * Math.cos(pitch), position[1]! + Math.sin(pitch), position[2]! - Math.cos(yaw) * Math.cos(pitch));
+    vec3.set(direction, -Math.sin(yaw) * Math.cos(pitch), Math.sin(pitch), -Math.cos(yaw) * Math.cos(pitch));
   }
-  mat4.lookAt(nextView, position, lookAt, up);
+  mat4.lookAt(nextView, origin, direction, up);
   writeProjection(world, active);
   mat4.multiply(nextViewProjection, nextProjection, nextView);
   if (!nextViewIsFinite()) {

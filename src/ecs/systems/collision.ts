@@ -4,12 +4,14 @@
 // box. A sphere already overlapping a box is first pushed out of it.
 
 import { vec3 } from 'gl-matrix';
+import { createPosition } from '../components';
 import { MAX_COORDINATE } from '../../lighting/limits';
 import type { GhostlightWorld } from '../world';
 
-const next = vec3.create();
-const closest = vec3.create();
-const away = vec3.create();
+// float64 like the positions they are formed from (components.ts, createPosition).
+const next = createPosition();
+const closest = createPosition();
+const away = createPosition();
 
 function closestPointOnBox(out: vec3, point: vec3, center: vec3, half: vec3): vec3 {
   for (let k = 0; k < 3; k++) out[k] = Math.min(Math.max(point[k]!, center[k]! - half[k]!), center[k]! + half[k]!);

@@ -45,11 +45,15 @@ function visibleNearestFirst(world: GhostlightWorld, drawables: readonly number[
   let count = 0;
   for (const eid of drawables) {
     const radius = boundingSphere(world, eid, centre);
-    if (sphereOutsideFrustum(planes, centre[0]!, centre[1]!, centre[2]!, radius)) continue;
+    // The planes are the camera-relative view-projection's: the centre goes in relative too.
+    const x = centre[0]! - camera[0]!;
+    const y = centre[1]! - camera[1]!;
+    const z = centre[2]! - camera[2]!;
+    if (sphereOutsideFrustum(planes, x, y, z, radius)) continue;
     if (count === visible.length) visible = grow(visible, new Int32Array(count * 2));
     if (eid >= depthOf.length) depthOf = grow(depthOf, new Float64Array(Math.max(eid + 1, depthOf.length * 2)));
     visible[count++] = eid;
-    depthOf[eid] = (centre[0]! - camera[0]!) ** 2 + (centre[1]! - camera[1]!) ** 2 + (centre[2]! - camera[2]!) ** 2;
+    depthOf[eid] = x * x + y * y + z * z;
   }
   visible.subarray(0, count).sort(byDepth);
   return count;
@@ -74,7 +78,7 @@ function batchLitObjects(world: GhostlightWorld, renderer: Renderer): number {
     const radius = boundingSphere(world, eid, centre);
     selectLights(world.lightSetup, centre, radius, renderer.lightBudget, renderer.lightCutoff, selection);
     renderer.frameStats.lightsEvaluated += selection.count;
-    const lightSet = lightSetOf(lightSets, selection, world.lightSetup);
+    const lightSet = lightSetOf(lightSets, selection, world.lightSetup, world.view.cameraPosition);
     addToBatch(litBatches, lightSet, drawnMesh(world, renderer, eid), materialFeatures(world, eid) | lightSets.features[lightSet]!);
   }
   const end = layOutBatches(litBatches, 0);
@@ -142,7 +146,7 @@ function drawLitPerObject(world: GhostlightWorld, renderer: Renderer): void {
     renderer.frameStats.lightsEvaluated += selection.count;
     // A held count of NOT_THIS_FRAME matches no selection, so the first draw uploads its lights.
     if (!sameSelection(selection, held)) {
-      uploadSelectedLights(gl, lit, world.lightSetup, selection);
+      uploadSelectedLights(gl, lit, world.lightSetup, selection, world.view.cameraPosition);
       copySelection(selection, held);
     }
     uploadObjectTransform(gl, lit, world, eid);

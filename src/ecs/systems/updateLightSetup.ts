@@ -23,7 +23,7 @@ export function updateLightSetupSystem(world: GhostlightWorld): void {
     const dy = position[1]! - camera[1]!;
     const dz = position[2]! - camera[2]!;
     // Not Math.hypot, which allocates for its arguments on every call (V8); coordinates are within
-    // ±1e20, so the squares stay far inside float64.
+    // ±MAX_COORDINATE, so the squares stay far inside float64.
     const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
     // attFactor (lighting/model.ts) written out, and the influence handed over in a reused object:
     // V8 boxes a fractional number passed to or returned from a call it does not inline.

@@ -1,0 +1,534 @@
+// Holds the ray-cast reference (e2e/support/rayCastReference.ts) to analytic geometry: hit depths,
+// projected areas, shade() at hand-computed points, culling, clipping, invariance under large
+// translations, the silhouette mask and the frame comparison, and the room scene's description.
+
+import { describe, expect, it } from 'vitest';
+import {
+  compareToRayCast, describeRayCastComparison, quatFromEulerDegrees, rayCast, rayCastSceneFromDescription, rayCastSceneFromInputs,
+  silhouetteMask, RAY_CAST_FACE, type RayCastImage, type RayCastScene, type RayCastShape,
+} from '../../e2e/support/rayCastReference';
+import { shade, toDisplayByte, type ReferenceMaterial, type Vec3 } from '../../src/lighting/model';
+import { PROBE_BACKGROUND, PROBE_KIND } from '../../src/app/probeLabels';
+import { roomScene } from '../../src/scene/room';
+import type { PixelReadback, ShadingInputsReadback } from '../../src/app/instruments';
+import type { SceneDescription } from '../../src/scene/description';
+import { createGhostlightWorld } from '../../src/ecs/world';
+import { createNamedEntity, setTransformation } from '../../src/ecs/entities';
+
+const MATTE: ReferenceMaterial = { diffuse: [0.6, 0.5, 0.4], specular: [0.3, 0.3, 0.3], ambient: [0.6, 0.5, 0.4], shininess: 8 };
+const IDENTITY = [0, 0, 0, 1] as const;
+
+function sceneOf(shapes: RayCastShape[], overrides: Partial<RayCastScene> = {}): RayCastScene {
+  return {
+    camera: { position: [0, 0, 0], lookAt: [0, 0, -1], fovYDegrees: 60, near: 0.05, far: 200 },
+    width: 41,
+    height: 31,
+    globalAmbient: [0.05, 0.05, 0.06],
+    clearColor: [0.01, 0.02, 0.03],
+    lights: [{ position: [2, 3, 1], color: [1, 0.9, 0.8], attenuation: [0, 0, 1] }],
+    shapes,
+    ...overrides,
+  };
+}
+
+function sphere(entity: number, position: Vec3, radius: number, extra: Partial<RayCastShape> = {}): RayCastShape {
+  return { entity, kind: 'sphere', position, rotation: IDENTITY, scale: [radius, radius, radius], material: MATTE, ...extra };
+}
+
+const count = (values: ArrayLike<number>, wanted: number): number => Array.prototype.filter.call(values, (v: number) => v === wanted).length;
+
+/** The RGBA8 frame a perfect renderer would show for the image. */
+function frameOf(image: RayCastImage): PixelReadback {
+  const rgba: number[] = [];
+  for (let pixel = 0; pixel < image.width * image.height; pixel++) {
+    for (let channel = 0; channel < 3; channel++) rgba.push(toDisplayByte(image.rgb[pixel * 3 + channel]!));
+    rgba.push(255);
+  }
+  return { width: image.width, height: image.height, rgba };
+}
+
+describe('rayCast geometry', () => {
+  it('hits a sphere straight ahead at distance − radius, covering its analytic projected disc', () => {
+    // 101 × 101 pixels: the centre pixel (50, 50) has its centre exactly at NDC (0, 0).
+    const distance = 10;
+    const radius = 2;
+    const scene = sceneOf([sphere(7, [0, 0, -distance], radius)], { width: 101, height: 101, camera: { position: [0, 0, 0], lookAt: [0, 0, -1], fovYDegrees: 40, near: 0.05, far: 200 } });
+    const image = rayCast(scene);
+    const centre = 50 * 101 + 50;
+    expect(image.entity[centre]).toBe(7);
+    expect(image.kind[centre]).toBe(PROBE_KIND.lit);
+    expect(Math.abs(image.depth[centre]! - (distance - radius))).toBeLessThan(1e-9);
+    // The silhouette is a cone of half-angle asin(r/D); on the image plane z = −1 it is a circle of
+    // radius tan(asin(r/D)), and a pixel is 2·tan(fovY/2)/H wide.
+    const pixelSize = (2 * Math.tan((40 * Math.PI) / 360)) / 101;
+    const discRadius = Math.tan(Math.asin(radius / distance)) / pixelSize;
+    const area = Math.PI * discRadius * discRadius;
+    const covered = count(image.entity, 7);
+    // Pixel centres sample the disc: the count is off by a fraction of the perimeter at most (here
+    // about 2π·24 ≈ 150 px); a 1 % error would mean a wrong projection or aspect.
+    expect(Math.abs(covered - area)).toBeLessThan(0.1 * 2 * Math.PI * discRadius);
+    expect(Math.abs(covered - area) / area).toBeLessThan(0.01);
+  });
+
+  it('keeps the aspect: a sphere on a wide image covers the same disc as on a square one', () => {
+    const lens = { position: [0, 0, 0] as Vec3, lookAt: [0, 0, -1] as Vec3, fovYDegrees: 40, near: 0.05, far: 200 };
+    const square = rayCast(sceneOf([sphere(1, [0, 0, -10], 2)], { width: 101, height: 101, camera: lens }));
+    const wide = rayCast(sceneOf([sphere(1, [0, 0, -10], 2)], { width: 201, height: 101, camera: lens }));
+    expect(count(wide.entity, 1)).toBe(count(square.entity, 1));
+  });
+
+  it('shades a box face facing the camera with shade() at the analytically known hit point', () => {
+    // The camera at (1, 2, 3) looks down −z: right = +x, up = +y, forward = −z. The box 6 × 6 × 4
+    // at (1.5, 2.25, −5) shows its +z face at z = −3, depth 6 from the camera, over x from −1.5 to
+    // 4.5 and y from −0.75 to 5.25 (the pixels below fall inside it).
+    const camera = { position: [1, 2, 3] as Vec3, lookAt: [1, 2, -10] as Vec3, fovYDegrees: 50, near: 0.1, far: 100 };
+    const light = { position: [0.5, 4, 0] as Vec3, color: [0.9, 0.8, 1] as Vec3, attenuation: [0.02, 0.1, 1] as Vec3 };
+    const box: RayCastShape = { entity: 3, kind: 'box', position: [1.5, 2.25, -5], rotation: IDENTITY, scale: [6, 6, 4], material: MATTE };
+    const width = 40;
+    const height = 30;
+    const image = rayCast(sceneOf([box], { camera, width, height, lights: [light] }));
+    const tanHalf = Math.tan((50 * Math.PI) / 360);
+    for (const [x, y] of [[20, 15], [12, 9], [27, 22], [8, 5]] as const) {
+      const pixel = y * width + x;
+      const ndcX = (2 * (x + 0.5)) / width - 1;
+      const ndcY = (2 * (y + 0.5)) / height - 1;
+      const point: Vec3 = [1 + 6 * ndcX * tanHalf * (width / height), 2 + 6 * ndcY * tanHalf, -3];
+      const expected = shade({ point, normal: [0, 0, 1], camera: camera.position, material: MATTE, lights: [light], globalAmbient: [0.05, 0.05, 0.06] });
+      expect(image.entity[pixel]).toBe(3);
+      expect(image.face[pixel]).toBe(RAY_CAST_FACE.posZ);
+      expect(Math.abs(image.depth[pixel]! - 6)).toBeLessThan(1e-12);
+      for (let channel = 0; channel < 3; channel++) expect(Math.abs(image.rgb[pixel * 3 + channel]! - expected[channel]!)).toBeLessThan(1e-12);
+    }
+  });
+
+  it('rotates by the quaternion and scales per axis: a box turned 90° about y shows its −x face, 3 wide', () => {
+    // fromEuler(0, 90, 0) takes local +x to world −z, so local −x faces the camera at +z. Scale
+    // (0.5, 1, 3): along world x the box spans its local z, 3 wide: 3/(2·5·tan 30°) of the width.
+    const box: RayCastShape = { entity: 4, kind: 'box', position: [0, 0, -5.25], rotation: quatFromEulerDegrees([0, 90, 0]), scale: [0.5, 1, 3], material: MATTE };
+    const image = rayCast(sceneOf([box], { width: 301, height: 301 }));
+    const middle = 150 * 301 + 150;
+    expect(image.face[middle]).toBe(RAY_CAST_FACE.negX);
+    expect(Math.abs(image.depth[middle]! - 5)).toBeLessThan(1e-12);
+    const row = Array.from(image.entity.subarray(150 * 301, 151 * 301));
+    const expectedWidth = (3 / (2 * 5 * Math.tan(Math.PI / 6))) * 301;
+    expect(Math.abs(count(row, 4) - expectedWidth)).toBeLessThanOrEqual(1);
+  });
+
+  it('normalises the quaternion: a float32 rotation slightly off unit length turns, never scales', () => {
+    const turned = quatFromEulerDegrees([20, 30, 40]);
+    const box = (rotation: readonly [number, number, number, number]): RayCastShape => ({ entity: 1, kind: 'box', position: [0, 0, -4], rotation, scale: [1, 2, 1], material: MATTE });
+    const unit = rayCast(sceneOf([box(turned)]));
+    const long = rayCast(sceneOf([box([turned[0] * 1.5, turned[1] * 1.5, turned[2] * 1.5, turned[3] * 1.5])]));
+    expect(long.entity).toEqual(unit.entity);
+    for (let k = 0; k < unit.rgb.length; k++) expect(Math.abs(long.rgb[k]! - unit.rgb[k]!)).toBeLessThan(1e-12);
+  });
+
+  it('shades a rotated, stretched sphere with the ellipsoid’s own normal (the inverse transpose)', () => {
+    // Scale (3, 1.5, 1), turned 90° about z: local x → world y, local y → world −x, so in world
+    // axes the ellipsoid x²/1.5² + y²/3² + z²/1² = 1 around its centre, whose normal is the gradient
+    // (x/1.5², y/3², z). The hit is solved here in world axes, apart from the cast's local frame.
+    const shape: RayCastShape = { entity: 1, kind: 'sphere', position: [0, 0, -6], rotation: quatFromEulerDegrees([0, 0, 90]), scale: [3, 1.5, 1], material: MATTE };
+    const scene = sceneOf([shape]);
+    const image = rayCast(scene);
+    const semi: Vec3 = [1.5, 3, 1];
+    const centre: Vec3 = [0, 0, -6];
+    const tanHalf = Math.tan(Math.PI / 6);
+    for (const [x, y] of [[23, 20], [18, 8], [20, 15]] as const) {
+      const d: Vec3 = [((2 * (x + 0.5)) / 41 - 1) * tanHalf * (41 / 31), ((2 * (y + 0.5)) / 31 - 1) * tanHalf, -1];
+      let a = 0;
+      let b = 0;
+      let c = -1;
+      for (let k = 0; k < 3; k++) {
+        a += (d[k]! * d[k]!) / semi[k]! ** 2;
+        b += (-2 * d[k]! * centre[k]!) / semi[k]! ** 2;
+        c += centre[k]! ** 2 / semi[k]! ** 2;
+      }
+      const t = (-b - Math.sqrt(b * b - 4 * a * c)) / (2 * a);
+      const point: Vec3 = [t * d[0], t * d[1], t * d[2]];
+      const normal: Vec3 = [point[0] / 1.5 ** 2, point[1] / 3 ** 2, (point[2] + 6) / 1];
+      const expected = shade({ point, normal, camera: [0, 0, 0], material: MATTE, lights: scene.lights, globalAmbient: scene.globalAmbient });
+      const pixel = y * 41 + x;
+      expect(image.entity[pixel]).toBe(1);
+      expect(Math.abs(image.depth[pixel]! - t)).toBeLessThan(1e-9);
+      for (let channel = 0; channel < 3; channel++) expect(Math.abs(image.rgb[pixel * 3 + channel]! - expected[channel]!)).toBeLessThan(1e-9);
+    }
+  });
+
+  it('culls back faces: the plane from below and a sphere around the camera show nothing', () => {
+    const plane: RayCastShape = { entity: 2, kind: 'plane', position: [0, 0, -3], rotation: IDENTITY, scale: [20, 1, 20], material: MATTE };
+    const lookDown = { position: [0, 4, -3] as Vec3, lookAt: [0, 0, -3.001] as Vec3, fovYDegrees: 60, near: 0.05, far: 200 };
+    const lookUp = { position: [0, -4, -3] as Vec3, lookAt: [0, 0, -3.001] as Vec3, fovYDegrees: 60, near: 0.05, far: 200 };
+    expect(count(rayCast(sceneOf([plane], { camera: lookDown })).entity, 2)).toBe(41 * 31);
+    const below = rayCast(sceneOf([plane], { camera: lookUp }));
+    expect(count(below.entity, PROBE_BACKGROUND)).toBe(41 * 31);
+    expect(count(below.kind, PROBE_KIND.background)).toBe(41 * 31);
+    expect(Array.from(below.rgb.subarray(0, 3))).toEqual([0.01, 0.02, 0.03]);
+    // The plane's extent is |x|, |z| <= 0.5 locally: from above, a 1 × 1 plane covers only part.
+    const small = rayCast(sceneOf([{ ...plane, scale: [1, 1, 1] }], { camera: lookDown }));
+    expect(count(small.entity, 2)).toBeGreaterThan(0);
+    expect(count(small.entity, 2)).toBeLessThan(41 * 31 / 4);
+    // Inside a sphere every face is a back face; a box around the camera likewise.
+    expect(count(rayCast(sceneOf([sphere(5, [0.3, -0.2, 0.1], 3)])).entity, PROBE_BACKGROUND)).toBe(41 * 31);
+    const room: RayCastShape = { entity: 6, kind: 'box', position: [0, 0, 0], rotation: IDENTITY, scale: [4, 4, 4], material: MATTE };
+    expect(count(rayCast(sceneOf([room])).entity, PROBE_BACKGROUND)).toBe(41 * 31);
+    // ... and from outside, the sphere shows.
+    expect(count(rayCast(sceneOf([sphere(5, [0, 0, -10], 3)])).entity, 5)).toBeGreaterThan(100);
+  });
+
+  it('clips at near and far: a clipped front hit shows what lies behind, not its own back face', () => {
+    const front = sphere(1, [0, 0, -3], 1); // front at depth 2
+    const back = sphere(2, [0, 0, -8], 1); // front at depth 7
+    const centre = 15 * 41 + 20;
+    const at = (near: number, far: number): RayCastImage =>
+      rayCast(sceneOf([front, back], { camera: { position: [0, 0, 0], lookAt: [0, 0, -1], fovYDegrees: 60, near, far } }));
+    expect(at(0.05, 200).entity[centre]).toBe(1);
+    expect(at(2.5, 200).entity[centre]).toBe(2);
+    expect(at(2.5, 6.5).entity[centre]).toBe(PROBE_BACKGROUND);
+    // Straddling the near plane, the sphere keeps only its rim: every hit it still shows is >= near.
+    const straddling = at(2.1, 200);
+    let shown = 0;
+    for (let pixel = 0; pixel < 41 * 31; pixel++) {
+      if (straddling.entity[pixel] !== 1) continue;
+      shown++;
+      expect(straddling.depth[pixel]!).toBeGreaterThanOrEqual(2.1);
+    }
+    expect(shown).toBeGreaterThan(0);
+    expect(shown).toBeLessThan(count(at(0.05, 200).entity, 1));
+  });
+
+  it('draws emitters unlit in their colour and hides what lies behind them', () => {
+    const lamp: RayCastShape = { entity: 9, kind: 'sphere', position: [0, 0, -4], rotation: IDENTITY, scale: [1, 1, 1], emissive: [1, 0.75, 0.45] };
+    const image = rayCast(sceneOf([sphere(1, [0, 0, -10], 3), lamp]));
+    const centre = 15 * 41 + 20;
+    expect(image.entity[centre]).toBe(9);
+    expect(image.kind[centre]).toBe(PROBE_KIND.emitter);
+    expect(Array.from(image.rgb.subarray(centre * 3, centre * 3 + 3))).toEqual([1, 0.75, 0.45]);
+  });
+
+  it('shades each shape with its own lights only, when given', () => {
+    const lights = [
+      { position: [0, 0, 5] as Vec3, color: [1, 0, 0] as Vec3, attenuation: [0, 0, 1] as Vec3 },
+      { position: [0, 0, 5] as Vec3, color: [0, 0, 1] as Vec3, attenuation: [0, 0, 1] as Vec3 },
+    ];
+    const centre = 15 * 41 + 20;
+    const all = rayCast(sceneOf([sphere(1, [0, 0, -5], 1)], { lights, globalAmbient: [0, 0, 0] }));
+    const onlyRed = rayCast(sceneOf([sphere(1, [0, 0, -5], 1, { lights: [0] })], { lights, globalAmbient: [0, 0, 0] }));
+    expect(all.rgb[centre * 3 + 2]).toBeGreaterThan(0.1);
+    expect(onlyRed.rgb[centre * 3 + 2]).toBe(0);
+    expect(onlyRed.rgb[centre * 3]).toBe(all.rgb[centre * 3]);
+    expect(() => rayCast(sceneOf([sphere(1, [0, 0, -5], 1, { lights: [2] })], { lights }))).toThrow('light index 2');
+  });
+});
+
+describe('rayCast under translation', () => {
+  // A small room: floor, a rotated crate, a stretched sphere, an emitter and two lights. With
+  // `dyadic`, every coordinate is rounded to 1/64, so x + t is exact in float64 for the t below.
+  function translatedScene(t: number, dyadic = false): RayCastScene {
+    const at = (p: Vec3): Vec3 => {
+      const q = dyadic ? p.map((v) => Math.round(v * 64) / 64) : p;
+      return [q[0]! + t, q[1]!, q[2]! + t];
+    };
+    return sceneOf(
+      [
+        { entity: 1, kind: 'plane', position: at([0, 0, 0]), rotation: IDENTITY, scale: [8, 1, 8], material: MATTE },
+        { entity: 2, kind: 'box', position: at([-1.2, 0.5, -0.7]), rotation: quatFromEulerDegrees([10, 35, -5]), scale: [1, 1, 1.4], material: { ...MATTE, shininess: 16 } },
+        { entity: 3, kind: 'sphere', position: at([1.1, 0.6, 0.3]), rotation: quatFromEulerDegrees([0, 0, 30]), scale: [0.6, 0.4, 0.5], material: MATTE },
+        { entity: 4, kind: 'sphere', position: at([0.2, 1.6, -1.5]), rotation: IDENTITY, scale: [0.3, 0.3, 0.3], emissive: [1, 0.8, 0.5] },
+      ],
+      {
+        width: 128,
+        height: 96,
+        camera: { position: at([0.3, 2.6, 4.1]), lookAt: at([0, 0.4, -0.2]), fovYDegrees: 55, near: 0.05, far: 200 },
+        lights: [
+          { position: at([0.2, 1.6, -1.5]), color: [1, 0.8, 0.5], attenuation: [0.05, 0.15, 1] },
+          { position: at([-2, 3, 2]), color: [0.4, 0.4, 0.6], attenuation: [0, 0.1, 1] },
+        ],
+      },
+    );
+  }
+
+  const base = rayCast(translatedScene(0));
+
+  it('has something of every kind to compare', () => {
+    for (const entity of [1, 2, 3, 4]) expect(count(base.entity, entity)).toBeGreaterThan(20);
+    expect(count(base.kind, PROBE_KIND.background)).toBeGreaterThan(20);
+  });
+
+  for (const t of [1e5, 1e7, 1e9]) {
+    it(`gives the same image translated by (${t}, 0, ${t})`, () => {
+      const moved = rayCast(translatedScene(t));
+      let labelChanges = 0;
+      let worstRgb = 0;
+      for (let pixel = 0; pixel < base.width * base.height; pixel++) {
+        if (moved.entity[pixel] !== base.entity[pixel] || moved.face[pixel] !== base.face[pixel]) {
+          labelChanges++;
+          continue;
+        }
+        for (let channel = 0; channel < 3; channel++) {
+          worstRgb = Math.max(worstRgb, Math.abs(moved.rgb[pixel * 3 + channel]! - base.rgb[pixel * 3 + channel]!));
+        }
+      }
+      // At 1e9 float64 keeps positions to 1.2e-7 (its ulp there): the shapes move by that much
+      // against the camera, which flips only a pixel whose centre lies within ~1e-7 of an edge.
+      // Measured: no label changes at any t; rgb within 1.3e-11 (1e5), 1.3e-9 (1e7), 8.0e-8 (1e9).
+      expect(worstRgb).toBeLessThan(1e-6);
+      expect(labelChanges).toBeLessThanOrEqual(2);
+    });
+  }
+
+  it('gives a bit-identical image when the translated coordinates are exact (up to 1e12)', () => {
+    // Coordinates on a 1/64 grid stay exact when 1e5 … 1e12 is added (ulp(1e12) = 2^-13), and
+    // their differences from the camera are exact too: computed relative to the camera, the cast
+    // sees the same numbers. Any step on absolute coordinates (camera + ray, an inverse model
+    // matrix applied to the camera) rounds at 1e-7 and shows here.
+    const exact = rayCast(translatedScene(0, true));
+    for (const t of [1e5, 1e7, 1e9, 1e12]) {
+      const moved = rayCast(translatedScene(t, true));
+      expect(moved.entity).toEqual(exact.entity);
+      expect(moved.face).toEqual(exact.face);
+      expect(moved.rgb).toEqual(exact.rgb);
+      expect(moved.depth).toEqual(exact.depth);
+    }
+  });
+});
+
+describe('silhouetteMask', () => {
+  const image = rayCast(sceneOf([sphere(1, [0, 0, -10], 3)], { width: 61, height: 61 }));
+  const mask = silhouetteMask(image);
+
+  it('marks a ring around the sphere and nothing inside or far outside it', () => {
+    // Disc radius in pixels: tan(asin(0.3)) / (2·tan 30° / 61).
+    const radius = Math.tan(Math.asin(0.3)) / ((2 * Math.tan(Math.PI / 6)) / 61);
+    let marked = 0;
+    for (let y = 0; y < 61; y++) {
+      for (let x = 0; x < 61; x++) {
+        const r = Math.hypot(x - 30, y - 30);
+        if (mask[y * 61 + x]) {
+          marked++;
+          expect(Math.abs(r - radius)).toBeLessThan(2);
+        }
+        if (Math.abs(r - radius) > 2) expect(mask[y * 61 + x]).toBe(0);
+      }
+    }
+    // A ring about two pixels wide: 2 · 2π r pixels, within a generous factor.
+    expect(marked).toBeGreaterThan(2 * Math.PI * radius);
+    expect(marked).toBeLessThan(3 * 2 * Math.PI * radius);
+    expect(mask[30 * 61 + 30]).toBe(0);
+  });
+
+  it('marks the crease between two box faces and nothing in the middle of a face', () => {
+    // A box seen from a corner: three faces meet, each told apart by its face label.
+    const box: RayCastShape = { entity: 1, kind: 'box', position: [0, 0, 0], rotation: IDENTITY, scale: [2, 2, 2], material: MATTE };
+    const corner = rayCast(sceneOf([box], { width: 61, height: 61, camera: { position: [3, 2.5, 3.5], lookAt: [0, 0, 0], fovYDegrees: 50, near: 0.05, far: 200 } }));
+    const creases = silhouetteMask(corner);
+    const faces = new Set<number>();
+    for (let pixel = 0; pixel < 61 * 61; pixel++) if (corner.entity[pixel] === 1) faces.add(corner.face[pixel]!);
+    expect([...faces].sort()).toEqual([RAY_CAST_FACE.posX, RAY_CAST_FACE.posY, RAY_CAST_FACE.posZ]);
+    let creasePixels = 0;
+    let interiorPixels = 0;
+    for (let pixel = 0; pixel < 61 * 61; pixel++) {
+      if (corner.entity[pixel] !== 1) continue;
+      const x = pixel % 61;
+      const y = Math.floor(pixel / 61);
+      // A pixel whose 8 neighbours all show its face is interior; one next to another face is a crease.
+      let alone = true;
+      for (let dy = -1; dy <= 1; dy++) for (let dx = -1; dx <= 1; dx++) if (corner.face[(y + dy) * 61 + x + dx] !== corner.face[pixel]) alone = false;
+      if (alone) {
+        interiorPixels++;
+        expect(creases[pixel]).toBe(0);
+      } else {
+        creasePixels++;
+        expect(creases[pixel]).toBe(1);
+      }
+    }
+    expect(interiorPixels).toBeGreaterThan(100);
+    expect(creasePixels).toBeGreaterThan(20);
+  });
+
+  it('adds the edges of a second label image', () => {
+    // The GPU's labels with the sphere one pixel to the right: the ring widens there.
+    const shifted = Int32Array.from(image.entity, (_, pixel) => (pixel % 61 === 0 ? PROBE_BACKGROUND : image.entity[pixel - 1]!));
+    const both = silhouetteMask(image, shifted);
+    let added = 0;
+    for (let pixel = 0; pixel < mask.length; pixel++) {
+      expect(both[pixel]!).toBeGreaterThanOrEqual(mask[pixel]!);
+      if (both[pixel] && !mask[pixel]) added++;
+    }
+    expect(added).toBeGreaterThan(0);
+    expect(both[30 * 61 + 30]).toBe(0);
+  });
+});
+
+describe('compareToRayCast', () => {
+  const image = rayCast(sceneOf([sphere(1, [0, 0, -10], 3)], { width: 61, height: 61 }));
+  const mask = silhouetteMask(image);
+  const perfect = frameOf(image);
+  const centre = 30 * 61 + 30;
+  const ringPixel = mask.indexOf(1);
+
+  it('measures a frame of the reference bytes as exact, inside and on the silhouette', () => {
+    const result = compareToRayCast(perfect, image);
+    expect(result.interior.worst).toBe(0);
+    expect(result.silhouette.worst).toBe(0);
+    expect(result.interior.pixels + result.silhouette.pixels).toBe(61 * 61);
+    expect(result.silhouette.pixels).toBe(count(mask, 1));
+    expect(result.interior.worstAt).toBeUndefined();
+    expect(result.mismatches).toEqual({ backgroundForSurface: 0, surfaceForBackground: 0, otherEntity: null, first: [] });
+    expect(describeRayCastComparison('perfect', result)).toContain('interior');
+  });
+
+  it('reports one interior pixel off by 5 at that pixel, in the interior', () => {
+    const frame = { ...perfect, rgba: [...perfect.rgba] };
+    frame.rgba[centre * 4 + 1]! += frame.rgba[centre * 4 + 1]! > 200 ? -5 : 5;
+    const result = compareToRayCast(frame, image);
+    expect(result.interior.worst).toBe(5);
+    expect(result.interior.worstAt).toEqual({ x: 30, y: 30, channel: 1 });
+    expect(result.interior.over2Count).toBe(1);
+    expect(result.silhouette.worst).toBe(0);
+  });
+
+  it('reports one silhouette pixel off by 5 on the silhouette, not the interior', () => {
+    const frame = { ...perfect, rgba: [...perfect.rgba] };
+    frame.rgba[ringPixel * 4 + 2]! += frame.rgba[ringPixel * 4 + 2]! > 200 ? -5 : 5;
+    const result = compareToRayCast(frame, image);
+    expect(result.silhouette.worst).toBe(5);
+    expect(result.silhouette.worstAt).toEqual({ x: ringPixel % 61, y: Math.floor(ringPixel / 61), channel: 2 });
+    expect(result.interior.worst).toBe(0);
+  });
+
+  it('counts the background shown where a surface should be, and another entity by its labels', () => {
+    const frame = { ...perfect, rgba: [...perfect.rgba] };
+    const clear = image.clearColor.map(toDisplayByte);
+    for (let channel = 0; channel < 3; channel++) frame.rgba[centre * 4 + channel] = clear[channel]!;
+    const result = compareToRayCast(frame, image);
+    expect(result.mismatches.backgroundForSurface).toBe(1);
+    expect(result.mismatches.first[0]).toContain('(30, 30)');
+    // A surface where the background should be: a corner pixel painted grey.
+    const painted = { ...perfect, rgba: [...perfect.rgba] };
+    painted.rgba.splice(0, 3, 128, 128, 128);
+    expect(compareToRayCast(painted, image).mismatches.surfaceForBackground).toBe(1);
+    // The GPU's labels say entity 8 drew the centre; interior elsewhere agrees.
+    const labels = Int32Array.from(image.entity);
+    labels[centre] = 8;
+    const labelled = compareToRayCast(perfect, image, { otherLabels: labels });
+    // The label change makes its 3×3 neighbourhood silhouette, which takes the centre out of the interior.
+    expect(labelled.mask[centre]).toBe(1);
+    expect(labelled.mismatches.otherEntity).toBe(0);
+    // A whole interior block drawn by another entity: its inner pixels are interior mismatches.
+    for (let y = 27; y <= 33; y++) for (let x = 27; x <= 33; x++) labels[y * 61 + x] = 8;
+    expect(compareToRayCast(perfect, image, { otherLabels: labels }).mismatches.otherEntity).toBe(25);
+  });
+
+  it('refuses a frame of another size', () => {
+    expect(() => compareToRayCast({ width: 2, height: 2, rgba: new Array<number>(16).fill(0) }, image)).toThrow('differ in size');
+  });
+});
+
+describe('rayCastSceneFromDescription', () => {
+  it('builds the room scene: every entity a built-in mesh, the enabled lights, the follow camera', () => {
+    const room = roomScene();
+    const scene = rayCastSceneFromDescription(room, 64, 48);
+    expect(scene.shapes.length).toBe(room.entities.filter((entity) => entity.mesh !== undefined).length);
+    expect(scene.shapes.find((shape) => shape.name === 'floor')!.kind).toBe('plane');
+    // The ghosts' lights start disabled; the player's and the lamp's are on.
+    expect(scene.lights.length).toBe(2);
+    // The follow camera at spawn: player (0, 0.6, 0.5) + (0, 4.5, 4.5), looking at the player.
+    expect(scene.camera.position).toEqual([0, 5.1, 5]);
+    expect(scene.camera.lookAt).toEqual([0, 0.6, 0.5]);
+    expect([scene.camera.fovYDegrees, scene.camera.near, scene.camera.far]).toEqual([60, 0.05, 200]);
+    // Defaults: ambient = diffuse, rotation (0, 20, 0) as fromEuler gives it.
+    const crate = scene.shapes.find((shape) => shape.name === 'crate-lacquer')!;
+    expect(crate.material!.ambient).toEqual([0.8, 0.15, 0.1]);
+    expect(crate.rotation[1]).toBeCloseTo(Math.sin((10 * Math.PI) / 180), 15);
+    const image = rayCast(scene);
+    expect(count(image.kind, PROBE_KIND.lit)).toBeGreaterThan(64 * 48 * 0.5);
+    expect(count(image.kind, PROBE_KIND.emitter)).toBeGreaterThan(0);
+    expect(count(image.entity, room.entities.findIndex((entity) => entity.name === 'floor'))).toBeGreaterThan(100);
+    for (const value of image.rgb) expect(Number.isFinite(value)).toBe(true);
+  });
+
+  it('places the follow camera at its target plus (sin yaw · distance, height, cos yaw · distance)', () => {
+    const scene: SceneDescription = {
+      camera: { position: [9, 9, 9], lookAt: [0, 0, 0], fovY: 45, near: 0.5, far: 50, follow: { target: 'ball', distance: 4, height: 1.5, yaw: 90 } },
+      entities: [{ name: 'ball', mesh: 'sphere', position: [1, 2, 3], material: { diffuse: [0.5, 0.5, 0.5] } }],
+    };
+    const { camera } = rayCastSceneFromDescription(scene, 8, 8);
+    expect(camera.position[0]).toBeCloseTo(5, 12);
+    expect(camera.position[1]).toBeCloseTo(3.5, 12);
+    expect(camera.position[2]).toBeCloseTo(3, 12);
+    expect(camera.lookAt).toEqual([1, 2, 3]);
+    expect([camera.fovYDegrees, camera.near, camera.far]).toEqual([45, 0.5, 50]);
+  });
+
+  it('turns Euler degrees into the quaternion setTransformation stores', () => {
+    const world = createGhostlightWorld({ seed: 1 });
+    const eid = createNamedEntity(world, 'turned');
+    for (const rotation of [[30, 45, 60], [-120, 10, 75], [0, 20, 0]] as Vec3[]) {
+      setTransformation(world, eid, { position: [0, 0, 0], rotation });
+      const stored = world.components.Transformation.rotation[eid]!;
+      const ours = quatFromEulerDegrees(rotation);
+      // The world stores float32: equal to its precision.
+      for (let k = 0; k < 4; k++) expect(Math.abs(ours[k]! - stored[k]!)).toBeLessThan(1e-7);
+    }
+  });
+
+  it('takes defaults and the world ids, and refuses geometry of its own by name', () => {
+    const scene: SceneDescription = {
+      camera: { position: [0, 0, 5], lookAt: [0, 0, 0] },
+      entities: [
+        { name: 'lamp', position: [0, 2, 0], light: { color: [1, 1, 1] } },
+        { name: 'ball', mesh: 'sphere', position: [0, 0, 0], material: { diffuse: [0.5, 0.5, 0.5] } },
+      ],
+    };
+    const built = rayCastSceneFromDescription(scene, 8, 8, { entityIds: new Map([['ball', 42]]) });
+    expect(built.globalAmbient).toEqual([0.05, 0.05, 0.06]);
+    expect(built.clearColor).toEqual([0, 0, 0]);
+    expect(built.lights).toEqual([{ position: [0, 2, 0], color: [1, 1, 1], attenuation: [0, 0, 1] }]);
+    expect(built.shapes).toEqual([
+      { entity: 42, name: 'ball', kind: 'sphere', position: [0, 0, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1], material: { diffuse: [0.5, 0.5, 0.5], specular: [0, 0, 0], ambient: [0.5, 0.5, 0.5], shininess: 1 } },
+    ]);
+    const custom: SceneDescription = {
+      ...scene,
+      entities: [...scene.entities, { name: 'tri', mesh: { name: 'triangle', positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], normals: [0, 0, 1, 0, 0, 1, 0, 0, 1], indices: [0, 1, 2] }, position: [0, 0, 0], material: { diffuse: [1, 1, 1] } }],
+    };
+    expect(() => rayCastSceneFromDescription(custom, 8, 8)).toThrow('"tri" (triangle)');
+  });
+});
+
+describe('rayCastSceneFromInputs', () => {
+  const inputs: ShadingInputsReadback = {
+    camera: [0, 0, 5],
+    globalAmbient: [0.1, 0.1, 0.1],
+    lights: [
+      { position: [0, 3, 3], color: [1, 1, 1], attenuation: [0, 0, 1] },
+      { position: [3, 0, 3], color: [1, 0, 0], attenuation: [0, 0, 1] },
+    ],
+    materials: { 5: MATTE },
+    names: { 5: 'ball', 6: 'lamp' },
+    emissive: { 6: [0.9, 0.8, 0.7] },
+    clearColor: [0.01, 0.02, 0.03],
+    transformations: { 5: { position: [0, 0, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] } },
+    droppedLights: 0,
+    selections: { 5: [0] },
+    drawnMeshes: { 5: 'sphere-4x6', 6: 'box-faces-010101' },
+  };
+  const lens = { lookAt: [0, 0, 0] as Vec3, fovYDegrees: 60, near: 0.05, far: 100 };
+
+  it('places the lit entities, takes the camera position from the inputs, and lists emitters it cannot place', () => {
+    const scene = rayCastSceneFromInputs(inputs, lens, 16, 16);
+    expect(scene.camera.position).toEqual([0, 0, 5]);
+    expect(scene.shapes.map((shape) => [shape.entity, shape.kind])).toEqual([[5, 'sphere']]);
+    expect(scene.shapes[0]!.lights).toBeUndefined();
+    expect(scene.omitted).toEqual([{ entity: 6, reason: expect.stringContaining('emitter') }]);
+    const placed = rayCastSceneFromInputs(inputs, lens, 16, 16, { selected: true, emitters: { 6: { position: [0, 0, 2], rotation: [0, 0, 0, 1], scale: [0.5, 0.5, 0.5] } } });
+    expect(placed.shapes.map((shape) => [shape.entity, shape.kind])).toEqual([[5, 'sphere'], [6, 'box']]);
+    expect(placed.shapes[0]!.lights).toEqual([0]);
+    expect(placed.omitted).toEqual([]);
+    const image = rayCast(placed);
+    expect(image.entity[8 * 16 + 8]).toBe(6);
+  });
+
+  it('refuses a custom mesh', () => {
+    expect(() => rayCastSceneFromInputs({ ...inputs, drawnMeshes: { 5: 'custom:teapot' } }, lens, 4, 4)).toThrow('"custom:teapot"');
+  });
+});
