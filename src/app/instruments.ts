@@ -113,7 +113,7 @@ function drawProbePass(world: GhostlightWorld, renderer: Renderer, probe: Linked
   gl.clearBufferfv(gl.COLOR, 0, [0, 0, 0, PROBE_BACKGROUND]);
   gl.clearBufferfv(gl.COLOR, 1, [0, 0, 0, 0]);
   gl.clearBufferfv(gl.COLOR, 2, [0, 0, 0, 0]);
-  gl.clearBufferfi(gl.DEPTH_STENCIL, 0, 1, 0);
+  gl.clearBufferfv(gl.DEPTH, 0, [renderer.depth.clearDepth]);
   gl.useProgram(probe.program);
   uploadFrameUniforms(gl, probe, world);
   // The pass's light alone, in slot 0: a scene may hold more lights than one draw can.

@@ -9,7 +9,7 @@ import {
   checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkPositive, checkPositiveVec3, checkScale, checkShininess, checkVec3,
   describeEntity, describeValue, GhostlightInputError,
 } from '../lighting/validate';
-import { MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES } from '../lighting/limits';
+import { MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES, MIN_NEAR } from '../lighting/limits';
 import type { Vec3 } from '../lighting/model';
 import type { GhostlightWorld } from './world';
 
@@ -212,7 +212,9 @@ export function setGhost(world: GhostlightWorld, eid: number): void {
 export interface CameraValues {
   /** Vertical field of view in degrees, between 1 and 179; default 60. */
   fovY?: number;
+  /** At least MIN_NEAR; default 0.05. */
   near?: number;
+  /** Beyond near, or Infinity for no far plane; default 200. */
   far?: number;
 }
 
@@ -224,7 +226,8 @@ export function setCamera(world: GhostlightWorld, eid: number, values: CameraVal
     throw new GhostlightInputError(`${at}: fovY is ${fovY}; expected degrees from ${MIN_FOV_Y_DEGREES} to ${MAX_FOV_Y_DEGREES}`, 'fovY', fovY);
   }
   const near = checkPositive(at, 'near', values.near ?? 0.05);
-  const far = checkPositive(at, 'far', values.far ?? 200);
+  if (!(near >= MIN_NEAR)) throw new GhostlightInputError(`${at}: near is ${near}; expected at least ${MIN_NEAR} (MIN_NEAR), where depth still resolves`, 'near', near);
+  const far = values.far === Infinity ? Infinity : checkPositive(at, 'far', values.far ?? 200);
   if (!(far > near)) throw new GhostlightInputError(`${at}: far is ${far}; expected more than near (${near})`, 'far', far);
   const camera = world.components.Camera;
   ensure(world, eid, camera, () => {});

@@ -57,6 +57,9 @@ export const DRAW: readonly PipelineStep[] = [
 
 export const PIPELINE: readonly PipelineStep[] = [...SIMULATION, ...DRAW];
 
+/** The steps that build what a draw reads from the state (the view, the LightSetup, the matrices), and change nothing else. */
+const VIEW: readonly PipelineStep[] = SIMULATION.slice(SIMULATION.findIndex((step) => step.name === 'Cameras'));
+
 function refuseIfStopped(world: GhostlightWorld): void {
   if (world.failure) {
     throw new Error(`this world stopped at frame ${world.time.frame} (${world.failure.message}); load a new scene to go on`);
@@ -98,5 +101,8 @@ export function runFrame(world: GhostlightWorld, delta: number, steps: readonly 
 export function redraw(world: GhostlightWorld): void {
   refuseIfStopped(world);
   isolateBadValuesSystem(world);
+  // A world that has run no frame yet (a game behind its title screen) has no view, lights or
+  // matrices: they are built from its state first, as its first frame would build them.
+  if (world.time.frame === 0) for (const step of VIEW) step.run(world);
   for (const step of DRAW) step.run(world);
 }

@@ -51,6 +51,13 @@ export const MAX_COORDINATE = 1e12;
 export const MIN_SCALE = 1e-6;
 export const MAX_SCALE = 1e6;
 
+/**
+ * The nearest a camera's near plane may be. Reversed-Z depth is near / distance (render/depth.ts),
+ * which must stay a normal float32 out to the farthest geometry (2e12 from the camera at most):
+ * 1e-6 keeps it above 1e-19, far from float32's 1.2e-38. e2e/depth.spec.ts draws at this limit.
+ */
+export const MIN_NEAR = 1e-6;
+
 /** A camera's vertical field of view, in degrees: past these the projection degenerates. */
 export const MIN_FOV_Y_DEGREES = 1;
 export const MAX_FOV_Y_DEGREES = 179;

@@ -4,21 +4,20 @@ export class WebGLUnavailableError extends Error {
   override name = 'WebGLUnavailableError';
 }
 
-export interface ContextOptions {
-  /** Multisampling; off for test frames, so every pixel is one sample the reference can match. */
-  antialias: boolean;
-}
-
-export function createContext(canvas: HTMLCanvasElement, options: ContextOptions): WebGL2RenderingContext {
+/**
+ * The canvas's context: no depth buffer and no multisampling of its own, since frames are drawn
+ * off screen with float depth and copied in (frameTarget.ts), which multisamples when asked.
+ */
+export function createContext(canvas: HTMLCanvasElement): WebGL2RenderingContext {
   if (typeof WebGL2RenderingContext === 'undefined') {
     throw new WebGLUnavailableError(
       'This browser has no WebGL2, which Ghostlight needs. Use a current Chrome, Edge, Firefox or Safari.',
     );
   }
   const gl = canvas.getContext('webgl2', {
-    antialias: options.antialias,
+    antialias: false,
     alpha: false,
-    depth: true,
+    depth: false,
     stencil: false,
     premultipliedAlpha: false,
     preserveDrawingBuffer: false,

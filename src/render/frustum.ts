@@ -11,15 +11,21 @@ export function createFrustumPlanes(): FrustumPlanes {
   return new Float64Array(24);
 }
 
-export function setFrustumPlanes(planes: FrustumPlanes, viewProjection: mat4): FrustumPlanes {
+/**
+ * The planes of a view-projection whose clip depth is [-1, 1] (OpenGL's), or with `zeroToOne`
+ * [0, 1] (reversed-Z, render/depth.ts), where the z >= 0 plane is row 2 alone. An infinite far
+ * plane gives that plane no normal: it then holds every point, as it should.
+ */
+export function setFrustumPlanes(planes: FrustumPlanes, viewProjection: mat4, zeroToOne = false): FrustumPlanes {
   const m = viewProjection;
   // gl-matrix is column-major: element (row, column) is m[column * 4 + row].
   for (let plane = 0; plane < 6; plane++) {
     const row = plane >> 1; // x, x, y, y, z, z
     const sign = plane % 2 === 0 ? 1 : -1; // left/bottom/near add the row, right/top/far subtract it
+    const w = plane === 4 && zeroToOne ? 0 : 1;
     let length = 0;
     for (let column = 0; column < 4; column++) {
-      const value = m[column * 4 + 3]! + sign * m[column * 4 + row]!;
+      const value = w * m[column * 4 + 3]! + sign * m[column * 4 + row]!;
       planes[plane * 4 + column] = value;
       if (column < 3) length += value * value;
     }

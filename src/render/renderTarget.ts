@@ -33,7 +33,8 @@ export function createFloatTarget(gl: WebGL2RenderingContext, width: number, hei
       drawBuffers.push(gl.COLOR_ATTACHMENT0 + i);
     }
     gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+    // The same float depth as the canvas's frames (frameTarget.ts), so both test depth alike.
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT32F, width, height);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
     gl.drawBuffers(drawBuffers);
     const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);

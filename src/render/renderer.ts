@@ -3,6 +3,8 @@
 
 import { MAX_LIGHT_COUNT } from '../lighting/limits';
 import { createContext } from './context';
+import { setUpDepth, type DepthMode } from './depth';
+import { createFrameTarget, deleteFrameTarget, type FrameTarget } from './frameTarget';
 import { buildProgram, type LinkedProgram, type ProgramInterface, type UniformName } from './program';
 import {
   ALL_FEATURES, FEATURE_SETS, hasLightSlotVariants, litProgramName, PROGRAM_SOURCES, programSource, type LitProgramName, type ProgramName,
@@ -49,8 +51,12 @@ export interface Renderer {
   readonly meshes: GpuMesh[];
   /** The library `meshes` was uploaded from (a new scene brings a new one). */
   meshLibrary: MeshLibrary | null;
-  /** Where the draw systems render; null is the canvas. */
+  /** Where the draw systems render; null is the canvas (through `frame`). */
   target: RenderTarget | null;
+  /** The canvas's frames are drawn here, with float depth, then copied into the canvas. */
+  readonly frame: FrameTarget;
+  /** Reversed-Z or the standard fallback (depth.ts); the camera system projects to match. */
+  readonly depth: DepthMode;
   /**
    * Read gl.getError() at the end of every frame and throw on any error. It waits for the GPU, so
    * it is on in deterministic (test) mode and off for play.
@@ -74,6 +80,7 @@ export interface FrameStats {
 }
 
 export interface RendererOptions {
+  /** Multisampling; off for test frames, so every pixel is one sample the reference can match. */
   antialias: boolean;
   checkErrors: boolean;
   /** Default 'split', the seed's. */
@@ -110,7 +117,7 @@ export function requiredInterface(name: ProgramName): ProgramInterface {
 }
 
 export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptions): Renderer {
-  const gl = createContext(canvas, { antialias: options.antialias });
+  const gl = createContext(canvas);
   // The seed's program and the emitters now; the quality's own variant just below.
   const built: LinkedProgram[] = [];
   const build = (name: 'lit' | 'emissive'): LinkedProgram => {
@@ -125,9 +132,16 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
     for (const program of built) gl.deleteProgram(program.program);
     throw error;
   }
+  let frame: FrameTarget;
+  try {
+    frame = createFrameTarget(gl, options.antialias);
+  } catch (error) {
+    for (const program of built) gl.deleteProgram(program.program);
+    throw error;
+  }
   const renderer: Renderer = {
     gl, canvas, programs, lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], warmUpPending: true, lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0,
-    meshes: [], meshLibrary: null, target: null, checkErrors: options.checkErrors,
+    meshes: [], meshLibrary: null, target: null, frame, depth: setUpDepth(gl, { allowReversed: true }), checkErrors: options.checkErrors,
     instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
     frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0 },
   };
@@ -137,8 +151,6 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
     destroyRenderer(renderer);
     throw error;
   }
-  gl.enable(gl.DEPTH_TEST);
-  gl.depthFunc(gl.LESS);
   gl.enable(gl.CULL_FACE);
   gl.cullFace(gl.BACK);
   return renderer;
@@ -242,4 +254,5 @@ export function destroyRenderer(renderer: Renderer): void {
   deleteInstanceStream(gl, renderer.instances);
   deleteLightSets(gl, renderer.lightSets);
   deleteFrameBlock(gl, renderer.frameBlock);
+  deleteFrameTarget(gl, renderer.frame);
 }

@@ -48,7 +48,9 @@ export interface CameraDescription {
   lookAt: Vec3;
   /** Degrees; default 60. */
   fovY?: number;
+  /** Default 0.05; at least MIN_NEAR (1e-6). */
   near?: number;
+  /** Default 200; Infinity for no far plane (reversed-Z depth keeps its precision to infinity). */
   far?: number;
   /** A third-person camera following the named entity; it is the active camera when given. */
   follow?: { target: string; distance: number; height: number; yaw?: number; stiffness?: number };

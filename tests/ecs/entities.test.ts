@@ -12,6 +12,7 @@ import { buildTransformationMatrixSystem } from '../../src/ecs/systems/buildTran
 import { updateLightSetupSystem } from '../../src/ecs/systems/updateLightSetup';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
 import { GhostlightInputError } from '../../src/lighting/validate';
+import { MIN_NEAR } from '../../src/lighting/limits';
 import { addGeometry, boxGeometry } from '../../src/render/geometry';
 import type { Vec3 } from '../../src/lighting/model';
 import { fullEntity, toArray } from './helpers';
@@ -226,7 +227,17 @@ const REFUSALS: Refusal[] = [
   { what: 'a negative player speed', component: 'Player', field: /speed/, act: (w, e) => setPlayer(w, e, -1) },
   { what: 'a field of view of 0°', component: 'Camera', field: /fovY/, act: (w, e) => setCamera(w, e, { fovY: 0 }) },
   { what: 'far before near', component: 'Camera', field: /far/, act: (w, e) => setCamera(w, e, { near: 10, far: 5 }) },
+  { what: 'a near plane closer than MIN_NEAR', component: 'Camera', field: /near is 9\.99e-7; expected at least 0\.000001 \(MIN_NEAR\)/, act: (w, e) => setCamera(w, e, { near: 9.99e-7 }) },
 ];
+
+describe('camera clip distances', () => {
+  it('take the nearest accepted near plane, and Infinity for no far plane (hostileComponents.test.ts holds the frame\'s own check to the same)', () => {
+    const world = createGhostlightWorld({ seed: 1 });
+    const eid = fullEntity(world, 'eye');
+    setCamera(world, eid, { near: MIN_NEAR, far: Infinity });
+    expect([world.components.Camera.near[eid], world.components.Camera.far[eid]]).toEqual([MIN_NEAR, Infinity]);
+  });
+});
 
 describe('refused values', () => {
   it.each(REFUSALS)('$what: throws naming the entity and field, and changes nothing on an entity that has values', ({ component, field, act }) => {

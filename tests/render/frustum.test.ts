@@ -6,14 +6,21 @@ import { createFrustumPlanes, setFrustumPlanes, sphereOutsideFrustum } from '../
 
 // At the origin looking down -z, a 90° vertical field of view, square, near 1, far 10: a point
 // (x, y, -z) is inside when |x| <= z, |y| <= z and 1 <= z <= 10.
-function planes() {
+// The same lens three ways: OpenGL's clip depth, and reversed-Z's [0, 1] (cameras.ts) with a far
+// plane at 10 or at infinity. The view is the identity, so the projection is the view-projection.
+type Depth = 'standard' | 'reversed' | 'reversed, infinite';
+function planes(depth: Depth) {
   const projection = mat4.perspective(mat4.create(), Math.PI / 2, 1, 1, 10);
-  const view = mat4.lookAt(mat4.create(), [0, 0, 0], [0, 0, -1], [0, 1, 0]);
-  return setFrustumPlanes(createFrustumPlanes(), mat4.multiply(mat4.create(), projection, view));
+  if (depth !== 'standard') {
+    const [near, far] = [1, depth === 'reversed' ? 10 : Infinity];
+    projection[10] = far === Infinity ? 0 : near / (far - near);
+    projection[14] = far === Infinity ? near : (far * near) / (far - near);
+  }
+  return setFrustumPlanes(createFrustumPlanes(), projection, depth !== 'standard');
 }
 
-describe('sphereOutsideFrustum', () => {
-  const frustum = planes();
+describe.each(['standard', 'reversed', 'reversed, infinite'] as const)('sphereOutsideFrustum, %s depth', (depth) => {
+  const frustum = planes(depth);
 
   it('keeps spheres in view, or partly in view', () => {
     expect(sphereOutsideFrustum(frustum, 0, 0, -5, 0.1)).toBe(false);
@@ -30,6 +37,8 @@ describe('sphereOutsideFrustum', () => {
     expect(sphereOutsideFrustum(frustum, 0, 6, -5, 0.6)).toBe(true); // top
     expect(sphereOutsideFrustum(frustum, 0, -6, -5, 0.6)).toBe(true); // bottom
     expect(sphereOutsideFrustum(frustum, 0, 0, 2, 1)).toBe(true); // behind the camera
-    expect(sphereOutsideFrustum(frustum, 0, 0, -12, 1)).toBe(true); // past the far plane
+    // Past the far plane, or, with none, kept however far.
+    expect(sphereOutsideFrustum(frustum, 0, 0, -12, 1)).toBe(depth !== 'reversed, infinite');
+    expect(sphereOutsideFrustum(frustum, 0, 0, -1e12, 1)).toBe(depth !== 'reversed, infinite');
   });
 });

@@ -8,8 +8,8 @@
 // whose target was isolated holds still rather than follow it out of the world.
 
 import { mat4, vec3 } from 'gl-matrix';
-import { FLOAT32_MAX, MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES } from '../../lighting/limits';
-import { checkPosition, checkPositive, GhostlightInputError, isPositionSafe } from '../../lighting/validate';
+import { FLOAT32_MAX, MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES, MIN_NEAR } from '../../lighting/limits';
+import { checkPosition, GhostlightInputError, isPositionSafe } from '../../lighting/validate';
 import { createPosition, createWorldMatrix } from '../components';
 import { axis } from '../input';
 import { isIsolated, isolate } from '../isolation';
@@ -98,22 +98,29 @@ function aimView(world: GhostlightWorld, active: number): void {
 }
 
 /**
- * mat4.perspective (OpenGL's clip depth, a finite far plane) into nextProjection, written out so
- * that the camera's numbers are read here instead of passed: a call V8 does not inline would box
- * each of the four.
+ * The perspective projection into nextProjection, for the renderer's depth (render/depth.ts):
+ * reversed-Z, clip depth near/d·(far − d)/(far − near) in [0, 1] (near/d with an infinite far
+ * plane), or the standard one, OpenGL's clip depth in [-1, 1]. A world without a renderer projects
+ * reversed. Written out so that the camera's numbers are read here instead of passed: a call V8
+ * does not inline would box each of them.
  */
 function writeProjection(world: GhostlightWorld, active: number): void {
   const { Camera } = world.components;
   const near = Camera.near[active]!;
   const far = Camera.far[active]!;
   const f = 1 / Math.tan(Camera.fovY[active]! / 2);
-  const depth = 1 / (near - far);
   for (let k = 0; k < 16; k++) nextProjection[k] = 0;
   nextProjection[0] = f / world.view.aspect;
   nextProjection[5] = f;
-  nextProjection[10] = (far + near) * depth;
   nextProjection[11] = -1;
-  nextProjection[14] = 2 * far * near * depth;
+  const infinite = far === Infinity;
+  if (!world.renderer || world.renderer.depth.reversed) {
+    nextProjection[10] = infinite ? 0 : near / (far - near);
+    nextProjection[14] = infinite ? near : (far * near) / (far - near);
+  } else {
+    nextProjection[10] = infinite ? -1 : (far + near) / (near - far);
+    nextProjection[14] = infinite ? -2 * near : (2 * far * near) / (near - far);
+  }
 }
 
 /** Whether every number of the view built aside stays finite once the GPU holds it as float32. */
@@ -140,9 +147,8 @@ function isolatedForSettings(world: GhostlightWorld, active: number): boolean {
   const far = Camera.far[active]!;
   if (!isPositionSafe(position)) isolate(world, active, 'Transformation', 'position', position, checkPosition);
   else if (!(fovY >= MIN_FOV_Y && fovY <= MAX_FOV_Y)) isolate(world, active, 'Camera', 'fovY', fovY, fovYRule);
-  // Math.fround as checkPositive judges it: what float32 holds as a finite number.
-  else if (!(Math.fround(near) > 0 && Math.fround(near) < Infinity)) isolate(world, active, 'Camera', 'near', near, checkPositive);
-  else if (!(far > near && Math.fround(far) < Infinity)) isolate(world, active, 'Camera', 'far', far, farRule);
+  else if (!(near >= MIN_NEAR && Math.fround(near) < Infinity)) isolate(world, active, 'Camera', 'near', near, nearRule);
+  else if (!(far > near && (far === Infinity || Math.fround(far) < Infinity))) isolate(world, active, 'Camera', 'far', far, farRule);
   else return false;
   return true;
 }
@@ -151,8 +157,12 @@ function fovYRule(where: string, field: string, value: unknown): never {
   throw new GhostlightInputError(`${where}: ${field} is ${String(value)} radians; expected ${MIN_FOV_Y_DEGREES}° to ${MAX_FOV_Y_DEGREES}° (${MIN_FOV_Y} to ${MAX_FOV_Y} radians)`, field, value);
 }
 
+function nearRule(where: string, field: string, value: unknown): never {
+  throw new GhostlightInputError(`${where}: ${field} is ${String(value)}; expected a finite distance of at least ${MIN_NEAR} (MIN_NEAR)`, field, value);
+}
+
 function farRule(where: string, field: string, value: unknown): never {
-  throw new GhostlightInputError(`${where}: ${field} is ${String(value)}; expected a finite distance beyond the camera's near one`, field, value);
+  throw new GhostlightInputError(`${where}: ${field} is ${String(value)}; expected a distance beyond the camera's near one (or Infinity, no far plane)`, field, value);
 }
 
 function viewRule(where: string, field: string, value: unknown): never {

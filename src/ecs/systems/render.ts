@@ -165,7 +165,7 @@ export function renderSystem(world: GhostlightWorld): void {
   stats.drawCalls = 0;
   stats.objectsDrawn = 0;
   stats.lightsEvaluated = 0;
-  setFrustumPlanes(planes, world.view.viewProjection);
+  setFrustumPlanes(planes, world.view.viewProjection, renderer.depth.reversed);
   if (renderer.warmUpPending && renderer.meshes.length > 0) {
     warmUpPrograms(renderer, renderer.meshes[0]!);
     renderer.warmUpPending = false;

@@ -1,7 +1,9 @@
-// The seed's Start3DDrawSystem: once per frame, bind where the frame goes and clear it. The scene's
+// The seed's Start3DDrawSystem: once per frame, bind where the frame goes and clear it (the depth
+// to its far end, render/depth.ts). The scene's
 // uniforms (view/projection, camera_position, the LightSetup, global_ambient) go up to each lit
 // program with its first draw of the frame (render.ts), since a frame may draw with several.
 
+import { sizeFrameTarget } from '../../render/frameTarget';
 import { syncMeshes, targetHeight, targetWidth } from '../../render/renderer';
 import type { GhostlightWorld } from '../world';
 
@@ -10,7 +12,9 @@ export function start3DDrawSystem(world: GhostlightWorld): void {
   if (!renderer) return;
   const { gl } = renderer;
   syncMeshes(renderer, world.meshes);
-  gl.bindFramebuffer(gl.FRAMEBUFFER, renderer.target ? renderer.target.framebuffer : null);
+  // The canvas's frame goes off screen first (float depth), resized with the drawing buffer.
+  if (renderer.target) gl.bindFramebuffer(gl.FRAMEBUFFER, renderer.target.framebuffer);
+  else sizeFrameTarget(gl, renderer.frame, gl.drawingBufferWidth, gl.drawingBufferHeight);
   gl.viewport(0, 0, targetWidth(renderer), targetHeight(renderer));
   const clear = world.clearColor;
   gl.clearColor(clear[0]!, clear[1]!, clear[2]!, 1);

@@ -1,7 +1,9 @@
-// The seed's Stop3DDraw: release the frame's vertex array, and in checked mode make any GL error of
-// the frame an exception instead of a silently wrong picture.
+// The seed's Stop3DDraw: release the frame's vertex array, copy a canvas frame from where it was
+// drawn into the canvas, and in checked mode make any GL error of the frame an exception instead of
+// a silently wrong picture.
 
 import { drainGlErrors } from '../../render/context';
+import { presentFrameTarget } from '../../render/frameTarget';
 import type { GhostlightWorld } from '../world';
 
 export class GlFrameError extends Error {
@@ -14,6 +16,7 @@ export function stop3DDrawSystem(world: GhostlightWorld): void {
   const { gl } = renderer;
   // Unbound, so that later buffer work (uploads, the instruments) cannot change a mesh's VAO.
   gl.bindVertexArray(null);
+  if (!renderer.target) presentFrameTarget(gl, renderer.frame);
   if (!renderer.checkErrors) return;
   const errors = drainGlErrors(gl);
   if (errors.length > 0) {
