@@ -9,6 +9,7 @@ import type { Vec3 } from '../src/lighting/model';
 import { MAX_COORDINATE } from '../src/lighting/limits';
 import type { SceneDescription } from '../src/scene/description';
 import { openGhostlight } from './support/ghostlightPage';
+import { openGame, type GamePage } from './support/gamePage';
 import { compareToRayCast, describeRayCastComparison, rayCast, rayCastSceneFromDescription } from './support/rayCastReference';
 import type { PixelReadback } from '../src/app/instruments';
 import { LIGHTING_MODES, QUALITY_PRESETS, type LightingMode } from '../src/app/quality';
@@ -101,3 +102,31 @@ for (const { lighting, offsets } of MODES) {
     await ghostlight.expectClean();
   });
 }
+
+test('level 1 laid at (1e7, 1e7) plays the same game and draws the same frames as at the origin', async ({ browser }) => {
+  test.setTimeout(240_000);
+  const pages = [await browser.newPage(), await browser.newPage()];
+  const games = [
+    await openGame(pages[0]!, { level: 'level1', play: true, width: 160, height: 120 }),
+    await openGame(pages[1]!, { level: 'level1', play: true, width: 160, height: 120, origin: '1e7,1e7' }),
+  ];
+  const frame = (game: GamePage) => game.page.evaluate(() => window.ghostlightGame!.instance.instruments!.readFrame());
+  let worst = 0;
+  let differing = 0;
+  // A walk through the maze, the same keys on both pages, with the frame and the state held to each other.
+  for (const key of ['ArrowLeft', 'ArrowUp', 'ArrowRight', 'ArrowUp', 'ArrowLeft', 'ArrowDown', 'ArrowRight', 'ArrowDown', 'ArrowLeft', 'ArrowUp']) {
+    for (const game of games) {
+      await game.press(key);
+      await game.step(40);
+    }
+    const [here, far] = [await games[0]!.state(), await games[1]!.state()];
+    expect(far, `after ${key}`).toEqual(here);
+    const difference = frameDifference(await frame(games[0]!), await frame(games[1]!));
+    worst = Math.max(worst, difference.worst);
+    differing += difference.pixels;
+  }
+  console.log(`level 1 at (1e7, 1e7) against the origin over 400 frames: the same state; frames worst ${worst}/255, ${differing} pixel-frames differing`);
+  expect(worst).toBeLessThanOrEqual(WORST_ALLOWED);
+  expect((await games[0]!.state()).score, 'the walk ate something').toBeGreaterThan(0);
+  for (const game of games) await game.expectClean();
+});

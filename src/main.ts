@@ -35,7 +35,7 @@ async function main(app: HTMLElement): Promise<void> {
     return;
   }
   const { seed, deterministic, fixedStep, size } = options;
-  const game = await mountGame(app, { seed, deterministic, fixedStep, size, keyboardTarget: window, levels: flags.levels, startLevel: flags.startLevel, skipTitle: flags.skipTitle, ...(flags.sound ? { muted: false } : {}), baseUrl: new URL(import.meta.env.BASE_URL, location.href).href });
+  const game = await mountGame(app, { seed, deterministic, fixedStep, size, keyboardTarget: window, levels: flags.levels, startLevel: flags.startLevel, skipTitle: flags.skipTitle, mazeOrigin: flags.mazeOrigin, ...(flags.sound ? { muted: false } : {}), baseUrl: new URL(import.meta.env.BASE_URL, location.href).href });
   window.ghostlightGame = game;
   // Deterministic tests step frames themselves; draw the first one so the page is never blank.
   // (Focus stays where the title screen put it: on its Start button.)

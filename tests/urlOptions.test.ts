@@ -33,7 +33,7 @@ describe('pageFlagsFromUrl', () => {
   const BUNDLED = ['levels/level1.txt', 'levels/level2.txt', 'levels/level3.txt'];
 
   it('plays the bundled levels from the title by default', () => {
-    expect(pageFlagsFromUrl('', BUNDLED)).toEqual({ scene: 'maze', levels: BUNDLED, startLevel: 0, skipTitle: false, sound: false });
+    expect(pageFlagsFromUrl('', BUNDLED)).toEqual({ scene: 'maze', levels: BUNDLED, startLevel: 0, skipTitle: false, sound: false, mazeOrigin: { x: 0, z: 0 } });
     expect(pageFlagsFromUrl('?sound', BUNDLED).sound).toBe(true);
     expect(pageFlagsFromUrl('?scene=room', BUNDLED).scene).toBe('room');
     expect(pageFlagsFromUrl('?play', BUNDLED).skipTitle).toBe(true);
@@ -46,6 +46,11 @@ describe('pageFlagsFromUrl', () => {
     expect(pageFlagsFromUrl('?level=levels/a.txt,custom/b-2.txt', BUNDLED).levels).toEqual(['levels/a.txt', 'custom/b-2.txt']);
   });
 
+  it('lays the maze where origin says, up to MAX_COORDINATE', () => {
+    expect(pageFlagsFromUrl('?origin=1e7,-2.5e7', BUNDLED).mazeOrigin).toEqual({ x: 1e7, z: -2.5e7 });
+    expect(pageFlagsFromUrl('?origin=-1e12,1e12', BUNDLED).mazeOrigin).toEqual({ x: -1e12, z: 1e12 });
+  });
+
   it.each([
     ['?scene=hall', 'URL flag "scene" is "hall"; expected "maze" (the game, the default) or "room" (the lit demo room)'],
     ['?level=level9', 'URL flag "level" is "level9"; expected a bundled level (level1, level2, level3), or paths to .txt files separated by commas, like levels/a.txt,levels/b.txt'],
@@ -53,6 +58,11 @@ describe('pageFlagsFromUrl', () => {
     ['?level=https://elsewhere.example/x.txt', 'URL flag "level" is "https://elsewhere.example/x.txt"; expected a bundled level'],
     ['?play=later', 'URL flag "play" is "later"; expected no value, 1 or true'],
     ['?sound=loud', 'URL flag "sound" is "loud"; expected no value, 1 or true'],
+    ['?origin=1e7', 'URL flag "origin" is "1e7"; expected x,z of the maze\'s centre, each from -1000000000000 to 1000000000000, like 1e7,-2e7'],
+    ['?origin=1e7,', 'URL flag "origin" is "1e7,"; expected x,z'],
+    ['?origin=2e12,0', 'URL flag "origin" is "2e12,0"; expected x,z'],
+    ['?origin=NaN,0', 'URL flag "origin" is "NaN,0"; expected x,z'],
+    ['?origin=1,2,3', 'URL flag "origin" is "1,2,3"; expected x,z'],
   ])('%s is refused', (search, message) => {
     expect(() => pageFlagsFromUrl(search, BUNDLED)).toThrow(message);
   });

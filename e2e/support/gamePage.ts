@@ -20,6 +20,8 @@ export interface OpenGameOptions {
   sound?: boolean;
   /** Seconds per frame (the page's default is 1/60). */
   fixedStep?: number;
+  /** Where the maze's centre lies, as the URL flag takes it ("1e7,1e7"); default the origin. */
+  origin?: string;
 }
 
 export interface GamePage {
@@ -44,7 +46,7 @@ export async function openGame(page: Page, options: OpenGameOptions = {}): Promi
   });
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
   // 480 px wide: past the width where the touch pad shows by itself (touch.spec.ts covers the pad).
-  const { width = 480, height = 320, seed = 7, level, levelTexts = {}, play = false, sound = false, fixedStep } = options;
+  const { width = 480, height = 320, seed = 7, level, levelTexts = {}, play = false, sound = false, fixedStep, origin } = options;
   await page.setViewportSize({ width, height });
   let levelFlag = '';
   if (level && !/^level\d+$/.test(level)) {
@@ -58,7 +60,7 @@ export async function openGame(page: Page, options: OpenGameOptions = {}): Promi
   } else if (level) {
     levelFlag = `&level=${level}`;
   }
-  await page.goto(`/?deterministic&seed=${seed}&size=${width}x${height}${levelFlag}${play ? '&play' : ''}${sound ? '&sound' : ''}${fixedStep ? `&step=${fixedStep}` : ''}`);
+  await page.goto(`/?deterministic&seed=${seed}&size=${width}x${height}${levelFlag}${play ? '&play' : ''}${sound ? '&sound' : ''}${fixedStep ? `&step=${fixedStep}` : ''}${origin ? `&origin=${origin}` : ''}`);
   await page.waitForFunction(() => document.body.dataset.ghostlight !== undefined);
   const state = await page.evaluate(() => document.body.dataset.ghostlight);
   if (state !== 'ready') {

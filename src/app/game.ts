@@ -12,6 +12,8 @@ import { attachMaze } from '../game/attachMaze';
 import type { Level } from '../game/level';
 import { STARTING_LIVES, type GameEventKind, type GameProgress } from '../game/maze';
 import { mazeScene } from '../game/mazeScene';
+import { createMazeGrid, type MazeOrigin } from '../game/grid';
+import { MAX_COORDINATE } from '../lighting/limits';
 import { createSoundBoard, type SoundBoard, type SoundName } from '../audio/sounds';
 import { createGameUi, type HudValues, type MenuScreen } from '../ui/gameUi';
 import { createGamepadPoller, type GamepadPoller } from './gamepad';
@@ -53,6 +55,24 @@ export interface GameOptions extends Pick<GhostlightOptions, 'seed' | 'determini
   onEvent?: <K extends GhostlightEventType>(type: K, detail: GhostlightEventMap[K]) => void;
   /** Told when a frame fails (the panel says so in the page too); a lost GL context is an event, not an error. */
   onError?: (error: Error) => void;
+  /**
+   * Where the maze's centre lies on the xz plane, in world units; default the origin. Anywhere
+   * within MAX_COORDINATE plays and draws the same (docs/precision.md).
+   */
+  mazeOrigin?: MazeOrigin;
+}
+
+/** The option's x and z, each a finite number within MAX_COORDINATE; anything else is refused naming it. */
+function checkMazeOrigin(origin: unknown): MazeOrigin {
+  if (origin === undefined) return { x: 0, z: 0 };
+  const at = (field: 'x' | 'z'): number => {
+    const value = (origin as Record<string, unknown> | null)?.[field];
+    if (typeof value !== 'number' || !(Math.abs(value) <= MAX_COORDINATE)) {
+      throw new GhostlightInputError(`mountGame: mazeOrigin.${field} is ${String(value)}; expected a number from -${MAX_COORDINATE} to ${MAX_COORDINATE} (MAX_COORDINATE)`);
+    }
+    return value;
+  };
+  return { x: at('x'), z: at('z') };
 }
 
 /** What a test or a curious player can read about the game. */
@@ -69,7 +89,7 @@ export interface GameReadout {
   /** The cell each heads for. */
   player: { column: number; row: number };
   ghosts: { column: number; row: number; mode: number }[];
-  /** World positions on the floor (x east, z south), in tiles from the maze's centre. */
+  /** Positions on the floor (x east, z south), in tiles from the maze's centre (mazeOrigin). */
   playerPosition: { x: number; z: number };
   ghostPositions: { x: number; z: number }[];
   /** Every light of the scene by entity name, and whether it shines now. */
@@ -128,13 +148,16 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
 
   let levels: Level[];
   let instance: GhostlightInstance;
+  let origin: MazeOrigin;
   try {
+    origin = checkMazeOrigin(options.mazeOrigin);
     levels = await loadLevels(options.levels, options.baseUrl ?? location.href);
     if (levels.length === 0) throw new GhostlightInputError('mountGame: no levels to play; expected at least one level file');
     if (!(Number.isInteger(startLevel) && startLevel >= 0 && startLevel < levels.length)) {
       throw new GhostlightInputError(`mountGame: startLevel is ${startLevel}; expected a whole number from 0 to ${levels.length - 1}`);
     }
     const first = levels[startLevel]!;
+    const firstGrid = createMazeGrid(first, origin);
     const progress0: GameProgress = { score: 0, lives: STARTING_LIVES };
     const { seed, fixedStep, size, maxPixelRatio, keyboardTarget } = options;
     instance = mountGhostlight(container, {
@@ -145,8 +168,8 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
       onIsolated: ({ name, entity, component, field, frame, message }) =>
         options.onEvent?.('entity-isolated', { name: name ?? `entity ${entity}`, component, field, frame, message }),
       quality: QUALITY_PRESETS[settings.quality],
-      scene: mazeScene(first),
-      setupWorld: (world, names) => attachMaze(world, names, first, progress0),
+      scene: mazeScene(first, firstGrid),
+      setupWorld: (world, names) => attachMaze(world, names, first, progress0, firstGrid),
     });
   } catch (error) {
     ui.destroy();
@@ -182,7 +205,8 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
 
   function loadLevel(index: number, progress: GameProgress): void {
     const level = levels[index]!;
-    instance.loadScene(mazeScene(level), (world, names) => attachMaze(world, names, level, progress));
+    const grid = createMazeGrid(level, origin);
+    instance.loadScene(mazeScene(level, grid), (world, names) => attachMaze(world, names, level, progress, grid));
     levelIndex = index;
     devices.detach();
     devices = attachDevices();
@@ -372,7 +396,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     state() {
       const current = maze();
       const { GridMover: m, GhostBrain: b, Transformation, Name, Light } = instance.world.components;
-      const floorPosition = (eid: number) => ({ x: Transformation.position[eid]![0]!, z: Transformation.position[eid]![2]! });
+      const floorPosition = (eid: number) => ({ x: m.local[eid]![0]!, z: m.local[eid]![2]! });
       return {
         screen: screen ? screen.kind : 'playing',
         phase: current.phase,

@@ -8,13 +8,16 @@
 //                         play those files in order
 //   &play                 skip the title screen
 //   &sound                sound on even in deterministic mode (which is muted otherwise)
+//   &origin=1e7,-2e7      lay the maze with its centre at x = 1e7, z = -2e7 (docs/precision.md)
 // A flag that does not parse is an error naming the flag and the expected form.
 
 import { GhostlightInputError } from '../lighting/validate';
+import { MAX_COORDINATE } from '../lighting/limits';
+import type { MazeOrigin } from '../game/grid';
 import { isLevelPath } from './levelLoader';
 import type { GhostlightOptions } from './mount';
 
-const KNOWN_FLAGS = ['deterministic', 'seed', 'step', 'size', 'scene', 'level', 'play', 'sound'];
+const KNOWN_FLAGS = ['deterministic', 'seed', 'step', 'size', 'scene', 'level', 'play', 'sound', 'origin'];
 
 export interface PageFlags {
   scene: 'maze' | 'room';
@@ -25,6 +28,8 @@ export interface PageFlags {
   skipTitle: boolean;
   /** Sound on in deterministic mode too. */
   sound: boolean;
+  /** Where the maze's centre lies; the origin unless the flag says. */
+  mazeOrigin: MazeOrigin;
 }
 
 function flagError(flag: string, value: string, expected: string): GhostlightInputError {
@@ -86,5 +91,15 @@ export function pageFlagsFromUrl(search: string, bundled: readonly string[]): Pa
     if (value !== null && !['', '1', 'true'].includes(value)) throw flagError(flag, value, 'no value, 1 or true');
     return value !== null;
   };
-  return { scene, levels, startLevel, skipTitle: isSet('play'), sound: isSet('sound') };
+  return { scene, levels, startLevel, skipTitle: isSet('play'), sound: isSet('sound'), mazeOrigin: mazeOriginFlag(params.get('origin')) };
+}
+
+function mazeOriginFlag(value: string | null): MazeOrigin {
+  if (value === null) return { x: 0, z: 0 };
+  const parts = value.split(',');
+  const numbers = parts.map((part) => (part.trim() === '' ? Number.NaN : Number(part)));
+  if (numbers.length !== 2 || !numbers.every((number) => Math.abs(number) <= MAX_COORDINATE)) {
+    throw flagError('origin', value, `x,z of the maze's centre, each from -${MAX_COORDINATE} to ${MAX_COORDINATE}, like 1e7,-2e7`);
+  }
+  return { x: numbers[0]!, z: numbers[1]! };
 }

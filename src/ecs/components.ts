@@ -72,7 +72,10 @@ export function createComponents() {
     /**
      * Moves from tile centre to tile centre of the world's maze: heading for `column`, `row` in
      * `direction` (grid/Direction), turning into `wanted` at the next centre where it is open.
-     * `previous` is the position before this frame's move (for contact along the path).
+     * `local` is where it is in the maze's own frame (x and z from the maze's centre, y as in the
+     * world): the movement and the rules work on it, so a maze plays exactly alike wherever it lies,
+     * and GridMovement sets Transformation.position to the maze's origin plus it. `previous` is
+     * `local` before this frame's move (for contact along the path).
      */
     GridMover: {
       column: [] as number[],
@@ -81,6 +84,7 @@ export function createComponents() {
       wanted: [] as number[],
       /** Tiles per second. */
       speed: [] as number[],
+      local: [] as vec3[],
       previous: [] as vec3[],
     },
     /** A maze ghost's mind: see game/ghostBrain.ts for the personalities and modes. */

@@ -7,7 +7,7 @@ import { vec3 } from 'gl-matrix';
 import { createPosition } from '../ecs/components';
 import type { GhostlightWorld } from '../ecs/world';
 import { PickupKind, ghostSpeed } from '../ecs/systems/mazeRules';
-import { cellIndex, createMazeGrid, type MazeGrid } from './grid';
+import { cellIndex, createMazeGrid, tileCentreX, tileCentreZ, type MazeGrid } from './grid';
 import { GhostMode, PERSONALITY_COUNT, scatterCorners } from './ghostBrain';
 import type { Level } from './level';
 import { GHOST_RELEASE_INTERVAL, type GameProgress, type Maze } from './maze';
@@ -19,7 +19,7 @@ function entityNamed(names: ReadonlyMap<string, number>, name: string, level: Le
   return eid;
 }
 
-function addGridMover(world: GhostlightWorld, eid: number, column: number, row: number, speed: number): void {
+function addGridMover(world: GhostlightWorld, grid: MazeGrid, eid: number, column: number, row: number, speed: number): void {
   const m = world.components.GridMover;
   addComponent(world, eid, m);
   m.column[eid] = column;
@@ -27,7 +27,9 @@ function addGridMover(world: GhostlightWorld, eid: number, column: number, row: 
   m.direction[eid] = 0;
   m.wanted[eid] = 0;
   m.speed[eid] = speed;
-  m.previous[eid] = createPosition(world.components.Transformation.position[eid]!);
+  // On its cell's centre, at the height mazeScene spawned it at.
+  m.local[eid] = createPosition([tileCentreX(grid, column), world.components.Transformation.position[eid]![1]!, tileCentreZ(grid, row)]);
+  m.previous[eid] = createPosition(m.local[eid]!);
 }
 
 export function attachMaze(world: GhostlightWorld, names: ReadonlyMap<string, number>, level: Level, progress: GameProgress, grid: MazeGrid = createMazeGrid(level)): Maze {
@@ -60,10 +62,10 @@ export function attachMaze(world: GhostlightWorld, names: ReadonlyMap<string, nu
   };
   world.maze = maze;
 
-  addGridMover(world, player, level.playerStart.column, level.playerStart.row, level.settings.playerSpeed);
+  addGridMover(world, grid, player, level.playerStart.column, level.playerStart.row, level.settings.playerSpeed);
   ghosts.forEach((eid, index) => {
     const home = level.ghostStarts[index]!;
-    addGridMover(world, eid, home.column, home.row, ghostSpeed(maze, GhostMode.Roaming));
+    addGridMover(world, grid, eid, home.column, home.row, ghostSpeed(maze, GhostMode.Roaming));
     addComponent(world, eid, c.GhostBrain);
     c.GhostBrain.personality[eid] = index % PERSONALITY_COUNT;
     c.GhostBrain.mode[eid] = GhostMode.House;

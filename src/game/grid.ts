@@ -30,13 +30,22 @@ export interface MazeGrid {
   readonly walkable: Uint8Array;
   /** Scratch for searches: the frontier of a breadth-first search. */
   readonly queue: Int32Array;
+  /** Where the maze's centre lies on the xz plane (world units; float64, see docs/precision.md). */
+  readonly originX: number;
+  readonly originZ: number;
 }
 
-export function createMazeGrid(level: Pick<Level, 'width' | 'height' | 'tiles'>): MazeGrid {
+/** Where a maze is laid: its centre's x and z. */
+export interface MazeOrigin {
+  readonly x: number;
+  readonly z: number;
+}
+
+export function createMazeGrid(level: Pick<Level, 'width' | 'height' | 'tiles'>, origin: MazeOrigin = { x: 0, z: 0 }): MazeGrid {
   const { width, height, tiles } = level;
   const walkable = new Uint8Array(width * height);
   for (let i = 0; i < walkable.length; i++) walkable[i] = tiles[i] === 'wall' || tiles[i] === 'lamp' ? 0 : 1;
-  return { width, height, walkable, queue: new Int32Array(width * height) };
+  return { width, height, walkable, queue: new Int32Array(width * height), originX: origin.x, originZ: origin.z };
 }
 
 export function cellIndex(grid: MazeGrid, column: number, row: number): number {
@@ -103,9 +112,14 @@ export function nearestOpenCell(grid: MazeGrid, column: number, row: number): Ce
   return best;
 }
 
-/** World units per tile: the maze is laid out on the xz plane, one unit per tile, centred on the origin. */
+/**
+ * World units per tile. The maze is laid out on the xz plane, one unit per tile, in its own frame:
+ * x and z from its centre. The movement and the rules work in that frame (GridMover.local), so a
+ * maze plays exactly alike wherever it lies; only placing things in the world adds its origin.
+ */
 export const TILE_SIZE = 1;
 
+/** A tile's centre in the maze's frame. */
 export function tileCentreX(grid: Pick<MazeGrid, 'width'>, column: number): number {
   return (column - (grid.width - 1) / 2) * TILE_SIZE;
 }
@@ -114,11 +128,20 @@ export function tileCentreZ(grid: Pick<MazeGrid, 'height'>, row: number): number
   return (row - (grid.height - 1) / 2) * TILE_SIZE;
 }
 
-/** The column whose tile contains world x (may lie outside the grid). */
+/** The column whose tile contains maze x (may lie outside the grid). */
 export function columnAt(grid: Pick<MazeGrid, 'width'>, x: number): number {
   return Math.round(x / TILE_SIZE + (grid.width - 1) / 2);
 }
 
 export function rowAt(grid: Pick<MazeGrid, 'height'>, z: number): number {
   return Math.round(z / TILE_SIZE + (grid.height - 1) / 2);
+}
+
+/** A maze x or z as the world's (float64: exact for tile centres and corners within MAX_COORDINATE). */
+export function worldX(grid: Pick<MazeGrid, 'originX'>, x: number): number {
+  return grid.originX + x;
+}
+
+export function worldZ(grid: Pick<MazeGrid, 'originZ'>, z: number): number {
+  return grid.originZ + z;
 }

@@ -10,7 +10,7 @@
 
 import type { Vec3 } from '../lighting/model';
 import type { GeometryDescription } from '../scene/description';
-import { isOpen, tileCentreX, tileCentreZ, TILE_SIZE, type MazeGrid } from './grid';
+import { isOpen, tileCentreX, tileCentreZ, TILE_SIZE, worldX, worldZ, type MazeGrid } from './grid';
 
 export const WALL_HEIGHT = 0.6;
 
@@ -21,7 +21,7 @@ export interface MazeChunk {
   /** "maze-walls-2-1" / "maze-floor-2-1": the block's column and row (in blocks). */
   name: string;
   mesh: GeometryDescription;
-  /** The block's centre on the ground: the mesh's origin. */
+  /** The block's centre on the ground, in the world: the mesh's origin. */
   position: Vec3;
 }
 
@@ -100,7 +100,7 @@ export function mazeChunks(grid: MazeGrid): MazeChunk[] {
         add(mesh, grid, range, origin);
         if (mesh.indices.length === 0) continue;
         const name = `maze-${kind}-${blockColumn}-${blockRow}`;
-        chunks.push({ name, mesh: { name, ...mesh }, position: origin });
+        chunks.push({ name, mesh: { name, ...mesh }, position: [worldX(grid, origin[0]), 0, worldZ(grid, origin[2])] });
       }
     }
   }

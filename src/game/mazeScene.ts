@@ -7,7 +7,7 @@ import type { Vec3 } from '../lighting/model';
 import type { EntityDescription, GeometryDescription, SceneDescription } from '../scene/description';
 import { PLAYER_LIGHT } from '../scene/room';
 import { sphereGeometry } from '../render/geometry';
-import { createMazeGrid, tileCentreX, tileCentreZ, type MazeGrid } from './grid';
+import { createMazeGrid, tileCentreX, tileCentreZ, worldX, worldZ, type MazeGrid } from './grid';
 import type { Level } from './level';
 import { mazeChunks } from './mazeGeometry';
 
@@ -52,7 +52,7 @@ export function ghostName(index: number): string {
 }
 
 export function mazeScene(level: Level, grid: MazeGrid = createMazeGrid(level)): SceneDescription {
-  const at = (column: number, row: number, height: number): Vec3 => [tileCentreX(grid, column), height, tileCentreZ(grid, row)];
+  const at = (column: number, row: number, height: number): Vec3 => [worldX(grid, tileCentreX(grid, column)), height, worldZ(grid, tileCentreZ(grid, row))];
   const pellet = pelletGeometry();
   const entities: EntityDescription[] = [
     ...mazeChunks(grid).map(({ name, mesh, position }): EntityDescription => ({

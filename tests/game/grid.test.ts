@@ -4,7 +4,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   Direction, DIRECTIONS, columnAt, distanceField, isOpen, isOpenToward, nearestOpenCell, opposite, rowAt, tileCentreX,
-  tileCentreZ, UNREACHABLE,
+  tileCentreZ, UNREACHABLE, createMazeGrid, worldX, worldZ,
 } from '../../src/game/grid';
 import { gridOf } from './mazeWorld';
 
@@ -117,6 +117,14 @@ describe('tile centres and world coordinates', () => {
     expect([0, 2, 5].map((c) => tileCentreX({ width: 6 }, c))).toEqual([-2.5, -0.5, 2.5]);
     expect([0, 2, 4].map((r) => tileCentreZ({ height: 5 }, r))).toEqual([-2, 0, 2]);
     expect([0, 3].map((r) => tileCentreZ({ height: 4 }, r))).toEqual([-1.5, 1.5]);
+  });
+
+  it('places the maze\'s frame in the world at its origin, exactly for tile centres out to the position limit', () => {
+    const grid = createMazeGrid({ width: 7, height: 5, tiles: new Array(35).fill('empty') }, { x: 1e12 - 100, z: -1e7 });
+    expect([0, 3, 6].map((c) => worldX(grid, tileCentreX(grid, c)))).toEqual([1e12 - 103, 1e12 - 100, 1e12 - 97]);
+    expect(worldZ(grid, tileCentreZ(grid, 0))).toBe(-1e7 - 2);
+    // And back: the maze's frame again, to the bit.
+    expect(worldX(grid, -2.5) - grid.originX).toBe(-2.5);
   });
 
   it('finds the tile again from its centre and from anywhere inside it', () => {

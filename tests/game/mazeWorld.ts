@@ -8,7 +8,7 @@ import { runFrame } from '../../src/ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
 import { attachMaze } from '../../src/game/attachMaze';
 import { BUNDLED_LEVELS } from '../../src/game/bundledLevels';
-import { columnAt, createMazeGrid, rowAt, type MazeGrid } from '../../src/game/grid';
+import { columnAt, createMazeGrid, rowAt, type MazeGrid, type MazeOrigin } from '../../src/game/grid';
 import { parseLevel, type Level, type Tile } from '../../src/game/level';
 import type { GameEvent, GameProgress, Maze } from '../../src/game/maze';
 import { mazeScene } from '../../src/game/mazeScene';
@@ -43,11 +43,12 @@ export interface MazeWorld {
   ghosts: number[];
 }
 
-export function mazeWorld(text: string, options: { seed?: number; progress?: GameProgress } = {}): MazeWorld {
+export function mazeWorld(text: string, options: { seed?: number; progress?: GameProgress; origin?: MazeOrigin } = {}): MazeWorld {
   const level = parseLevel(text, 'levels/test.txt');
   const world = createGhostlightWorld({ seed: options.seed ?? 1 });
-  const names = spawnScene(world, mazeScene(level));
-  const maze = attachMaze(world, names, level, options.progress ?? { score: 0, lives: 3 });
+  const grid = createMazeGrid(level, options.origin);
+  const names = spawnScene(world, mazeScene(level, grid));
+  const maze = attachMaze(world, names, level, options.progress ?? { score: 0, lives: 3 }, grid);
   return { level, world, names, maze, player: maze.player, ghosts: maze.ghosts };
 }
 

@@ -23,11 +23,12 @@ function kinds(events: readonly { kind: string }[]): string[] {
 
 /** Puts a ghost standing on a cell's centre, to decide afresh (test set-up, not a rule). */
 function placeGhost(w: MazeWorld, eid: number, column: number, row: number): void {
-  const { GridMover: m, GhostBrain: b, Transformation } = w.world.components;
-  const position = Transformation.position[eid]!;
-  position[0] = tileCentreX(w.maze.grid, column);
-  position[2] = tileCentreZ(w.maze.grid, row);
-  vec3.copy(m.previous[eid]!, position);
+  const { GridMover: m, GhostBrain: b } = w.world.components;
+  // In the maze's frame, where the movement and the rules work (GridMovement places it in the world).
+  const local = m.local[eid]!;
+  local[0] = tileCentreX(w.maze.grid, column);
+  local[2] = tileCentreZ(w.maze.grid, row);
+  vec3.copy(m.previous[eid]!, local);
   m.column[eid] = column;
   m.row[eid] = row;
   m.direction[eid] = Direction.None;

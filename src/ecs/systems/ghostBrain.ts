@@ -24,7 +24,7 @@ export function ghostBrainSystem(world: GhostlightWorld): void {
   const { grid } = maze;
 
   // The player's cell is where it is now, not the centre it heads for.
-  const position = c.Transformation.position[maze.player]!;
+  const position = m.local[maze.player]!;
   player.column = columnAt(grid, position[0]!);
   player.row = rowAt(grid, position[2]!);
   player.direction = m.direction[maze.player]! as Direction;
@@ -47,7 +47,7 @@ export function ghostBrainSystem(world: GhostlightWorld): void {
     }
     const column = m.column[eid]!;
     const row = m.row[eid]!;
-    const at = c.Transformation.position[eid]!;
+    const at = m.local[eid]!;
     if (mode === GhostMode.Eaten && columnAt(grid, at[0]!) === b.homeColumn[eid] && rowAt(grid, at[2]!) === b.homeRow[eid]) {
       // Home (within half a tile of its own cell): alive again, its light back under the GhostSystem,
       // waiting in the house a moment first, so a player standing there is not caught at once.

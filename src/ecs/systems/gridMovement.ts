@@ -1,9 +1,9 @@
 // Grid movement: every maze mover (the player, the ghosts) advances along the corridors at its
-// speed (game/gridMovement.ts). The cells whose centre the player reaches are kept for the rules,
+// speed (game/gridMovement.ts), in the maze's own frame (GridMover.local), and is placed in the world. The cells whose centre the player reaches are kept for the rules,
 // so a fast frame cannot skip a pellet.
 
 import { vec3 } from 'gl-matrix';
-import { cellIndex, type Direction } from '../../game/grid';
+import { cellIndex, worldX, worldZ, type Direction } from '../../game/grid';
 import { advanceMoverBy, type MoverDistance, type MoverState } from '../../game/gridMovement';
 import type { Maze } from '../../game/maze';
 import type { GhostlightWorld } from '../world';
@@ -21,11 +21,11 @@ export function gridMovementSystem(world: GhostlightWorld): void {
   const movers = world.queries.gridMovers();
   for (let i = 0; i < movers.length; i++) {
     const eid = movers[i]!;
-    const position = Transformation.position[eid]!;
-    vec3.copy(m.previous[eid]!, position);
+    const local = m.local[eid]!;
+    vec3.copy(m.previous[eid]!, local);
     if (!playing) continue;
-    mover.x = position[0]!;
-    mover.z = position[2]!;
+    mover.x = local[0]!;
+    mover.z = local[2]!;
     mover.column = m.column[eid]!;
     mover.row = m.row[eid]!;
     mover.direction = m.direction[eid]! as Direction;
@@ -35,8 +35,12 @@ export function gridMovementSystem(world: GhostlightWorld): void {
     const isPlayer = eid === maze.player;
     step.tiles = m.speed[eid]! * world.time.delta;
     advanceMoverBy(maze.grid, mover, step, isPlayer ? recordVisit : undefined, isPlayer);
-    position[0] = mover.x;
-    position[2] = mover.z;
+    local[0] = mover.x;
+    local[2] = mover.z;
+    // In the world: the maze's origin plus where it is in the maze, formed from `local` each frame.
+    const position = Transformation.position[eid]!;
+    position[0] = worldX(maze.grid, mover.x);
+    position[2] = worldZ(maze.grid, mover.z);
     m.column[eid] = mover.column;
     m.row[eid] = mover.row;
     m.direction[eid] = mover.direction;

@@ -6,7 +6,7 @@
 
 import { addComponent, hasComponent, removeComponent, removeEntity } from 'bitecs';
 import { vec3 } from 'gl-matrix';
-import { cellIndex, columnAt, opposite, rowAt, STEP_COLUMN, STEP_ROW, tileCentreX, tileCentreZ, type Direction } from '../../game/grid';
+import { cellIndex, columnAt, opposite, rowAt, STEP_COLUMN, STEP_ROW, tileCentreX, tileCentreZ, worldX, worldZ, type Direction } from '../../game/grid';
 import { GhostMode } from '../../game/ghostBrain';
 import {
   addEvent, CONTACT_DISTANCE, DEATH_SECONDS, EATEN_SPEED_FACTOR, FRIGHTENED_SPEED_FACTOR, FIRST_GHOST_POINTS, GHOST_RELEASE_INTERVAL, PELLET_POINTS, PICKUP_REACH,
@@ -43,7 +43,7 @@ export function mazeRulesSystem(world: GhostlightWorld): void {
 
   for (let i = 0; i < maze.visitedCount; i++) eatAt(world, maze, maze.visited[i]!);
   // Also what the player is close enough to already, before reaching its centre.
-  const position = world.components.Transformation.position[maze.player]!;
+  const position = world.components.GridMover.local[maze.player]!;
   const column = columnAt(maze.grid, position[0]!);
   const row = rowAt(maze.grid, position[2]!);
   if (Math.abs(position[0]! - tileCentreX(maze.grid, column)) + Math.abs(position[2]! - tileCentreZ(maze.grid, row)) <= PICKUP_REACH) {
@@ -142,14 +142,14 @@ function cameWithin(p0: vec3, p1: vec3, g0: vec3, g1: vec3, reach: number): bool
 }
 
 function checkGhostContacts(world: GhostlightWorld, maze: Maze): void {
-  const { GhostBrain: b, GridMover: m, Transformation, Light } = world.components;
+  const { GhostBrain: b, GridMover: m, Light } = world.components;
   const p0 = m.previous[maze.player]!;
-  const p1 = Transformation.position[maze.player]!;
+  const p1 = m.local[maze.player]!;
   for (let i = 0; i < maze.ghosts.length; i++) {
     const eid = maze.ghosts[i]!;
     const mode = b.mode[eid]!;
     if (mode !== GhostMode.Roaming && mode !== GhostMode.Frightened) continue;
-    if (!cameWithin(p0, p1, m.previous[eid]!, Transformation.position[eid]!, CONTACT_DISTANCE)) continue;
+    if (!cameWithin(p0, p1, m.previous[eid]!, m.local[eid]!, CONTACT_DISTANCE)) continue;
     if (mode === GhostMode.Frightened) {
       const points = FIRST_GHOST_POINTS * 2 ** maze.combo;
       maze.combo++;
@@ -195,10 +195,13 @@ export function respawn(world: GhostlightWorld, maze: Maze): void {
 
 function placeOnCell(world: GhostlightWorld, maze: Maze, eid: number, column: number, row: number): void {
   const { GridMover: m, Transformation } = world.components;
+  const local = m.local[eid]!;
+  local[0] = tileCentreX(maze.grid, column);
+  local[2] = tileCentreZ(maze.grid, row);
+  vec3.copy(m.previous[eid]!, local);
   const position = Transformation.position[eid]!;
-  position[0] = tileCentreX(maze.grid, column);
-  position[2] = tileCentreZ(maze.grid, row);
-  vec3.copy(m.previous[eid]!, position);
+  position[0] = worldX(maze.grid, local[0]);
+  position[2] = worldZ(maze.grid, local[2]);
   m.column[eid] = column;
   m.row[eid] = row;
   m.direction[eid] = 0;
