@@ -8,6 +8,7 @@ import type { GhostlightWorld } from '../ecs/world';
 import { SCENE_LIGHT_LIMIT } from '../lighting/limits';
 import type { ReferenceLight, ReferenceMaterial, Vec3 } from '../lighting/model';
 import { drainGlErrors } from '../render/context';
+import { depthFormatFor } from '../render/depth';
 import { uploadFrameUniforms, uploadObjectTransform, uploadSelectedLights } from '../render/drawUniforms';
 import { boundingSphere } from '../render/boundingSphere';
 import { createLightSelection, selectLights } from '../render/lightSelection';
@@ -89,9 +90,11 @@ function vec3Of(values: ArrayLike<number>, offset = 0): Vec3 {
   return [values[offset]!, values[offset + 1]!, values[offset + 2]!];
 }
 
-function withTarget<T>(renderer: Renderer, colorCount: number, use: (target: RenderTarget) => T): T {
+function withTarget<T>(world: GhostlightWorld, renderer: Renderer, colorCount: number, use: (target: RenderTarget) => T): T {
   const { gl } = renderer;
-  const target = createFloatTarget(gl, targetWidth(renderer), targetHeight(renderer), colorCount);
+  // Depth tested as the canvas's frame tests it, so the probe sees the surfaces the frame shows.
+  const depthFormat = depthFormatFor(gl, world.view.near, world.view.far);
+  const target = createFloatTarget(gl, targetWidth(renderer), targetHeight(renderer), colorCount, depthFormat);
   const previous = renderer.target;
   renderer.target = target;
   try {
@@ -157,7 +160,7 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
     readFloatFrame() {
       const world = currentWorld();
       const renderer = requireRenderer(world);
-      return withTarget(renderer, 1, (target) => {
+      return withTarget(world, renderer, 1, (target) => {
         redraw(world);
         return { width: target.width, height: target.height, rgba: Array.from(readFloatAttachment(renderer.gl, target, 0)) };
       });
@@ -175,7 +178,7 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
       }
       const probe = program;
       const slots = world.lightSetup.count;
-      return withTarget(renderer, 3, (target) => {
+      return withTarget(world, renderer, 3, (target) => {
         const result: SurfaceProbeReadback = { width: target.width, height: target.height, toCameraAndEntity: [], normal: [], toLight: [] };
         // One pass per light slot (one pass even with none): a pass reads back one to_light.
         for (let slot = 0; slot < Math.max(slots, 1); slot++) {

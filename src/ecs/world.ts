@@ -36,6 +36,9 @@ export interface View {
   readonly cameraPosition: vec3;
   /** Width / height of the drawing surface. */
   aspect: number;
+  /** The active camera's clip distances (far may be Infinity); they decide the depth buffer (render/depth.ts). */
+  near: number;
+  far: number;
 }
 
 /** The GhostSystem's settings and clock. */
@@ -109,6 +112,8 @@ export function createGhostlightWorld(options: WorldOptions): GhostlightWorld {
       viewProjection: createWorldMatrix(),
       cameraPosition: createPosition(),
       aspect: 4 / 3,
+      near: 0.05,
+      far: 200,
     },
     globalAmbient: vec3.fromValues(0.05, 0.05, 0.06),
     clearColor: vec3.fromValues(0, 0, 0),

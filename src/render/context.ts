@@ -5,19 +5,20 @@ export class WebGLUnavailableError extends Error {
 }
 
 /**
- * The canvas's context: no depth buffer and no multisampling of its own, since frames are drawn
- * off screen with float depth and copied in (frameTarget.ts), which multisamples when asked.
+ * The canvas's context, with its own 24-bit depth buffer (enough for most clip ranges, depth.ts)
+ * but no multisampling: frames are multisampled by the off-screen frame buffer (frameTarget.ts),
+ * and a context with samples of its own could not be drawn to the same way.
  */
-export function createContext(canvas: HTMLCanvasElement): WebGL2RenderingContext {
+export function createContext(canvas: HTMLCanvasElement, antialias: boolean): WebGL2RenderingContext {
   if (typeof WebGL2RenderingContext === 'undefined') {
     throw new WebGLUnavailableError(
       'This browser has no WebGL2, which Ghostlight needs. Use a current Chrome, Edge, Firefox or Safari.',
     );
   }
   const gl = canvas.getContext('webgl2', {
-    antialias: false,
+    antialias,
     alpha: false,
-    depth: false,
+    depth: true,
     stencil: false,
     premultipliedAlpha: false,
     preserveDrawingBuffer: false,

@@ -9,7 +9,8 @@ export interface RenderTarget {
   readonly depth: WebGLRenderbuffer;
 }
 
-export function createFloatTarget(gl: WebGL2RenderingContext, width: number, height: number, colorCount: number): RenderTarget {
+/** `depthFormat`: the depth the canvas's frame of the same view is tested with (depth.ts, depthFormatFor). */
+export function createFloatTarget(gl: WebGL2RenderingContext, width: number, height: number, colorCount: number, depthFormat: number): RenderTarget {
   if (!gl.getExtension('EXT_color_buffer_float')) {
     throw new Error('reading float frames needs the WebGL2 extension EXT_color_buffer_float, which this context lacks');
   }
@@ -33,8 +34,7 @@ export function createFloatTarget(gl: WebGL2RenderingContext, width: number, hei
       drawBuffers.push(gl.COLOR_ATTACHMENT0 + i);
     }
     gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    // The same float depth as the canvas's frames (frameTarget.ts), so both test depth alike.
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT32F, width, height);
+    gl.renderbufferStorage(gl.RENDERBUFFER, depthFormat, width, height);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
     gl.drawBuffers(drawBuffers);
     const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);

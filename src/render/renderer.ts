@@ -20,9 +20,10 @@ import type { FragmentPrecision, LightingMode } from '../app/quality';
 /**
  * The programs built so far. The seed's `lit` and `emissive` are built at start-up, with the starting
  * quality's lit variant; another variant when a quality first asks for it (useLitVariant), never in a
- * frame. A variant with light slots is built whole: every count from 0 to MAX_LIGHT_COUNT.
+ * frame. A variant with light slots is built whole: every count from 0 to MAX_LIGHT_COUNT. `present`
+ * copies a frame drawn with float depth into the canvas (frameTarget.ts).
  */
-export type RendererPrograms = { readonly emissive: LinkedProgram; readonly lit: LinkedProgram } & Partial<Record<LitProgramName, LinkedProgram>>;
+export type RendererPrograms = { readonly emissive: LinkedProgram; readonly lit: LinkedProgram; readonly present: LinkedProgram } & Partial<Record<LitProgramName, LinkedProgram>>;
 
 export interface Renderer {
   readonly gl: WebGL2RenderingContext;
@@ -51,10 +52,16 @@ export interface Renderer {
   readonly meshes: GpuMesh[];
   /** The library `meshes` was uploaded from (a new scene brings a new one). */
   meshLibrary: MeshLibrary | null;
-  /** Where the draw systems render; null is the canvas (through `frame`). */
+  /** Where the draw systems render; null is the canvas. */
   target: RenderTarget | null;
-  /** The canvas's frames are drawn here, with float depth, then copied into the canvas. */
-  readonly frame: FrameTarget;
+  /**
+   * Where a canvas frame whose clip range needs float depth is drawn, then copied into the canvas
+   * (depth.ts); made the first time one does.
+   */
+  frame: FrameTarget | null;
+  /** Whether the frame being drawn goes through `frame` (set by Start3DDraw, read by Stop3DDraw). */
+  floatDepth: boolean;
+  readonly antialias: boolean;
   /** Reversed-Z or the standard fallback (depth.ts); the camera system projects to match. */
   readonly depth: DepthMode;
   /**
@@ -111,37 +118,33 @@ const PROBE_UNIFORMS = [
 export function requiredInterface(name: ProgramName): ProgramInterface {
   if (name === 'emissive') return UNLIT_SLOT_INTERFACE;
   if (name === 'surfaceProbe') return { uniforms: PROBE_UNIFORMS, blocks: [] };
+  // Its one sampler reads texture unit 0, the default.
+  if (name === 'present') return { uniforms: [], blocks: [] };
   const slots = /\.(\d+)(?:\.diffuse)?(?:\.unattenuated)?$/.exec(name);
   if (!slots) return { uniforms: LIT_UNIFORMS, blocks: [] };
   return slots[1] === '0' ? UNLIT_SLOT_INTERFACE : SLOT_INTERFACE;
 }
 
 export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptions): Renderer {
-  const gl = createContext(canvas);
+  const gl = createContext(canvas, options.antialias);
   // The seed's program and the emitters now; the quality's own variant just below.
   const built: LinkedProgram[] = [];
-  const build = (name: 'lit' | 'emissive'): LinkedProgram => {
+  const build = (name: 'lit' | 'emissive' | 'present'): LinkedProgram => {
     const program = buildProgram(gl, PROGRAM_SOURCES[name], requiredInterface(name));
     built.push(program);
     return program;
   };
   let programs: Renderer['programs'];
   try {
-    programs = { lit: build('lit'), emissive: build('emissive') };
-  } catch (error) {
-    for (const program of built) gl.deleteProgram(program.program);
-    throw error;
-  }
-  let frame: FrameTarget;
-  try {
-    frame = createFrameTarget(gl, options.antialias);
+    programs = { lit: build('lit'), emissive: build('emissive'), present: build('present') };
   } catch (error) {
     for (const program of built) gl.deleteProgram(program.program);
     throw error;
   }
   const renderer: Renderer = {
     gl, canvas, programs, lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], warmUpPending: true, lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0,
-    meshes: [], meshLibrary: null, target: null, frame, depth: setUpDepth(gl, { allowReversed: true }), checkErrors: options.checkErrors,
+    meshes: [], meshLibrary: null, target: null, frame: null, floatDepth: false, antialias: options.antialias,
+    depth: setUpDepth(gl, { allowReversed: true }), checkErrors: options.checkErrors,
     instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
     frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0 },
   };
@@ -254,5 +257,11 @@ export function destroyRenderer(renderer: Renderer): void {
   deleteInstanceStream(gl, renderer.instances);
   deleteLightSets(gl, renderer.lightSets);
   deleteFrameBlock(gl, renderer.frameBlock);
-  deleteFrameTarget(gl, renderer.frame);
+  if (renderer.frame) deleteFrameTarget(gl, renderer.frame);
+}
+
+/** The float-depth frame buffer, made on first use (the maze's and most clip ranges never need it). */
+export function frameTargetOf(renderer: Renderer): FrameTarget {
+  renderer.frame ??= createFrameTarget(renderer.gl, renderer.antialias);
+  return renderer.frame;
 }

@@ -18,6 +18,8 @@ import litPerFragmentFragment from '../shaders/litPerFragment.frag.glsl?raw';
 import emissiveVertex from '../shaders/emissive.vert.glsl?raw';
 import emissiveFragment from '../shaders/emissive.frag.glsl?raw';
 import surfaceProbeFragment from '../shaders/surfaceProbe.frag.glsl?raw';
+import presentVertex from '../shaders/present.vert.glsl?raw';
+import presentFragment from '../shaders/present.frag.glsl?raw';
 
 export type ShaderStage = 'vertex' | 'fragment';
 
@@ -70,7 +72,7 @@ export const FEATURE_SETS = ALL_FEATURES + 1;
 function featureSuffix(features: number): string {
   return `${features & FEATURE_SPECULAR ? '' : '.diffuse'}${features & FEATURE_ATTENUATION ? '' : '.unattenuated'}`;
 }
-export type ProgramName = LitProgramName | 'emissive' | 'surfaceProbe';
+export type ProgramName = LitProgramName | 'emissive' | 'surfaceProbe' | 'present';
 
 const LIT_BASE_NAMES: Readonly<Record<LightingMode, 'lit' | 'litPerVertex' | 'litPerFragment'>> = {
   split: 'lit',
@@ -184,6 +186,11 @@ export const PROGRAM_SOURCES = {
     name: 'surfaceProbe',
     vertex: compose('vertex', [LIT_VERTEX]),
     fragment: compose('fragment', [part('surfaceProbe.frag.glsl', surfaceProbeFragment)]),
+  },
+  present: {
+    name: 'present',
+    vertex: compose('vertex', [part('present.vert.glsl', presentVertex)]),
+    fragment: compose('fragment', [part('present.frag.glsl', presentFragment)]),
   },
 } as Readonly<Record<ProgramName, ProgramSource>>;
 

@@ -92,6 +92,8 @@ function aimView(world: GhostlightWorld, active: number): void {
     return;
   }
   vec3.copy(view.cameraPosition, position);
+  view.near = c.Camera.near[active]!;
+  view.far = c.Camera.far[active]!;
   mat4.copy(view.view, nextView);
   mat4.copy(view.projection, nextProjection);
   mat4.copy(view.viewProjection, nextViewProjection);

@@ -1,10 +1,12 @@
-// The seed's Start3DDrawSystem: once per frame, bind where the frame goes and clear it (the depth
-// to its far end, render/depth.ts). The scene's
+// The seed's Start3DDrawSystem: once per frame, bind where the frame goes (the canvas, or with a clip
+// range that needs float depth the off-screen frame buffer, render/depth.ts) and clear it, the
+// depth to its far end. The scene's
 // uniforms (view/projection, camera_position, the LightSetup, global_ambient) go up to each lit
 // program with its first draw of the frame (render.ts), since a frame may draw with several.
 
+import { needsFloatDepth } from '../../render/depth';
 import { sizeFrameTarget } from '../../render/frameTarget';
-import { syncMeshes, targetHeight, targetWidth } from '../../render/renderer';
+import { frameTargetOf, syncMeshes, targetHeight, targetWidth } from '../../render/renderer';
 import type { GhostlightWorld } from '../world';
 
 export function start3DDrawSystem(world: GhostlightWorld): void {
@@ -12,9 +14,10 @@ export function start3DDrawSystem(world: GhostlightWorld): void {
   if (!renderer) return;
   const { gl } = renderer;
   syncMeshes(renderer, world.meshes);
-  // The canvas's frame goes off screen first (float depth), resized with the drawing buffer.
+  renderer.floatDepth = !renderer.target && needsFloatDepth(world.view.near, world.view.far);
   if (renderer.target) gl.bindFramebuffer(gl.FRAMEBUFFER, renderer.target.framebuffer);
-  else sizeFrameTarget(gl, renderer.frame, gl.drawingBufferWidth, gl.drawingBufferHeight);
+  else if (renderer.floatDepth) sizeFrameTarget(gl, frameTargetOf(renderer), gl.drawingBufferWidth, gl.drawingBufferHeight);
+  else gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   gl.viewport(0, 0, targetWidth(renderer), targetHeight(renderer));
   const clear = world.clearColor;
   gl.clearColor(clear[0]!, clear[1]!, clear[2]!, 1);

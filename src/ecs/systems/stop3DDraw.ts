@@ -1,5 +1,5 @@
-// The seed's Stop3DDraw: release the frame's vertex array, copy a canvas frame from where it was
-// drawn into the canvas, and in checked mode make any GL error of the frame an exception instead of
+// The seed's Stop3DDraw: release the frame's vertex array, copy a frame drawn with float depth into
+// the canvas, and in checked mode make any GL error of the frame an exception instead of
 // a silently wrong picture.
 
 import { drainGlErrors } from '../../render/context';
@@ -16,7 +16,7 @@ export function stop3DDrawSystem(world: GhostlightWorld): void {
   const { gl } = renderer;
   // Unbound, so that later buffer work (uploads, the instruments) cannot change a mesh's VAO.
   gl.bindVertexArray(null);
-  if (!renderer.target) presentFrameTarget(gl, renderer.frame);
+  if (renderer.floatDepth) presentFrameTarget(gl, renderer.frame!, renderer.programs.present);
   if (!renderer.checkErrors) return;
   const errors = drainGlErrors(gl);
   if (errors.length > 0) {
