@@ -51,7 +51,8 @@ export interface GhostlightBench extends RendererBench {
 
 const counted = new WeakSet<Page>();
 
-export function ghostlightBench(page: Page): GhostlightBench {
+/** `origin` is the server to load from: by default the one the config starts, or another build's (beforeAfter.bench.ts). */
+export function ghostlightBench(page: Page, origin = ''): GhostlightBench {
   return {
     name: 'Ghostlight',
     async load(scene, size, options = {}) {
@@ -62,7 +63,7 @@ export function ghostlightBench(page: Page): GhostlightBench {
       }
       await page.setViewportSize({ width: Math.max(size.width, 320), height: Math.max(size.height, 240) });
       const seed = options.flickerSeed ?? BENCH_WORLD_SEED;
-      await page.goto(`/?scene=room&deterministic&seed=${seed}&size=${size.width}x${size.height}`);
+      await page.goto(`${origin}/?scene=room&deterministic&seed=${seed}&size=${size.width}x${size.height}`);
       await page.waitForFunction(() => document.body.dataset.ghostlight !== undefined);
       const state = await page.evaluate(() => document.body.dataset.ghostlight);
       if (state !== 'ready') {
