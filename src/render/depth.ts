@@ -2,7 +2,8 @@
 // range needs it. The near plane maps to depth 1 and the far plane (or infinity) to 0, so float32's
 // exponent spends its precision where perspective squeezes distances together (docs/precision.md).
 // A clip range that the canvas's own 24-bit buffer resolves to DEPTH_RESOLUTION draws straight into
-// the canvas: the float buffer must be copied into it, which costs SwiftShader a fifth of a frame.
+// the canvas: the float buffer must be copied into it, which SwiftShader pays dearly for
+// (docs/precision.md, "Speed").
 //
 // Reversed-Z needs clip-space depth in [0, 1], which WebGL2 gives only through EXT_clip_control.
 // Where the browser lacks it the renderer falls back to a standard projection (clip depth [-1, 1]),

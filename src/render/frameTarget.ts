@@ -1,7 +1,7 @@
 // Where a frame for the canvas is drawn when its camera's clip range needs float depth (depth.ts):
 // an off-screen RGBA8 colour texture with a 32-bit float depth buffer, copied into the canvas at the
-// end of the frame by one full-screen triangle (the present program; SwiftShader copies that way in
-// about half a blit's time, and it also draws into a multisampled canvas, which a blit cannot).
+// end of the frame by one full-screen triangle (the present program: cheaper than a blit on
+// SwiftShader, and it also draws into a multisampled canvas, which a blit cannot).
 // When the renderer antialiases, the frame is drawn into multisampled buffers and resolved into the
 // texture first. Sized to the canvas's drawing buffer, and reallocated only when that changes.
 
