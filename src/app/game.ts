@@ -12,8 +12,7 @@ import { attachMaze } from '../game/attachMaze';
 import type { Level } from '../game/level';
 import { STARTING_LIVES, type GameEventKind, type GameProgress } from '../game/maze';
 import { mazeScene } from '../game/mazeScene';
-import { createMazeGrid, type MazeOrigin } from '../game/grid';
-import { MAX_COORDINATE } from '../lighting/limits';
+import { checkMazeOrigin, createMazeGrid, type MazeOrigin } from '../game/grid';
 import { createSoundBoard, type SoundBoard, type SoundName } from '../audio/sounds';
 import { createGameUi, type HudValues, type MenuScreen } from '../ui/gameUi';
 import { createGamepadPoller, type GamepadPoller } from './gamepad';
@@ -60,19 +59,6 @@ export interface GameOptions extends Pick<GhostlightOptions, 'seed' | 'determini
    * within MAX_COORDINATE plays and draws the same (docs/precision.md).
    */
   mazeOrigin?: MazeOrigin;
-}
-
-/** The option's x and z, each a finite number within MAX_COORDINATE; anything else is refused naming it. */
-function checkMazeOrigin(origin: unknown): MazeOrigin {
-  if (origin === undefined) return { x: 0, z: 0 };
-  const at = (field: 'x' | 'z'): number => {
-    const value = (origin as Record<string, unknown> | null)?.[field];
-    if (typeof value !== 'number' || !(Math.abs(value) <= MAX_COORDINATE)) {
-      throw new GhostlightInputError(`mountGame: mazeOrigin.${field} is ${String(value)}; expected a number from -${MAX_COORDINATE} to ${MAX_COORDINATE} (MAX_COORDINATE)`);
-    }
-    return value;
-  };
-  return { x: at('x'), z: at('z') };
 }
 
 /** What a test or a curious player can read about the game. */
@@ -150,7 +136,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   let instance: GhostlightInstance;
   let origin: MazeOrigin;
   try {
-    origin = checkMazeOrigin(options.mazeOrigin);
+    origin = checkMazeOrigin('mountGame: mazeOrigin', options.mazeOrigin);
     levels = await loadLevels(options.levels, options.baseUrl ?? location.href);
     if (levels.length === 0) throw new GhostlightInputError('mountGame: no levels to play; expected at least one level file');
     if (!(Number.isInteger(startLevel) && startLevel >= 0 && startLevel < levels.length)) {

@@ -4,6 +4,8 @@
 // the frame loop allocates nothing.
 
 import type { Cell, Level } from './level';
+import { MAX_COORDINATE } from '../lighting/limits';
+import { describeValue, GhostlightInputError } from '../lighting/validate';
 
 /** None, then north (-z, up on screen), east (+x), south (+z), west (-x). */
 // A plain object, not an enum: const enums do not survive per-file transpiling (Vite, vitest).
@@ -39,6 +41,19 @@ export interface MazeGrid {
 export interface MazeOrigin {
   readonly x: number;
   readonly z: number;
+}
+
+/** An origin as given (undefined: the world's), each of x and z a number within MAX_COORDINATE; anything else is refused naming `where`. */
+export function checkMazeOrigin(where: string, origin: unknown): MazeOrigin {
+  if (origin === undefined) return { x: 0, z: 0 };
+  const at = (field: 'x' | 'z'): number => {
+    const value = (origin as Record<string, unknown> | null)?.[field];
+    if (typeof value !== 'number' || !(Math.abs(value) <= MAX_COORDINATE)) {
+      throw new GhostlightInputError(`${where}.${field} is ${describeValue(value)}; expected a number from -${MAX_COORDINATE} to ${MAX_COORDINATE} (MAX_COORDINATE)`);
+    }
+    return value;
+  };
+  return { x: at('x'), z: at('z') };
 }
 
 export function createMazeGrid(level: Pick<Level, 'width' | 'height' | 'tiles'>, origin: MazeOrigin = { x: 0, z: 0 }): MazeGrid {

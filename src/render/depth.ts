@@ -48,8 +48,8 @@ interface ClipControl {
 }
 
 /** The depth state for a new context: clip control where the browser has it, then the test and clear. */
-export function setUpDepth(gl: WebGL2RenderingContext, options: { allowReversed: boolean }): DepthMode {
-  const clip = options.allowReversed ? (gl.getExtension('EXT_clip_control') as ClipControl | null) : null;
+export function setUpDepth(gl: WebGL2RenderingContext): DepthMode {
+  const clip = gl.getExtension('EXT_clip_control') as ClipControl | null;
   if (clip) clip.clipControlEXT(clip.LOWER_LEFT_EXT, clip.ZERO_TO_ONE_EXT);
   const mode: DepthMode = clip ? { reversed: true, clearDepth: 0 } : { reversed: false, clearDepth: 1 };
   gl.enable(gl.DEPTH_TEST);

@@ -3,7 +3,8 @@
 // ObjectMaterial (an emitter's record holds its model matrix and emission colour), laid out as
 // instance.glsl reads them. A draw binds
 // the range of its objects' records as the Instances block. Records are compared as they are
-// written, and only the span of those that changed goes to the GPU: a still scene uploads nothing.
+// written, and only the span of those that changed goes to the GPU: a still scene under a still
+// camera uploads nothing (a camera that moves moves every record relative to it).
 
 import type { GhostlightWorld } from '../ecs/world';
 import { INSTANCE_RECORD_BYTES, INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW, UNIFORM_BLOCK_BINDINGS } from './bindings';

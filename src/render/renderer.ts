@@ -144,7 +144,7 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
   const renderer: Renderer = {
     gl, canvas, programs, lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], warmUpPending: true, lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0,
     meshes: [], meshLibrary: null, target: null, frame: null, floatDepth: false, antialias: options.antialias,
-    depth: setUpDepth(gl, { allowReversed: true }), checkErrors: options.checkErrors,
+    depth: setUpDepth(gl), checkErrors: options.checkErrors,
     instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
     frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0 },
   };

@@ -4,7 +4,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   Direction, DIRECTIONS, columnAt, distanceField, isOpen, isOpenToward, nearestOpenCell, opposite, rowAt, tileCentreX,
-  tileCentreZ, UNREACHABLE, createMazeGrid, worldX, worldZ,
+  tileCentreZ, UNREACHABLE, checkMazeOrigin, createMazeGrid, worldX, worldZ,
 } from '../../src/game/grid';
 import { gridOf } from './mazeWorld';
 
@@ -125,6 +125,15 @@ describe('tile centres and world coordinates', () => {
     expect(worldZ(grid, tileCentreZ(grid, 0))).toBe(-1e7 - 2);
     // And back: the maze's frame again, to the bit.
     expect(worldX(grid, -2.5) - grid.originX).toBe(-2.5);
+  });
+
+  it('takes an origin within MAX_COORDINATE and refuses anything else, naming the field', () => {
+    expect(checkMazeOrigin('mazeOrigin', undefined)).toEqual({ x: 0, z: 0 });
+    expect(checkMazeOrigin('mazeOrigin', { x: -1e12, z: 1e12 })).toEqual({ x: -1e12, z: 1e12 });
+    expect(() => checkMazeOrigin('mazeOrigin', { x: 2e12, z: 0 })).toThrow('mazeOrigin.x is 2000000000000; expected a number from -1000000000000 to 1000000000000 (MAX_COORDINATE)');
+    expect(() => checkMazeOrigin('mazeOrigin', { x: 0, z: '5' })).toThrow('mazeOrigin.z is "5"; expected a number');
+    expect(() => checkMazeOrigin('mazeOrigin', { x: Number.NaN, z: 0 })).toThrow('mazeOrigin.x is NaN');
+    expect(() => checkMazeOrigin('mazeOrigin', null)).toThrow('mazeOrigin.x is');
   });
 
   it('finds the tile again from its centre and from anywhere inside it', () => {

@@ -15,8 +15,8 @@ import { axis } from '../input';
 import { isIsolated, isolate } from '../isolation';
 import type { GhostlightWorld } from '../world';
 
-// float64 throughout: the view direction from float32 points snaps to their steps far from the
-// origin (26.663° instead of 26.565° at 1e5).
+// float64 throughout: a view direction formed from float32 points snaps to their steps far from
+// the origin (docs/precision.md).
 const goal = createPosition();
 const direction = createPosition();
 const origin = createPosition();
