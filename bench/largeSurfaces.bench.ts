@@ -1,8 +1,8 @@
 // How far a large built-in surface is from the ray-cast reference (e2e/support/rayCastReference.ts)
-// under a grazing light, per lighting mode and ground size: the figures the tessellation of planes
-// and box faces to the screen is to bring within 1/255 (issue 13, part 4). The built-in plane is two
-// triangles whatever its size, so SwiftShader's interpolation across huge triangles and Gouraud's
-// vertices at the corners show here, and nowhere in the surface-probe reference. Prints figures;
+// under a grazing light, per lighting mode and ground size, drawn tessellated to the screen
+// (render/surfaceTessellation.ts, the high preset's maxTrianglePixels) and as its two triangles
+// (maxTrianglePixels 0), where SwiftShader's interpolation across huge triangles and Gouraud's
+// vertices only at the corners show; the surface-probe reference sees neither. Prints figures;
 // asserts only that the frame covers the ground.
 
 import { expect, test } from '@playwright/test';
@@ -31,14 +31,14 @@ function groundScene(side: number): SceneDescription {
 test('large grounds against the ray cast, per lighting mode', async ({ page }) => {
   test.setTimeout(600_000);
   const ghostlight = await openGhostlight(page, { width: WIDTH, height: HEIGHT });
-  for (const lighting of LIGHTING_MODES) {
-    await page.evaluate((quality) => window.ghostlight!.setQuality(quality), { ...QUALITY_PRESETS.high, lighting });
+  for (const [lighting, maxTrianglePixels] of LIGHTING_MODES.flatMap((mode) => [[mode, QUALITY_PRESETS.high.maxTrianglePixels], [mode, 0]] as const)) {
+    await page.evaluate((quality) => window.ghostlight!.setQuality(quality), { ...QUALITY_PRESETS.high, lighting, maxTrianglePixels });
     for (const side of [20, 400, 1e4, 1e6]) {
       const scene = groundScene(side);
       await ghostlight.loadScene(scene);
       await ghostlight.step(1);
       const result = compareToRayCast(await ghostlight.readFrame(), rayCast(rayCastSceneFromDescription(scene, WIDTH, HEIGHT)));
-      console.log(describeRayCastComparison(`${lighting}, ground of side ${side}`, result));
+      console.log(describeRayCastComparison(`${lighting}, ${maxTrianglePixels} px triangles, ground of side ${side}`, result));
       expect(result.interior.pixels).toBeGreaterThan(WIDTH * HEIGHT * 0.3);
     }
   }

@@ -13,7 +13,8 @@ import { uploadFrameUniforms, uploadObjectTransform, uploadSelectedLights } from
 import { boundingSphere } from '../render/boundingSphere';
 import { createLightSelection, selectLights } from '../render/lightSelection';
 import { drawMesh } from '../render/gpuMesh';
-import { drawnMesh } from '../render/levelOfDetail';
+import { drawnMesh, libraryMesh } from '../render/levelOfDetail';
+import { beginSurfaces, drawnModel, gpuMeshOf } from '../render/surfaceTessellation';
 import { buildProgram, type LinkedProgram } from '../render/program';
 import { requiredInterface, targetHeight, targetWidth, type Renderer } from '../render/renderer';
 import { createFloatTarget, deleteTarget, readFloatAttachment, type RenderTarget } from '../render/renderTarget';
@@ -119,6 +120,8 @@ function drawProbePass(world: GhostlightWorld, renderer: Renderer, probe: Linked
   gl.clearBufferfv(gl.DEPTH, 0, [renderer.depth.clearDepth]);
   gl.useProgram(probe.program);
   uploadFrameUniforms(gl, probe, world);
+  // The probe pass draws every object (no culling): the pool starts again for it.
+  beginSurfaces(world, renderer);
   // The pass's light alone, in slot 0: a scene may hold more lights than one draw can.
   probeSelection.count = slot >= 0 ? 1 : 0;
   probeSelection.indices[0] = Math.max(slot, 0);
@@ -133,9 +136,10 @@ function drawProbePass(world: GhostlightWorld, renderer: Renderer, probe: Linked
   ] as const) {
     gl.uniform1f(probe.uniforms.probe_kind, kind);
     for (const eid of entities) {
-      uploadObjectTransform(gl, probe, world, eid);
+      const mesh = drawnMesh(world, renderer, eid);
+      uploadObjectTransform(gl, probe, world, eid, drawnModel(world, renderer, eid, mesh));
       gl.uniform1f(probe.uniforms.probe_entity, eid);
-      drawMesh(gl, renderer.meshes[drawnMesh(world, renderer, eid)]!);
+      drawMesh(gl, gpuMeshOf(renderer, mesh));
     }
   }
   gl.bindVertexArray(null);
@@ -210,7 +214,7 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
       const transformations: ShadingInputsReadback['transformations'] = {};
       const selections: Record<number, number[]> = {};
       const drawnMeshes: Record<number, string> = {};
-      const meshName = (eid: number): string => world.meshes.geometries[renderer ? drawnMesh(world, renderer, eid) : world.components.MeshRef.mesh[eid]!]?.name ?? '';
+      const meshName = (eid: number): string => world.meshes.geometries[renderer ? libraryMesh(world, renderer, eid) : world.components.MeshRef.mesh[eid]!]?.name ?? '';
       const renderer = world.renderer;
       const centre = [0, 0, 0];
       for (const eid of world.queries.litDrawables()) {

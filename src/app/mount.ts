@@ -130,6 +130,7 @@ function setLightSelection(renderer: Renderer, quality: Readonly<RenderQuality>)
   renderer.lightBudget = quality.lightBudget;
   renderer.lightCutoff = quality.lightCutoff;
   renderer.lodPixelError = quality.lodPixelError;
+  renderer.maxTrianglePixels = quality.maxTrianglePixels;
 }
 
 export function mountGhostlight(container: HTMLElement, options: GhostlightOptions = {}): GhostlightInstance {

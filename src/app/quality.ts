@@ -44,16 +44,24 @@ export interface RenderQuality {
    * its tessellation. 0 to MAX_LOD_PIXEL_ERROR.
    */
   lodPixelError: number;
+  /**
+   * Built-in planes and box faces larger on screen than this many pixels are drawn with triangles
+   * no longer than this (render/surfaceTessellation.ts); 0 draws each face as two triangles.
+   * 0, or MIN_TRIANGLE_PIXELS to MAX_TRIANGLE_PIXELS.
+   */
+  maxTrianglePixels: number;
 }
 
 export const MAX_LOD_PIXEL_ERROR = 4;
+export const MIN_TRIANGLE_PIXELS = 8;
+export const MAX_TRIANGLE_PIXELS = 4096;
 
 /** What the optional fields of RenderQualityOptions default to. */
-export const QUALITY_DEFAULTS = { lightCutoff: 0, precision: 'highp', tessellation: 'standard', lodPixelError: 0.5 } as const satisfies Partial<RenderQuality>;
+export const QUALITY_DEFAULTS = { lightCutoff: 0, precision: 'highp', tessellation: 'standard', lodPixelError: 0.5, maxTrianglePixels: 256 } as const satisfies Partial<RenderQuality>;
 
-/** A RenderQuality as callers give it: the last four fields may be left out (QUALITY_DEFAULTS). */
+/** A RenderQuality as callers give it: the last five fields may be left out (QUALITY_DEFAULTS). */
 export type RenderQualityOptions = Pick<RenderQuality, 'resolutionScale' | 'lighting' | 'lightBudget'> &
-  Partial<Pick<RenderQuality, 'lightCutoff' | 'precision' | 'tessellation' | 'lodPixelError'>>;
+  Partial<Pick<RenderQuality, 'lightCutoff' | 'precision' | 'tessellation' | 'lodPixelError' | 'maxTrianglePixels'>>;
 
 export type QualityName = 'low' | 'medium' | 'high';
 
@@ -70,10 +78,12 @@ export const QUALITY_NAMES: readonly QualityName[] = ['low', 'medium', 'high'];
  *   against 186 to 219, mean 0.37 to 1.15/255 against 0.98 to 10.9. It is faster in all three
  *   640×480 groups (up to 1.7 times) and slower at 128×128 (up to 1.4 times).
  * - low, per fragment at 50 %, is on five of the six fronts.
+ * Surfaces tessellate to 256 px triangles (128 for medium, whose vertices light the surface); the
+ * figures for the choice are in docs/precision.md.
  */
 export const QUALITY_PRESETS: Readonly<Record<QualityName, Readonly<RenderQuality>>> = {
   low: { resolutionScale: 0.5, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
-  medium: { resolutionScale: 1, lighting: 'vertex', lightBudget: 8, ...QUALITY_DEFAULTS },
+  medium: { resolutionScale: 1, lighting: 'vertex', lightBudget: 8, ...QUALITY_DEFAULTS, maxTrianglePixels: 128 },
   high: { resolutionScale: 1, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
 };
 
@@ -102,7 +112,7 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
   }
   const { resolutionScale, lighting, lightBudget } = quality;
   const { lightCutoff = QUALITY_DEFAULTS.lightCutoff, precision = QUALITY_DEFAULTS.precision, tessellation = QUALITY_DEFAULTS.tessellation } = quality;
-  const { lodPixelError = QUALITY_DEFAULTS.lodPixelError } = quality;
+  const { lodPixelError = QUALITY_DEFAULTS.lodPixelError, maxTrianglePixels = QUALITY_DEFAULTS.maxTrianglePixels } = quality;
   if (typeof resolutionScale !== 'number' || !(resolutionScale >= MIN_RESOLUTION_SCALE && resolutionScale <= 1)) {
     fail('quality.resolutionScale', `is ${describe(resolutionScale)}; expected a number from ${MIN_RESOLUTION_SCALE} to 1`);
   }
@@ -124,6 +134,12 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
   if (typeof lodPixelError !== 'number' || !(lodPixelError >= 0 && lodPixelError <= MAX_LOD_PIXEL_ERROR)) {
     fail('quality.lodPixelError', `is ${describe(lodPixelError)}; expected a number of pixels from 0 (no level of detail) to ${MAX_LOD_PIXEL_ERROR}`);
   }
+  if (typeof maxTrianglePixels !== 'number' || !(maxTrianglePixels === 0 || (maxTrianglePixels >= MIN_TRIANGLE_PIXELS && maxTrianglePixels <= MAX_TRIANGLE_PIXELS))) {
+    fail(
+      'quality.maxTrianglePixels',
+      `is ${describe(maxTrianglePixels)}; expected 0 (faces as they are) or a number of pixels from ${MIN_TRIANGLE_PIXELS} to ${MAX_TRIANGLE_PIXELS}`,
+    );
+  }
   return Object.freeze({
     resolutionScale: resolutionScale as number,
     lighting: lighting as LightingMode,
@@ -132,10 +148,11 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
     precision: precision as FragmentPrecision,
     tessellation: tessellation as Tessellation,
     lodPixelError: lodPixelError as number,
+    maxTrianglePixels: maxTrianglePixels as number,
   });
 }
 
-const QUALITY_FIELDS: readonly string[] = ['resolutionScale', 'lighting', 'lightBudget', 'lightCutoff', 'precision', 'tessellation', 'lodPixelError'];
+const QUALITY_FIELDS: readonly string[] = ['resolutionScale', 'lighting', 'lightBudget', 'lightCutoff', 'precision', 'tessellation', 'lodPixelError', 'maxTrianglePixels'];
 const MIN_RESOLUTION_SCALE = 0.25;
 
 function describe(value: unknown): string {

@@ -66,9 +66,9 @@ export function uploadSelectedLights(gl: WebGL2RenderingContext, program: Linked
   gl.uniform3fv(u.light_attenuation, pack(setup.attenuation, selection, packedAttenuation), 0, length);
 }
 
-export function uploadObjectTransform(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld, eid: number): void {
+/** The object's matrices; `model` is its model matrix as drawn (levelOfDetail.ts, drawnModel). */
+export function uploadObjectTransform(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld, eid: number, model: ArrayLike<number>): void {
   const { TransformationMatrix } = world.components;
-  const model = TransformationMatrix.model[eid]!;
   const camera = world.view.cameraPosition;
   model32.set(model);
   model32[12] = model[12]! - camera[0]!;

@@ -28,10 +28,27 @@ export interface MeshLibrary {
   readonly facetDepth: number[];
   /** For a box added by addBoxWithFaceSets: per region around it (BOX_REGIONS), the mesh of the faces facing it. */
   readonly facesByRegion: Map<number, Int32Array>;
+  /**
+   * For a geometry made only of flat-shaded rectangles (the built-in plane and boxes, the maze's
+   * blocks; see rectanglesOf): those rectangles, which the renderer subdivides where they are large
+   * on screen (surfaceTessellation.ts).
+   */
+  readonly flatFaces: Map<number, readonly FlatFace[]>;
+}
+
+/**
+ * A rectangle of a mesh, in the mesh's own frame: its centre and its two half-axes, ordered so that
+ * u × v points along its normal (the side its triangles face).
+ */
+export interface FlatFace {
+  readonly centre: readonly [number, number, number];
+  readonly u: readonly [number, number, number];
+  readonly v: readonly [number, number, number];
+  readonly normal: readonly [number, number, number];
 }
 
 export function createMeshLibrary(): MeshLibrary {
-  return { geometries: [], byName: new Map(), radius: [], coarser: [], facetDepth: [], facesByRegion: new Map() };
+  return { geometries: [], byName: new Map(), radius: [], coarser: [], facetDepth: [], facesByRegion: new Map(), flatFaces: new Map() };
 }
 
 function boundingRadius(positions: Float32Array): number {
@@ -62,8 +79,44 @@ export function addGeometry(library: MeshLibrary, geometry: Geometry): number {
   library.radius.push(boundingRadius(geometry.positions));
   library.coarser.push(-1);
   library.facetDepth.push(0);
-  library.byName.set(geometry.name, library.geometries.length - 1);
-  return library.geometries.length - 1;
+  const id = library.geometries.length - 1;
+  library.byName.set(geometry.name, id);
+  const rectangles = rectanglesOf(geometry);
+  if (rectangles) library.flatFaces.set(id, rectangles);
+  return id;
+}
+
+/** How far from exact a rectangle's corners and normals may be, relative to its size. */
+const RECTANGLE_TOLERANCE = 1e-6;
+
+/**
+ * The rectangles a geometry is made of, when every pair of triangles (a, b, c), (a, c, d) in its
+ * index order is one: b - a ⊥ d - a, c = b + d - a, and all four normals along (b - a) × (d - a).
+ * Null for any other geometry (a sphere, a custom shape), which is drawn as it is.
+ */
+export function rectanglesOf(geometry: Geometry): FlatFace[] | null {
+  const { positions: p, normals: n, indices } = geometry;
+  if (indices.length === 0 || indices.length % 6 !== 0) return null;
+  const rectangles: FlatFace[] = [];
+  const at = (vertex: number): [number, number, number] => [p[vertex * 3]!, p[vertex * 3 + 1]!, p[vertex * 3 + 2]!];
+  for (let i = 0; i < indices.length; i += 6) {
+    const [ia, ib, ic, ja, jc, id] = indices.subarray(i, i + 6) as unknown as number[];
+    if (ja !== ia || jc !== ic) return null;
+    const a = at(ia!), b = at(ib!), c = at(ic!), d = at(id!);
+    const u = [0, 1, 2].map((k) => (b[k]! - a[k]!) / 2) as [number, number, number];
+    const v = [0, 1, 2].map((k) => (d[k]! - a[k]!) / 2) as [number, number, number];
+    const size = Math.hypot(...u) + Math.hypot(...v);
+    const normal: [number, number, number] = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    const area = Math.hypot(...normal);
+    if (!(area > 0) || Math.abs(u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) > RECTANGLE_TOLERANCE * size * size) return null;
+    if ([0, 1, 2].some((k) => Math.abs(c[k]! - (b[k]! + d[k]! - a[k]!)) > RECTANGLE_TOLERANCE * size)) return null;
+    for (let k = 0; k < 3; k++) normal[k]! /= area;
+    for (const vertex of [ia!, ib!, ic!, id!]) {
+      if ([0, 1, 2].some((k) => Math.abs(n[vertex * 3 + k]! - normal[k]!) > RECTANGLE_TOLERANCE)) return null;
+    }
+    rectangles.push({ centre: [0, 1, 2].map((k) => (a[k]! + c[k]!) / 2) as [number, number, number], u, v, normal });
+  }
+  return rectangles;
 }
 
 function checkGeometry(geometry: Geometry): void {

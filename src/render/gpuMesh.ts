@@ -15,6 +15,8 @@ export interface GpuMesh {
   copies: number;
   readonly maxCopies: number;
   buffers: WebGLBuffer[];
+  /** UNSIGNED_SHORT for library meshes; UNSIGNED_INT for the tessellated surfaces (surfaceTessellation.ts). */
+  readonly indexType: GLenum;
   readonly geometry: Geometry;
 }
 
@@ -70,7 +72,7 @@ function buildCopies(gl: WebGL2RenderingContext, geometry: Geometry, copies: num
 
 export function uploadGeometry(gl: WebGL2RenderingContext, geometry: Geometry): GpuMesh {
   const maxCopies = Math.max(1, Math.min(INSTANCES_PER_DRAW, Math.floor(INDEX_LIMIT / (geometry.positions.length / 3))));
-  return { ...buildCopies(gl, geometry, 1), indexCount: geometry.indices.length, copies: 1, maxCopies, geometry };
+  return { ...buildCopies(gl, geometry, 1), indexCount: geometry.indices.length, copies: 1, maxCopies, indexType: gl.UNSIGNED_SHORT, geometry };
 }
 
 /**
@@ -89,13 +91,13 @@ export function reserveCopies(gl: WebGL2RenderingContext, mesh: GpuMesh, wanted:
 /** One object: the first copy (its uniforms or record set by the caller). */
 export function drawMesh(gl: WebGL2RenderingContext, mesh: GpuMesh): void {
   gl.bindVertexArray(mesh.vertexArray);
-  gl.drawElements(gl.TRIANGLES, mesh.indexCount, gl.UNSIGNED_SHORT, 0);
+  gl.drawElements(gl.TRIANGLES, mesh.indexCount, mesh.indexType, 0);
 }
 
 /** `count` objects (at most mesh.copies) in one call: copy k reads record k of the bound Instances range. */
 export function drawMeshCopies(gl: WebGL2RenderingContext, mesh: GpuMesh, count: number): void {
   gl.bindVertexArray(mesh.vertexArray);
-  gl.drawElements(gl.TRIANGLES, mesh.indexCount * count, gl.UNSIGNED_SHORT, 0);
+  gl.drawElements(gl.TRIANGLES, mesh.indexCount * count, mesh.indexType, 0);
 }
 
 export function deleteMesh(gl: WebGL2RenderingContext, mesh: GpuMesh): void {

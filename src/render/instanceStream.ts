@@ -107,12 +107,12 @@ function putColumns(floats: Float32Array, at: number, matrix: ArrayLike<number>)
   return changed;
 }
 
-/** Record `index` becomes lit entity `eid`'s TransformationMatrix and ObjectMaterial. */
-export function writeLitInstance(stream: InstanceStream, index: number, world: GhostlightWorld, eid: number): void {
+/** Record `index` becomes lit entity `eid`'s TransformationMatrix (its model as drawn: `model`) and ObjectMaterial. */
+export function writeLitInstance(stream: InstanceStream, index: number, world: GhostlightWorld, eid: number, model: ArrayLike<number>): void {
   const { TransformationMatrix, ObjectMaterial } = world.components;
   const { floats, words } = stream;
   const at = index * RECORD_WORDS;
-  let changed = putRelativeModel(floats, at + MODEL, TransformationMatrix.model[eid]!, world.view.cameraPosition);
+  let changed = putRelativeModel(floats, at + MODEL, model, world.view.cameraPosition);
   changed = putColumns(floats, at + NORMAL_MATRIX, TransformationMatrix.normal[eid]!) || changed;
   changed = put(floats, at + COLOUR, ObjectMaterial.diffuse[eid]!, 3) || changed;
   changed = put(floats, at + SPECULAR, ObjectMaterial.specular[eid]!, 3) || changed;
@@ -125,11 +125,11 @@ export function writeLitInstance(stream: InstanceStream, index: number, world: G
   if (changed) markChanged(stream, at, at + SHININESS + 1);
 }
 
-/** Record `index` becomes emitter `eid`'s model matrix and Emissive colour. */
-export function writeEmitterInstance(stream: InstanceStream, index: number, world: GhostlightWorld, eid: number): void {
-  const { TransformationMatrix, Emissive } = world.components;
+/** Record `index` becomes emitter `eid`'s model matrix (as drawn: `model`) and Emissive colour. */
+export function writeEmitterInstance(stream: InstanceStream, index: number, world: GhostlightWorld, eid: number, model: ArrayLike<number>): void {
+  const { Emissive } = world.components;
   const at = index * RECORD_WORDS;
-  let changed = putRelativeModel(stream.floats, at + MODEL, TransformationMatrix.model[eid]!, world.view.cameraPosition);
+  let changed = putRelativeModel(stream.floats, at + MODEL, model, world.view.cameraPosition);
   changed = put(stream.floats, at + COLOUR, Emissive.color[eid]!, 3) || changed;
   if (changed) markChanged(stream, at + MODEL, at + COLOUR + 3);
 }

@@ -8,6 +8,7 @@
 import type { GhostlightWorld } from '../ecs/world';
 import { boundingSphere } from './boundingSphere';
 import { targetHeight, type Renderer } from './renderer';
+import { tessellatedMesh } from './surfaceTessellation';
 
 const centre = new Float64Array(3);
 
@@ -56,8 +57,17 @@ function cameraRegion(world: GhostlightWorld, eid: number): number {
   return sideOf(lx / scale[0]!) + 3 * sideOf(ly / scale[1]!) + 9 * sideOf(lz / scale[2]!);
 }
 
-/** The mesh entity `eid` is drawn with this frame. */
+/**
+ * The mesh entity `eid` is drawn with this frame: a library mesh, or for a built-in plane or box
+ * large on screen a tessellated one (surfaceTessellation.ts; gpuMeshOf and drawnModel take the id).
+ * Call it once per object per frame (or probe pass): each tessellated object takes a slot.
+ */
 export function drawnMesh(world: GhostlightWorld, renderer: Renderer, eid: number): number {
+  return tessellatedMesh(world, renderer, eid, libraryMesh(world, renderer, eid));
+}
+
+/** The library mesh entity `eid` is drawn from this frame: its own, a coarser level, or a box's facing faces. */
+export function libraryMesh(world: GhostlightWorld, renderer: Renderer, eid: number): number {
   const library = world.meshes;
   let mesh = world.components.MeshRef.mesh[eid]!;
   const faceSets = library.facesByRegion.get(mesh);

@@ -11,6 +11,7 @@ import {
 } from './shaderSources';
 import { deleteMesh, uploadGeometry, type GpuMesh } from './gpuMesh';
 import type { MeshLibrary } from './geometry';
+import { createSurfacePool, deleteSurfacePool, type SurfacePool } from './surfaceTessellation';
 import { createFrameBlock, deleteFrameBlock, type FrameBlock } from './frameBlock';
 import { createInstanceStream, deleteInstanceStream, type InstanceStream } from './instanceStream';
 import { createLightSets, deleteLightSets, type LightSets } from './lightSets';
@@ -48,6 +49,13 @@ export interface Renderer {
   lightCutoff: number;
   /** How many pixels a sphere's mesh may fall inside the true sphere on screen (levelOfDetail.ts); 0 draws every mesh as it is. */
   lodPixelError: number;
+  /**
+   * The longest a triangle of a built-in plane or box face may be on screen, in pixels: larger
+   * faces are tessellated to the screen each frame (surfaceTessellation.ts); 0 draws them as they are.
+   */
+  maxTrianglePixels: number;
+  /** This frame's tessellated surfaces. */
+  readonly surfaces: SurfacePool;
   /** Uploaded geometry, by index into `meshLibrary`. */
   readonly meshes: GpuMesh[];
   /** The library `meshes` was uploaded from (a new scene brings a new one). */
@@ -84,6 +92,10 @@ export interface FrameStats {
   objectsDrawn: number;
   /** lights evaluated, summed over the lit objects drawn (each object's selected lights) */
   lightsEvaluated: number;
+  /** objects drawn tessellated to the screen (surfaceTessellation.ts), their vertices, and those spaced wider to fit MAX_SURFACE_VERTICES */
+  tessellatedObjects: number;
+  tessellatedVertices: number;
+  coarsenedObjects: number;
 }
 
 export interface RendererOptions {
@@ -142,11 +154,11 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
     throw error;
   }
   const renderer: Renderer = {
-    gl, canvas, programs, lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], warmUpPending: true, lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0,
+    gl, canvas, programs, lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], warmUpPending: true, lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0, maxTrianglePixels: 0, surfaces: createSurfacePool(),
     meshes: [], meshLibrary: null, target: null, frame: null, floatDepth: false, antialias: options.antialias,
     depth: setUpDepth(gl), checkErrors: options.checkErrors,
     instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
-    frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0 },
+    frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0, tessellatedObjects: 0, tessellatedVertices: 0, coarsenedObjects: 0 },
   };
   try {
     useLitVariant(renderer, options.lighting ?? 'split', options.precision ?? 'highp');
@@ -254,6 +266,7 @@ export function destroyRenderer(renderer: Renderer): void {
   const { gl } = renderer;
   deleteMeshes(renderer);
   for (const program of new Set(Object.values(renderer.programs))) if (program) gl.deleteProgram(program.program);
+  deleteSurfacePool(gl, renderer.surfaces);
   deleteInstanceStream(gl, renderer.instances);
   deleteLightSets(gl, renderer.lightSets);
   deleteFrameBlock(gl, renderer.frameBlock);

@@ -47,7 +47,7 @@ describe('the instance stream', () => {
     const world = worldOf(100);
     const frame = () => {
       reserveInstances(stream, 100);
-      for (let i = 0; i < 100; i++) writeLitInstance(stream, i, world, i);
+      for (let i = 0; i < 100; i++) writeLitInstance(stream, i, world, i, world.components.TransformationMatrix.model[i]!);
       uploads.length = 0;
       uploadInstances(gl, stream);
       return [...uploads];

@@ -20,6 +20,7 @@ import { createFrustumPlanes, setFrustumPlanes, sphereOutsideFrustum } from '../
 import { INSTANCES_PER_DRAW } from '../../render/bindings';
 import { drawMesh, drawMeshCopies, reserveCopies } from '../../render/gpuMesh';
 import { drawnMesh } from '../../render/levelOfDetail';
+import { beginSurfaces, drawnModel, gpuMeshOf } from '../../render/surfaceTessellation';
 import { bindInstanceRange, reserveInstances, uploadInstances, writeEmitterInstance, writeLitInstance } from '../../render/instanceStream';
 import { copySelection, createLightSelection, sameSelection, selectLights } from '../../render/lightSelection';
 import { bindLightSet, lightSetOf, resetLightSets, uploadLightSets } from '../../render/lightSets';
@@ -37,6 +38,8 @@ const emitterBatches = createDrawBatches();
 const centre = new Float64Array(3);
 const planes = createFrustumPlanes();
 let visible = new Int32Array(64);
+/** Per visible object, the mesh it is drawn with this frame (levelOfDetail.ts). */
+let drawnOf = new Int32Array(64);
 let depthOf = new Float64Array(64);
 
 /** The drawables the camera can see, nearest first; their count (the entities are in `visible`). */
@@ -50,7 +53,10 @@ function visibleNearestFirst(world: GhostlightWorld, drawables: readonly number[
     const y = centre[1]! - camera[1]!;
     const z = centre[2]! - camera[2]!;
     if (sphereOutsideFrustum(planes, x, y, z, radius)) continue;
-    if (count === visible.length) visible = grow(visible, new Int32Array(count * 2));
+    if (count === visible.length) {
+      visible = grow(visible, new Int32Array(count * 2));
+      drawnOf = new Int32Array(count * 2);
+    }
     if (eid >= depthOf.length) depthOf = grow(depthOf, new Float64Array(Math.max(eid + 1, depthOf.length * 2)));
     visible[count++] = eid;
     depthOf[eid] = x * x + y * y + z * z;
@@ -79,11 +85,15 @@ function batchLitObjects(world: GhostlightWorld, renderer: Renderer): number {
     selectLights(world.lightSetup, centre, radius, renderer.lightBudget, renderer.lightCutoff, selection);
     renderer.frameStats.lightsEvaluated += selection.count;
     const lightSet = lightSetOf(lightSets, selection, world.lightSetup, world.view.cameraPosition);
-    addToBatch(litBatches, lightSet, drawnMesh(world, renderer, eid), materialFeatures(world, eid) | lightSets.features[lightSet]!);
+    drawnOf[i] = drawnMesh(world, renderer, eid);
+    addToBatch(litBatches, lightSet, drawnOf[i]!, materialFeatures(world, eid) | lightSets.features[lightSet]!);
   }
   const end = layOutBatches(litBatches, 0);
   reserveInstances(instances, end);
-  for (let i = 0; i < count; i++) writeLitInstance(instances, placeInBatch(litBatches, i), world, visible[i]!);
+  for (let i = 0; i < count; i++) {
+    const eid = visible[i]!;
+    writeLitInstance(instances, placeInBatch(litBatches, i), world, eid, drawnModel(world, renderer, eid, drawnOf[i]!));
+  }
   return end;
 }
 
@@ -91,16 +101,22 @@ function batchLitObjects(world: GhostlightWorld, renderer: Renderer): number {
 function batchEmitters(world: GhostlightWorld, renderer: Renderer, base: number): number {
   const count = visibleNearestFirst(world, world.queries.emissiveDrawables());
   resetDrawBatches(emitterBatches);
-  for (let i = 0; i < count; i++) addToBatch(emitterBatches, 0, drawnMesh(world, renderer, visible[i]!));
+  for (let i = 0; i < count; i++) {
+    drawnOf[i] = drawnMesh(world, renderer, visible[i]!);
+    addToBatch(emitterBatches, 0, drawnOf[i]!);
+  }
   const end = layOutBatches(emitterBatches, base);
   reserveInstances(renderer.instances, end);
-  for (let i = 0; i < count; i++) writeEmitterInstance(renderer.instances, placeInBatch(emitterBatches, i), world, visible[i]!);
+  for (let i = 0; i < count; i++) {
+    const eid = visible[i]!;
+    writeEmitterInstance(renderer.instances, placeInBatch(emitterBatches, i), world, eid, drawnModel(world, renderer, eid, drawnOf[i]!));
+  }
   return end;
 }
 
 /** The batches' draw calls: lit ones with the program of their light count, or emitters' unlit. */
 function drawBatches(renderer: Renderer, batches: DrawBatches, emitters: boolean): void {
-  const { gl, meshes, instances, lightSets, frameStats } = renderer;
+  const { gl, instances, lightSets, frameStats } = renderer;
   let current: LinkedProgram | null = null;
   for (let batch = 0; batch < batches.count; batch++) {
     const lightSet = batches.lightSet[batch]!;
@@ -110,7 +126,7 @@ function drawBatches(renderer: Renderer, batches: DrawBatches, emitters: boolean
       current = program;
     }
     if (!emitters) bindLightSet(gl, lightSets, lightSet);
-    const mesh = meshes[batches.mesh[batch]!]!;
+    const mesh = gpuMeshOf(renderer, batches.mesh[batch]!);
     const first = batches.first[batch]!;
     const size = batches.size[batch]!;
     reserveCopies(gl, mesh, Math.min(size, INSTANCES_PER_DRAW));
@@ -132,7 +148,7 @@ const heldMaterial = createMaterialCache();
 
 /** The seed's way, for its split: each visible lit object a draw, its uniforms set for it. */
 function drawLitPerObject(world: GhostlightWorld, renderer: Renderer): void {
-  const { gl, meshes } = renderer;
+  const { gl } = renderer;
   const count = visibleNearestFirst(world, world.queries.litDrawables());
   const lit = litProgram(renderer, 0);
   gl.useProgram(lit.program);
@@ -149,9 +165,10 @@ function drawLitPerObject(world: GhostlightWorld, renderer: Renderer): void {
       uploadSelectedLights(gl, lit, world.lightSetup, selection, world.view.cameraPosition);
       copySelection(selection, held);
     }
-    uploadObjectTransform(gl, lit, world, eid);
+    const mesh = drawnMesh(world, renderer, eid);
+    uploadObjectTransform(gl, lit, world, eid, drawnModel(world, renderer, eid, mesh));
     uploadObjectMaterial(gl, lit, world, eid, heldMaterial);
-    drawMesh(gl, meshes[drawnMesh(world, renderer, eid)]!);
+    drawMesh(gl, gpuMeshOf(renderer, mesh));
   }
   renderer.frameStats.drawCalls += count;
   renderer.frameStats.objectsDrawn += count;
@@ -166,6 +183,7 @@ export function renderSystem(world: GhostlightWorld): void {
   stats.objectsDrawn = 0;
   stats.lightsEvaluated = 0;
   setFrustumPlanes(planes, world.view.viewProjection, renderer.depth.reversed);
+  beginSurfaces(world, renderer);
   if (renderer.warmUpPending && renderer.meshes.length > 0) {
     warmUpPrograms(renderer, renderer.meshes[0]!);
     renderer.warmUpPending = false;
@@ -184,4 +202,7 @@ export function renderSystem(world: GhostlightWorld): void {
   }
   drawBatches(renderer, emitterBatches, true);
   gl.bindVertexArray(null);
+  stats.tessellatedObjects = renderer.surfaces.used;
+  stats.tessellatedVertices = renderer.surfaces.vertices;
+  stats.coarsenedObjects = renderer.surfaces.coarsened;
 }
