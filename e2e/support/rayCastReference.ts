@@ -247,7 +247,52 @@ function intersect(kind: RayCastShapeKind, o: Vec3, d: Vec3): Hit | null {
 }
 
 /** Casts the ray of every pixel centre and shades the nearest front-facing hit within [near, far]. */
-export function rayCast(scene: RayCastScene): RayCastImage {
+/** A shape's bounding sphere's radius, in world units. */
+function boundingRadius(shape: RayCastShape): number {
+  const [x, y, z] = shape.scale;
+  if (shape.kind === 'sphere') return Math.max(x, y, z);
+  return shape.kind === 'box' ? Math.hypot(x, y, z) / 2 : Math.hypot(x, z) / 2;
+}
+
+/**
+ * The pixels [x0, x1] × [y0, y1] outside which no ray can hit the shape: its bounding sphere's
+ * bounding cube projected, a pixel of margin around it; the whole image when the cube reaches
+ * behind the camera plane. Only which pixels are tried changes, never what a ray hits.
+ */
+function pixelBounds(camera: RayCastCamera, basis: CameraBasis, width: number, height: number, shape: RayCastShape): [number, number, number, number] {
+  const whole: [number, number, number, number] = [0, width - 1, 0, height - 1];
+  const r = boundingRadius(shape);
+  const offset = sub(shape.position, camera.position);
+  const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const depth = dot(offset, basis.forward);
+  if (!(depth - r > 1e-9 * (Math.abs(depth) + r))) return whole;
+  const along = [dot(offset, basis.right), dot(offset, basis.up)];
+  const tanHalf = Math.tan((camera.fovYDegrees * Math.PI) / 360);
+  const spans = [tanHalf * (width / height), tanHalf];
+  const sizes = [width, height];
+  const bounds: number[] = [];
+  for (let axis = 0; axis < 2; axis++) {
+    let low = Infinity;
+    let high = -Infinity;
+    for (const side of [along[axis]! - r, along[axis]! + r]) {
+      for (const z of [depth - r, depth + r]) {
+        // pixelRay's mapping inverted: pixel centre x + 0.5 at ((2(x + 0.5)/size) − 1)·span = side/z.
+        const pixel = ((side / z / spans[axis]! + 1) * sizes[axis]!) / 2 - 0.5;
+        low = Math.min(low, pixel);
+        high = Math.max(high, pixel);
+      }
+    }
+    bounds.push(Math.max(0, Math.floor(low) - 1), Math.min(sizes[axis]! - 1, Math.ceil(high) + 1));
+  }
+  return bounds as [number, number, number, number];
+}
+
+/** Options of rayCast: `cull: false` tries every shape at every pixel (what culling must equal). */
+export interface RayCastOptions {
+  cull?: boolean;
+}
+
+export function rayCast(scene: RayCastScene, options: RayCastOptions = {}): RayCastImage {
   const { width, height, camera } = scene;
   if (!(Number.isInteger(width) && width > 0 && Number.isInteger(height) && height > 0)) {
     throw new Error(`ray cast: image ${width}×${height}; expected whole numbers > 0`);
@@ -268,49 +313,58 @@ export function rayCast(scene: RayCastScene): RayCastImage {
     depth: new Float64Array(pixels).fill(Number.NaN),
     clearColor: scene.clearColor,
   };
-  for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) {
-      const pixel = y * width + x;
-      const direction = pixelRay(camera, basis, width, height, x, y);
-      let best: Hit | null = null;
-      let bestShape: PreparedShape | null = null;
-      for (const prepared of shapes) {
-        const r = rotate(prepared.inverseRotation, direction);
-        const s = prepared.shape.scale;
+  const directions: Vec3[] = [];
+  for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) directions.push(pixelRay(camera, basis, width, height, x, y));
+  // Shape by shape over the pixels it can cover; a pixel keeps its nearest hit (the first shape on a tie).
+  const best: (Hit | null)[] = new Array(pixels).fill(null);
+  const bestShape: (PreparedShape | null)[] = new Array(pixels).fill(null);
+  for (const prepared of shapes) {
+    const [x0, x1, y0, y1] = options.cull === false ? [0, width - 1, 0, height - 1] : pixelBounds(camera, basis, width, height, prepared.shape);
+    const s = prepared.shape.scale;
+    for (let y = y0; y <= y1; y++) {
+      for (let x = x0; x <= x1; x++) {
+        const pixel = y * width + x;
+        const r = rotate(prepared.inverseRotation, directions[pixel]!);
         const hit = intersect(prepared.shape.kind, prepared.origin, [r[0] / s[0], r[1] / s[1], r[2] / s[2]]);
         // Clipping: a hit outside [near, far] is not drawn, and what lies behind it shows.
         if (!hit || hit.t < camera.near || hit.t > camera.far) continue;
-        if (best === null || hit.t < best.t) {
-          best = hit;
-          bestShape = prepared;
+        const held = best[pixel];
+        if (!held || hit.t < held.t) {
+          best[pixel] = hit;
+          bestShape[pixel] = prepared;
         }
       }
-      let colour: Vec3 = scene.clearColor;
-      if (best && bestShape) {
-        const { shape } = bestShape;
-        image.entity[pixel] = shape.entity;
-        image.face[pixel] = best.face;
-        image.depth[pixel] = best.t;
-        if (shape.emissive) {
-          image.kind[pixel] = PROBE_KIND.emitter;
-          colour = shape.emissive;
-        } else {
-          image.kind[pixel] = PROBE_KIND.lit;
-          const s = shape.scale;
-          colour = shade({
-            point: [best.t * direction[0], best.t * direction[1], best.t * direction[2]],
-            normal: rotate(bestShape.rotation, [best.normal[0] / s[0], best.normal[1] / s[1], best.normal[2] / s[2]]),
-            camera: [0, 0, 0],
-            material: shape.material!,
-            lights: bestShape.lights,
-            globalAmbient: scene.globalAmbient,
-          });
-        }
-      }
-      image.rgb[pixel * 3] = colour[0];
-      image.rgb[pixel * 3 + 1] = colour[1];
-      image.rgb[pixel * 3 + 2] = colour[2];
     }
+  }
+  for (let pixel = 0; pixel < pixels; pixel++) {
+    const hit = best[pixel];
+    const prepared = bestShape[pixel];
+    const direction = directions[pixel]!;
+    let colour: Vec3 = scene.clearColor;
+    if (hit && prepared) {
+      const { shape } = prepared;
+      image.entity[pixel] = shape.entity;
+      image.face[pixel] = hit.face;
+      image.depth[pixel] = hit.t;
+      if (shape.emissive) {
+        image.kind[pixel] = PROBE_KIND.emitter;
+        colour = shape.emissive;
+      } else {
+        image.kind[pixel] = PROBE_KIND.lit;
+        const s = shape.scale;
+        colour = shade({
+          point: [hit.t * direction[0], hit.t * direction[1], hit.t * direction[2]],
+          normal: rotate(prepared.rotation, [hit.normal[0] / s[0], hit.normal[1] / s[1], hit.normal[2] / s[2]]),
+          camera: [0, 0, 0],
+          material: shape.material!,
+          lights: prepared.lights,
+          globalAmbient: scene.globalAmbient,
+        });
+      }
+    }
+    image.rgb[pixel * 3] = colour[0];
+    image.rgb[pixel * 3 + 1] = colour[1];
+    image.rgb[pixel * 3 + 2] = colour[2];
   }
   return image;
 }

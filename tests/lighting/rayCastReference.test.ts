@@ -218,6 +218,28 @@ describe('rayCast geometry', () => {
     expect(onlyRed.rgb[centre * 3]).toBe(all.rgb[centre * 3]);
     expect(() => rayCast(sceneOf([sphere(1, [0, 0, -5], 1, { lights: [2] })], { lights }))).toThrow('light index 2');
   });
+
+  it('tries each shape only on the pixels its bounds reach, with the image of trying every shape everywhere', () => {
+    // A field of boxes, spheres and planes in front, beside, around and behind the camera, some
+    // overlapping, some reaching through the camera plane, some off screen; a wide, uneven image.
+    const shapes: RayCastShape[] = [];
+    const kinds = ['box', 'sphere', 'plane'] as const;
+    let state = 12345;
+    const random = (): number => ((state = (Math.imul(state, 1103515245) + 12345) >>> 0) / 2 ** 32);
+    for (let entity = 1; entity <= 60; entity++) {
+      const kind = kinds[entity % 3]!;
+      const position: Vec3 = [(random() - 0.5) * 12, (random() - 0.5) * 8, 2 - random() * 16];
+      const scale: Vec3 = [0.1 + random() * 1.5, 0.1 + random() * 1.5, 0.1 + random() * 1.5];
+      const rotation = quatFromEulerDegrees([random() * 360, random() * 360, random() * 360]);
+      shapes.push({ entity, kind, position, rotation, scale: kind === 'sphere' ? [scale[0], scale[0], scale[0]] : scale, material: MATTE });
+    }
+    const scene = sceneOf(shapes, { width: 97, height: 41, camera: { position: [0.3, 0.2, 0], lookAt: [1, -0.5, -6], fovYDegrees: 75, near: 0.05, far: 200 } });
+    const culled = rayCast(scene);
+    const everywhere = rayCast(scene, { cull: false });
+    expect(Array.from(culled.entity)).toEqual(Array.from(everywhere.entity));
+    expect(Array.from(culled.rgb)).toEqual(Array.from(everywhere.rgb));
+    expect(new Set(culled.entity).size).toBeGreaterThan(10);
+  });
 });
 
 describe('rayCast under translation', () => {
