@@ -25,6 +25,14 @@ export interface ResultPoint {
    * (src/render/sphereMeshError.ts): the surface error the pixel error cannot see. Absent: not known.
    */
   meshError?: number;
+  /**
+   * The frame against the ray cast of the described scene (e2e/support/rayCastReference.ts), in
+   * 1/255 steps: the interior's worst and mean, the silhouette's mean (pixels within 1 px of an
+   * edge), and interior pixels showing the wrong surface or background. It sees what the
+   * reference of the rasterised points cannot: level of detail, tessellation, interpolation drift.
+   * Absent: not measured.
+   */
+  rayCast?: { worst: number; mean: number; silhouetteMean: number; mismatches: number };
 }
 
 export interface BenchResults {
@@ -156,6 +164,10 @@ export function markdownTable(results: BenchResults, filter?: (p: ResultPoint) =
     'PSNR dB',
     '>2/255 %',
     'mesh err %',
+    'ray-cast worst',
+    'ray-cast mean',
+    'ray-cast edge mean',
+    'ray-cast wrong px',
     'front',
     `× ${PEER}`,
   ];
@@ -176,12 +188,19 @@ export function markdownTable(results: BenchResults, filter?: (p: ResultPoint) =
       e ? fixed(e.psnr, 1) : '–',
       e ? fixed(e.over2 * 100, 2) : '–',
       p.meshError !== undefined ? fixed(p.meshError * 100, 3) : '–',
+      p.rayCast ? fixed(p.rayCast.worst, 2) : '–',
+      p.rayCast ? fixed(p.rayCast.mean, 3) : '–',
+      p.rayCast ? fixed(p.rayCast.silhouetteMean, 3) : '–',
+      p.rayCast ? String(p.rayCast.mismatches) : '–',
       front.has(p) ? '★' : '',
       peer !== undefined ? `${fixed(p.frameTime.median / peer, 2)}×` : '–',
     ];
   });
   const line = (cells: string[]): string => `| ${cells.map(cell).join(' | ')} |`;
-  const numeric = new Set(['objects', 'lights', 'median ms', 'worst ms', 'worst err', 'mean err', 'PSNR dB', '>2/255 %', 'mesh err %', `× ${PEER}`]);
+  const numeric = new Set([
+    'objects', 'lights', 'median ms', 'worst ms', 'worst err', 'mean err', 'PSNR dB', '>2/255 %', 'mesh err %',
+    'ray-cast worst', 'ray-cast mean', 'ray-cast edge mean', 'ray-cast wrong px', `× ${PEER}`,
+  ]);
   const rule = `| ${header.map((h) => (numeric.has(h) ? '---:' : '---')).join(' | ')} |`;
   return [line(header), rule, ...rows.map(line)].join('\n') + '\n';
 }

@@ -16,12 +16,14 @@
 import { existsSync, readFileSync, rmSync, writeFileSync, mkdirSync, appendFileSync } from 'node:fs';
 import { arch, cpus, release, totalmem, type } from 'node:os';
 import { expect, test, type Page } from '@playwright/test';
-import { measureError, type ReferenceImage } from '../e2e/support/errorMeasure';
+import { measureError, upscaleBilinear, type ReferenceImage } from '../e2e/support/errorMeasure';
+import { compareToRayCast, rayCast, rayCastSceneFromDescription, type RayCastImage } from '../e2e/support/rayCastReference';
+import type { PixelReadback } from '../src/app/instruments';
 import { FEW_OPTION_SETS, OPTION_SETS, optionColumns, type OptionSet } from './optionSets';
 import { ghostlightBench, independentFlickerMask } from './ghostlightBench';
 import { threeBench, type BenchRunResult, type PixelFrame } from './pages/threeDriver';
 import { flickerTable, markdownTable, parseResults, PEER, stringifyResults, writeReport, type BenchResults, type FlickerRow, type ResultPoint } from './report';
-import { benchScene, FLICKER_BUDGET, type BenchScene } from './scenes/benchScene';
+import { benchScene, FLICKER_BUDGET, toSceneDescription, type BenchScene } from './scenes/benchScene';
 import { sphereMeshError } from '../src/render/sphereMeshError';
 import { TESSELLATIONS, type Tessellation } from '../src/app/quality';
 import { sphereGeometry } from '../src/render/geometry';
@@ -32,6 +34,8 @@ type ErrorMeasure = typeof import('../e2e/support/errorMeasure');
 
 interface Measured {
   error: NonNullable<ResultPoint['error']>;
+  /** The frame itself, for the ray cast (which runs here, once per group). */
+  frame: PixelReadback;
   lights: number;
   reference: { width: number; height: number; rgb: number[]; kind: number[] } | null;
 }
@@ -111,6 +115,13 @@ const errorOf = (frame: PixelFrame, reference: ReferenceImage): NonNullable<Resu
   return { worst, mean, psnr, over2 };
 };
 
+/** The frame against the ray cast of the scene (upscaled to its size first, as for the other reference). */
+function rayCastErrorOf(frame: PixelReadback, image: RayCastImage): NonNullable<ResultPoint['rayCast']> {
+  const shown = frame.width === image.width && frame.height === image.height ? frame : upscaleBilinear(frame, image.width, image.height);
+  const { interior, silhouette, mismatches } = compareToRayCast(shown, image);
+  return { worst: interior.worst, mean: interior.mean, silhouetteMean: silhouette.mean, mismatches: mismatches.backgroundForSurface + mismatches.surfaceForBackground };
+}
+
 const THREE_OPTIONS = {
   lighting: 'three.js Phong',
   scale: '100%',
@@ -132,6 +143,7 @@ for (const size of SIZES) {
       // three.js is held to the reference of the first set (split 100% b8, standard tessellation, every light).
       let standard: ReferenceImage | null = null;
       let machineText = '';
+      const ideal = rayCast(rayCastSceneFromDescription(toSceneDescription(scene), size.width, size.height));
 
       for (const set of sets) {
         await ghostlight.load(scene, size, { quality: set.quality });
@@ -155,6 +167,7 @@ for (const size of SIZES) {
             const { worst, mean, psnr, over2 } = measure.measureError(frame, image);
             return {
               error: { worst, mean, psnr, over2 },
+              frame: { width: frame.width, height: frame.height, rgba: Array.from(frame.rgba) },
               lights: inputs.lights.length,
               reference: keep ? { width: image.width, height: image.height, rgb: Array.from(image.rgb), kind: Array.from(image.kind) } : null,
             };
@@ -166,7 +179,11 @@ for (const size of SIZES) {
           const { width, height, rgb, kind } = measured.reference;
           standard = { width, height, rgb: Float64Array.from(rgb), kind: Uint8Array.from(kind) };
         }
-        points.push({ ...point('ghostlight', set.label, optionColumns(set.quality), size, objects, result, measured.error), meshError: meshErrorOf(set.quality.tessellation) });
+        points.push({
+          ...point('ghostlight', set.label, optionColumns(set.quality), size, objects, result, measured.error),
+          meshError: meshErrorOf(set.quality.tessellation),
+          rayCast: rayCastErrorOf(measured.frame, ideal),
+        });
       }
 
       await three.load(scene, size);
@@ -174,7 +191,11 @@ for (const size of SIZES) {
       const threeFrame = await three.readPixels();
       if (!standard) throw new Error('no standard-tessellation reference: the option sets measured none');
       // three.js's spheres have the standard sphere's vertices (the other diagonal of each quad, its mirror image: the same depth).
-      points.push({ ...point(PEER, 'three.js Phong', THREE_OPTIONS, size, objects, threeResult, errorOf(threeFrame, standard)), meshError: meshErrorOf('standard') });
+      points.push({
+        ...point(PEER, 'three.js Phong', THREE_OPTIONS, size, objects, threeResult, errorOf(threeFrame, standard)),
+        meshError: meshErrorOf('standard'),
+        rayCast: rayCastErrorOf(threeFrame, ideal),
+      });
 
       writePartial(groupKey(size, objects), { points }, machineText);
       console.log(`${size.width}×${size.height}, ${objects} objects, ${LIGHTS} lights, ${FRAMES} frames\n${markdownTable({ date: '', machine: '', points })}`);
@@ -264,6 +285,8 @@ test.afterAll(() => {
         `tessellation changes the surface itself, so the coarse/fine rows' pixel error measures shading only; how far the facets fall inside the true spheres is the "mesh err %" column (src/render/sphereMeshError.ts, exact, as a share of the radius: ` +
         `coarse ${(meshErrorOf('coarse') * 100).toFixed(3)}%, standard ${(meshErrorOf('standard') * 100).toFixed(3)}%, fine ${(meshErrorOf('fine') * 100).toFixed(3)}%), and a row with a coarser mesh than the standard is kept off the front, since it draws a different scene. ` +
         `The reference is taken for every option set, in its page (the probe and the float64 shading never leave the browser).`,
+      `The "ray-cast" columns hold the same frame against the ray cast of the described scene (e2e/support/rayCastReference.ts: analytic boxes and spheres, every light, float64), which shares nothing with the GPU's rasterisation, so level of detail, sphere tessellation and interpolation show there: ` +
+        `worst and mean over the interior, the mean over the silhouette (pixels within 1 px of an edge in either image), and the interior pixels showing another surface or the background. The front is still taken on the surface reference's mean error.`,
       `three.js (MeshPhongMaterial, bench/pages/three.ts) is measured against the reference of the first set (split 100% b8: standard tessellation, every light; every set with those has the same reference). Its Phong differs from the seed's formula in ways bench/scenes/benchScene.ts lists ` +
         `(specular weighted by n·l, Schlick Fresnel on the specular colour, the other diagonal of each sphere quad), so its error is partly model, not precision.`,
       `Flicker (${FLICKER_SIZE.width}×${FLICKER_SIZE.height}, ${FLICKER_OBJECTS} objects, quality high, ${flickerFrames ?? '–'} frames): four of the ${LIGHTS} lights are ghosts. "GhostSystem": the game's flicker, exactly ${FLICKER_BUDGET} on, a new pick every ${FLICKER_EVERY} frames, three.js mirroring it; ` +

@@ -126,7 +126,9 @@ function parseTable(markdown: string): Record<string, string>[] {
 
 describe('markdownTable', () => {
   const peer = point('three.js default', 4, 0.8, { renderer: 'three.js', error: { worst: 6, mean: 0.8, psnr: 44.44, over2: 0.0125 } });
-  const split = point('split | 100%', 3, 0.5, { options: { lighting: 'split', scale: 1 }, error: { worst: 3.5, mean: 0.5, psnr: Infinity, over2: 0 } });
+  const split = point('split | 100%', 3, 0.5, {
+    options: { lighting: 'split', scale: 1 }, error: { worst: 3.5, mean: 0.5, psnr: Infinity, over2: 0 }, rayCast: { worst: 12, mean: 0.25, silhouetteMean: 7.5, mismatches: 3 },
+  });
   const vertex = point('vertex', 1.5, 2.25, { options: { lighting: 'vertex', budget: 4 } });
   const slowWorse = point('slow', 5, 3);
   const unmeasured = point('unmeasured', 2, null);
@@ -152,13 +154,17 @@ describe('markdownTable', () => {
       'mean err': '0.500',
       'PSNR dB': '∞',
       '>2/255 %': '0.00',
+      'ray-cast worst': '12.00',
+      'ray-cast mean': '0.250',
+      'ray-cast edge mean': '7.500',
+      'ray-cast wrong px': '3',
       '× three.js': '0.75×', // 3 / 4
     });
     expect(rPeer).toMatchObject({ renderer: 'three.js', 'PSNR dB': '44.4', '>2/255 %': '1.25', '× three.js': '1.00×' });
     expect(rVertex!['× three.js']).toBe('0.38×'); // 1.5 / 4 = 0.375
     expect(rVertex!.budget).toBe('4');
     expect(rSlow!['× three.js']).toBe('1.25×');
-    expect(rUnmeasured).toMatchObject({ 'worst err': '–', 'mean err': '–', 'PSNR dB': '–', '>2/255 %': '–', front: '', '× three.js': '0.50×' });
+    expect(rUnmeasured).toMatchObject({ 'worst err': '–', 'mean err': '–', 'PSNR dB': '–', '>2/255 %': '–', 'ray-cast mean': '–', front: '', '× three.js': '0.50×' });
     // Eight lights: a different scene, with no three.js point to compare with.
     expect(rOther!['× three.js']).toBe('–');
   });
