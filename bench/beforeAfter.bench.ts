@@ -14,7 +14,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { test, type Page } from '@playwright/test';
 import { DEFAULT_QUALITY, QUALITY_NAMES, QUALITY_PRESETS } from '../src/app/quality';
 import { benchScene } from './scenes/benchScene';
-import { ghostlightBench } from './ghostlightBench';
+import { ghostlightBench, SERVED_QUALITY_MODULE } from './ghostlightBench';
 import { envInteger, interleave, median, ratioText, type Interleaved } from './interleave';
 
 const BASELINE = process.env.GHOSTLIGHT_BASELINE_URL ?? '';
@@ -50,8 +50,9 @@ test.describe('this build against a baseline build', () => {
       const scene = benchScene({ objects, lights: 8, seed: 1 });
       const pages = [await browser.newPage(), await browser.newPage()];
       const [current, baseline] = [ghostlightBench(pages[0]!), ghostlightBench(pages[1]!, BASELINE)];
-      await current.load(scene, { width, height }, { quality: QUALITY_PRESETS[DEFAULT_QUALITY] });
-      await baseline.load(scene, { width, height }, { quality: QUALITY_PRESETS[DEFAULT_QUALITY] });
+      // Each build with its own preset: a baseline refuses fields it does not know.
+      await current.load(scene, { width, height }, { preset: DEFAULT_QUALITY });
+      await baseline.load(scene, { width, height }, { preset: DEFAULT_QUALITY });
       const result = await interleave(
         async (frames) => (await current.run(frames, { glErrorCheck: false })).times,
         async (frames) => (await baseline.run(frames, { glErrorCheck: false })).times,
@@ -73,15 +74,15 @@ test.describe('this build against a baseline build', () => {
     const pages = [await open(''), await open(BASELINE)];
     for (const name of QUALITY_NAMES) {
       for (const page of pages) {
-        await page.evaluate((quality) => {
+        await page.evaluate(async ({ name, qualityModule }) => {
           const game = window.ghostlightGame!;
           game.restart();
-          game.instance.setQuality(quality);
+          game.instance.setQuality(((await import(/* @vite-ignore */ qualityModule)) as typeof import('../src/app/quality')).QUALITY_PRESETS[name]);
           // The player runs along its corridor, so the camera and the light move; ghosts come out.
           window.dispatchEvent(new KeyboardEvent('keydown', { code: 'ArrowLeft' }));
           window.dispatchEvent(new KeyboardEvent('keyup', { code: 'ArrowLeft' }));
           game.step(10);
-        }, QUALITY_PRESETS[name]);
+        }, { name, qualityModule: SERVED_QUALITY_MODULE });
       }
       const run = (page: Page) => (frames: number) =>
         page.evaluate((n) => {

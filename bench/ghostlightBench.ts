@@ -14,7 +14,10 @@
 // GhostSystem (exactly `budget` at a time) never does. three.js does the same (bench/pages/three.ts).
 
 import type { Page } from '@playwright/test';
-import { QUALITY_PRESETS, type RenderQuality } from '../src/app/quality';
+import { QUALITY_PRESETS, type QualityName, type RenderQuality } from '../src/app/quality';
+
+/** The quality module as the page's server serves it (each build its own presets). */
+export const SERVED_QUALITY_MODULE = '/src/app/quality.ts';
 import { BENCH_WORLD_SEED, DEFAULT_FLICKER_EVERY, FIXED_STEP, toSceneDescription, type BenchScene } from './scenes/benchScene';
 import { installLinkCounter } from './pages/linkCounter';
 import type { BenchLoadOptions, BenchRunOptions, BenchRunResult, BenchSize, FrameCounts, PixelFrame, RendererBench } from './pages/threeDriver';
@@ -22,6 +25,11 @@ import type { BenchLoadOptions, BenchRunOptions, BenchRunResult, BenchSize, Fram
 export interface GhostlightLoadOptions extends BenchLoadOptions {
   /** Default QUALITY_PRESETS.high (full resolution, per fragment, 8 lights). */
   quality?: RenderQuality;
+  /**
+   * Instead of `quality`: a preset by name, as the served build defines it (another build's
+   * presets may have fields this one lacks or adds; beforeAfter.bench.ts).
+   */
+  preset?: QualityName;
   /**
    * Default true: a flicker scene's ghost lights are ghosts, switched by the GhostSystem. false:
    * plain lights under the same names, for run()'s independentFlicker to switch.
@@ -77,10 +85,11 @@ export function ghostlightBench(page: Page, origin = ''): GhostlightBench {
         options.ghostSystem === false ? { ...withoutFlicker, entities: full.entities.map(({ ghost: _ghost, ...entity }) => entity) } : full;
       const quality = options.quality ?? QUALITY_PRESETS.high;
       await page.evaluate(
-        ({ description, quality }) => {
+        async ({ description, quality, preset, qualityModule }) => {
           const game = window.ghostlight!;
+          const served = preset ? ((await import(/* @vite-ignore */ qualityModule)) as typeof import('../src/app/quality')).QUALITY_PRESETS[preset] : quality;
           // Quality first: tessellation is built as a scene spawns, so it applies only to the next loadScene.
-          game.setQuality(quality);
+          game.setQuality(served);
           game.loadScene(description);
           // The warm-up frame, as the three.js page draws one: meshes are uploaded on first use.
           game.step(1);
@@ -88,7 +97,7 @@ export function ghostlightBench(page: Page, origin = ''): GhostlightBench {
           gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
           (window as { __benchLinksAtLoad?: number }).__benchLinksAtLoad = window.__benchProgramLinks ?? 0;
         },
-        { description, quality },
+        { description, quality, preset: options.preset, qualityModule: SERVED_QUALITY_MODULE },
       );
     },
     run: (frames, options = {}) =>

@@ -320,9 +320,24 @@ const FACE_EDGES: readonly (readonly [number, number])[] = [[0, 1], [1, 2], [2, 
  * the camera) has a face edge longer than `pixels` on screen, drawn as it is.
  */
 export function needsTessellation(faces: readonly FlatFace[], model: ArrayLike<number>, radius: number, distance: number, pixels: number): boolean {
-  // No edge of it is longer on screen than its bounding sphere's diameter seen from its nearest point.
-  if ((2 * radius * stretch) / Math.max(distance - radius, currentView().near) <= pixels) return false;
+  // No edge of it is longer on screen than its longest face diagonal seen from its bounding sphere's nearest point.
+  const m = model;
+  const scale = Math.max(Math.hypot(m[0]!, m[1]!, m[2]!), Math.hypot(m[4]!, m[5]!, m[6]!), Math.hypot(m[8]!, m[9]!, m[10]!));
+  const longest = Math.min(2 * radius, scale * longestDiagonal(faces));
+  if ((longest * stretch) / Math.max(distance - radius, currentView().near) <= pixels) return false;
   return !faces.every((face) => fitsOnScreen(face, model, pixels));
+}
+
+const diagonals = new WeakMap<readonly FlatFace[], number>();
+
+/** The longest diagonal of the faces, in the mesh's own units (the longest any of their edges can be). */
+function longestDiagonal(faces: readonly FlatFace[]): number {
+  let longest = diagonals.get(faces);
+  if (longest === undefined) {
+    longest = faces.reduce((most, face) => Math.max(most, 2 * Math.hypot(...face.u, ...face.v)), 0);
+    diagonals.set(faces, longest);
+  }
+  return longest;
 }
 
 const mesh: SurfaceMesh = {
