@@ -57,6 +57,10 @@ function currentView(): SurfaceView {
   return view;
 }
 
+// A face's corners as multiples of its half-axes u and v, counter-clockwise.
+const CORNER_U = [-1, 1, 1, -1] as const;
+const CORNER_V = [-1, -1, 1, 1] as const;
+
 // Scratch: a face clipped to the frustum, in camera-relative world coordinates, then in the face's (x, y).
 const MAX_POLYGON = 4 + 6;
 let polygon = new Float64Array(MAX_POLYGON * 3);
@@ -74,7 +78,7 @@ function clipToFrustum(count: number): number {
       const pi = a * polygon[i * 3]! + b * polygon[i * 3 + 1]! + c * polygon[i * 3 + 2]! + d;
       const pj = a * polygon[j * 3]! + b * polygon[j * 3 + 1]! + c * polygon[j * 3 + 2]! + d;
       if (pi >= 0) {
-        clipped.set(polygon.subarray(i * 3, i * 3 + 3), kept * 3);
+        for (let k = 0; k < 3; k++) clipped[kept * 3 + k] = polygon[i * 3 + k]!;
         kept++;
       }
       if ((pi >= 0) !== (pj >= 0)) {
@@ -109,17 +113,22 @@ function distanceToPolygon(count: number, s: number, t: number): number {
 function extentOver(count: number, from: number, to: number, into: Float64Array): boolean {
   let low = Infinity;
   let high = -Infinity;
-  const take = (y: number): void => {
-    if (y < low) low = y;
-    if (y > high) high = y;
-  };
   for (let i = 0; i < count; i++) {
     const x = faceX[i]!;
-    if (x >= from && x <= to) take(faceY[i]!);
+    const y = faceY[i]!;
+    if (x >= from && x <= to) {
+      low = Math.min(low, y);
+      high = Math.max(high, y);
+    }
     const j = (i + 1) % count;
     const x2 = faceX[j]!;
-    for (const line of [from, to]) {
-      if ((x - line) * (x2 - line) < 0) take(faceY[i]! + ((line - x) / (x2 - x)) * (faceY[j]! - faceY[i]!));
+    for (let side = 0; side < 2; side++) {
+      const line = side === 0 ? from : to;
+      if ((x - line) * (x2 - line) < 0) {
+        const crossing = y + ((line - x) / (x2 - x)) * (faceY[j]! - y);
+        low = Math.min(low, crossing);
+        high = Math.max(high, crossing);
+      }
     }
   }
   into[0] = low;
@@ -208,7 +217,8 @@ function tessellateFace(face: FlatFace, model: ArrayLike<number>, camera: ArrayL
   const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
   const height = -(cx * nx + cy * ny + cz * nz) / (a * b);
   if (!(height > 0)) return true;
-  for (const [k, [su, sv]] of ([[-1, -1], [1, -1], [1, 1], [-1, 1]] as const).entries()) {
+  for (let k = 0; k < 4; k++) {
+    const su = CORNER_U[k]!, sv = CORNER_V[k]!;
     polygon[k * 3] = cx + su * ux + sv * vx;
     polygon[k * 3 + 1] = cy + su * uy + sv * vy;
     polygon[k * 3 + 2] = cz + su * uz + sv * vz;
@@ -294,7 +304,8 @@ function fitsOnScreen(face: FlatFace, model: ArrayLike<number>, pixels: number):
   const m = model;
   const halfWidth = currentView().width / 2;
   const halfHeight = currentView().height / 2;
-  for (const [k, [su, sv]] of ([[-1, -1], [1, -1], [1, 1], [-1, 1]] as const).entries()) {
+  for (let k = 0; k < 4; k++) {
+    const su = CORNER_U[k]!, sv = CORNER_V[k]!;
     const lx = face.centre[0] + su * face.u[0] + sv * face.v[0];
     const ly = face.centre[1] + su * face.u[1] + sv * face.v[1];
     const lz = face.centre[2] + su * face.u[2] + sv * face.v[2];
@@ -325,7 +336,8 @@ export function needsTessellation(faces: readonly FlatFace[], model: ArrayLike<n
   const scale = Math.max(Math.hypot(m[0]!, m[1]!, m[2]!), Math.hypot(m[4]!, m[5]!, m[6]!), Math.hypot(m[8]!, m[9]!, m[10]!));
   const longest = Math.min(2 * radius, scale * longestDiagonal(faces));
   if ((longest * stretch) / Math.max(distance - radius, currentView().near) <= pixels) return false;
-  return !faces.every((face) => fitsOnScreen(face, model, pixels));
+  for (const face of faces) if (!fitsOnScreen(face, model, pixels)) return true;
+  return false;
 }
 
 const diagonals = new WeakMap<readonly FlatFace[], number>();
@@ -355,7 +367,9 @@ export function buildSurfaceMesh(faces: readonly FlatFace[], model: ArrayLike<nu
   for (;;) {
     built.vertices = 0;
     built.indices = 0;
-    if (faces.every((face) => tessellateFace(face, model, camera, step, near, built, budget))) break;
+    let fits = true;
+    for (const face of faces) if (fits) fits = tessellateFace(face, model, camera, step, near, built, budget);
+    if (fits) break;
     mesh.coarsened++;
     step *= 2;
   }
