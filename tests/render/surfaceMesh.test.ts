@@ -7,6 +7,9 @@ import { glMatrix, mat4, quat, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { boxGeometry, planeGeometry, rectanglesOf, type FlatFace } from '../../src/render/geometry';
 import { buildSurfaceMesh, needsTessellation, setSurfaceView, type SurfaceMesh } from '../../src/render/surfaceMesh';
+import { createMazeGrid } from '../../src/game/grid';
+import { mazeChunks } from '../../src/game/mazeGeometry';
+import { bundledLevels } from '../game/mazeWorld';
 
 // gl-matrix makes float32 arrays by default: the oracle works in float64.
 glMatrix.setMatrixArrayType(Array as unknown as Float32ArrayConstructor);
@@ -175,6 +178,17 @@ describe('surfaces tessellated to the screen', () => {
     expect(rectanglesOf(boxGeometry(0b000101))).toHaveLength(2);
     const skewed = { ...planeGeometry(), positions: new Float32Array([-0.5, 0, 0.5, 0.5, 0, 0.5, 0.7, 0, -0.5, -0.5, 0, -0.5]) };
     expect(rectanglesOf(skewed)).toBeNull();
+  });
+
+  it("every bundled level's maze blocks, walls and floor, are found to be rectangles, one per tile face", () => {
+    for (const level of bundledLevels()) {
+      for (const chunk of mazeChunks(createMazeGrid(level))) {
+        const { positions, normals, indices } = chunk.mesh;
+        const rectangles = rectanglesOf({ name: chunk.name, positions: new Float32Array(positions), normals: new Float32Array(normals), indices: new Uint16Array(indices) });
+        expect(rectangles, `${level.name ?? ''} ${chunk.name}`).not.toBeNull();
+        expect(rectangles!.length).toBe(indices.length / 6);
+      }
+    }
   });
 
   it('a ground of side 1e6 seen at a grazing angle: edges within the bound where seen, all of it covered', () => {
