@@ -71,6 +71,9 @@ function createSlot(gl: WebGL2RenderingContext): SurfaceSlot {
   const copyBuffer = gl.createBuffer();
   const indexBuffer = gl.createBuffer();
   if (!vertexArray || !positionBuffer || !normalBuffer || !copyBuffer || !indexBuffer) {
+    // Nothing half-made is kept: whatever was created goes back.
+    if (vertexArray) gl.deleteVertexArray(vertexArray);
+    for (const buffer of [positionBuffer, normalBuffer, copyBuffer, indexBuffer]) if (buffer) gl.deleteBuffer(buffer);
     throw new Error('could not create a tessellated surface\'s buffers (context lost?)');
   }
   gl.bindVertexArray(vertexArray);
