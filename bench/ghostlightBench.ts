@@ -159,7 +159,9 @@ export function ghostlightBench(page: Page, origin = ''): GhostlightBench {
           periods: options.independentFlicker ?? null,
         },
       ),
-    readPixels: (): Promise<PixelFrame> => page.evaluate(() => window.ghostlight!.instruments!.readFrame()),
+    // A baseline build from before src/testing/ kept its instruments on the instance.
+    readPixels: (): Promise<PixelFrame> =>
+      page.evaluate(() => (window.ghostlightInstruments ?? (window.ghostlight as unknown as { instruments: NonNullable<Window['ghostlightInstruments']> }).instruments).readFrame()),
     // The renderer's own count of the last frame (src/render/renderer.ts FrameStats).
     frameStats: (): Promise<FrameCounts> =>
       page.evaluate(() => {

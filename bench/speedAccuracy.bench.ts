@@ -18,7 +18,7 @@ import { arch, cpus, release, totalmem, type } from 'node:os';
 import { expect, test, type Page } from '@playwright/test';
 import { measureError, upscaleBilinear, type ReferenceImage } from '../e2e/support/errorMeasure';
 import { compareToRayCast, rayCast, rayCastSceneFromDescription, type RayCastImage } from '../e2e/support/rayCastReference';
-import type { PixelReadback } from '../src/app/instruments';
+import type { PixelReadback } from '../src/testing/instruments';
 import { FEW_OPTION_SETS, OPTION_SETS, optionColumns, type OptionSet } from './optionSets';
 import { ghostlightBench, independentFlickerMask } from './ghostlightBench';
 import { threeBench, type BenchRunResult, type PixelFrame } from './pages/threeDriver';
@@ -156,7 +156,7 @@ for (const size of SIZES) {
           ({ reference, keep }) => {
             const measure = (window as unknown as { __errorMeasure: ErrorMeasure }).__errorMeasure;
             const game = window.ghostlight!;
-            const instruments = game.instruments!;
+            const instruments = window.ghostlightInstruments!;
             game.step(1);
             const frame = instruments.readFrame();
             // Full resolution, everything else (tessellation, lights) as drawn: see the report's notes.

@@ -109,7 +109,7 @@ test('the bare engine shows a notice while its context is lost, and draws again 
   page.on('pageerror', (error) => problems.push(error.message));
   await page.goto('/?scene=room&deterministic&size=96x64');
   await page.waitForFunction(() => document.body.dataset.ghostlight === 'ready');
-  const read = () => page.evaluate(() => window.ghostlight!.instruments!.readFrame());
+  const read = () => page.evaluate(() => window.ghostlightInstruments!.readFrame());
   const before = await read();
   await page.evaluate(() => {
     const canvas = window.ghostlight!.canvas;

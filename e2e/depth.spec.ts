@@ -12,7 +12,7 @@ import { DEPTH_RESOLUTION } from '../src/render/depth';
 import type { SceneDescription } from '../src/scene/description';
 import { openGhostlight } from './support/ghostlightPage';
 import { rayCast, rayCastSceneFromDescription, silhouetteMask } from './support/rayCastReference';
-import type { PixelReadback } from '../src/app/instruments';
+import type { PixelReadback } from '../src/testing/instruments';
 
 const WIDTH = 96;
 const HEIGHT = 72;

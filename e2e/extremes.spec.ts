@@ -6,7 +6,7 @@ import { expect, test } from '@playwright/test';
 import type { Vec3 } from '../src/lighting/model';
 import { MAX_COORDINATE, SCENE_LIGHT_LIMIT } from '../src/lighting/limits';
 import type { EntityDescription, GeometryDescription, SceneDescription } from '../src/scene/description';
-import { PROBE_KIND } from '../src/app/probeLabels';
+import { PROBE_KIND } from '../src/testing/probeLabels';
 import { openGhostlight, type GhostlightPage } from './support/ghostlightPage';
 import { compareToReference, describeComparison, isolatedOutliers, nonFiniteValues } from './support/referenceComparison';
 

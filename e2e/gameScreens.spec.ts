@@ -9,7 +9,7 @@ import { openGame, type GamePage } from './support/gamePage';
 
 async function expectMazeMatchesReference(game: GamePage, label: string): Promise<void> {
   const readbacks = await game.page.evaluate(() => {
-    const instruments = window.ghostlightGame!.instance.instruments!;
+    const instruments = window.ghostlightInstruments!;
     return { inputs: instruments.shadingInputs(), probe: instruments.probeSurface(), frame: instruments.readFrame() };
   });
   expectWholeFrameMatches(readbacks, label, 5_000);

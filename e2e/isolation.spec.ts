@@ -3,7 +3,7 @@
 // mode checks for one after every frame) and no console error.
 
 import { expect, test } from '@playwright/test';
-import type { PixelReadback } from '../src/app/instruments';
+import type { PixelReadback } from '../src/testing/instruments';
 import { openGhostlight } from './support/ghostlightPage';
 
 /** The room's clear colour (0.01, 0.01, 0.02) as RGBA8 bytes. */

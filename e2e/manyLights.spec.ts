@@ -28,7 +28,7 @@ test('64 lamps, 8 ghosts and the player: each object gets the lights that reach 
     const selection = (await load('/src/render/lightSelection.ts')) as Selection;
     const sphere = (await load('/src/render/boundingSphere.ts')) as Sphere;
     const instance = window.ghostlightGame!.instance;
-    const instruments = instance.instruments!;
+    const instruments = window.ghostlightInstruments!;
     const frame = instruments.readFrame();
     const inputs = instruments.shadingInputs();
     const probe = instruments.probeSurface();

@@ -9,7 +9,7 @@ import type { SceneDescription } from '../src/scene/description';
 import { openGhostlight } from './support/ghostlightPage';
 import { entityAt } from './support/errorMeasure';
 import { compareToReference, describeComparison, type PixelComparison } from './support/referenceComparison';
-import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../src/app/instruments';
+import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../src/testing/instruments';
 import { roomScene } from '../src/scene/room';
 
 const high = QUALITY_PRESETS.high;

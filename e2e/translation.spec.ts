@@ -11,7 +11,7 @@ import type { SceneDescription } from '../src/scene/description';
 import { openGhostlight } from './support/ghostlightPage';
 import { openGame, type GamePage } from './support/gamePage';
 import { compareToRayCast, describeRayCastComparison, rayCast, rayCastSceneFromDescription } from './support/rayCastReference';
-import type { PixelReadback } from '../src/app/instruments';
+import type { PixelReadback } from '../src/testing/instruments';
 import { LIGHTING_MODES, QUALITY_PRESETS, type LightingMode } from '../src/app/quality';
 
 const WIDTH = 128;
@@ -110,7 +110,7 @@ test('level 1 laid at (1e7, 1e7) plays the same game and draws the same frames a
     await openGame(pages[0]!, { level: 'level1', play: true, width: 160, height: 120 }),
     await openGame(pages[1]!, { level: 'level1', play: true, width: 160, height: 120, origin: '1e7,1e7' }),
   ];
-  const frame = (game: GamePage) => game.page.evaluate(() => window.ghostlightGame!.instance.instruments!.readFrame());
+  const frame = (game: GamePage) => game.page.evaluate(() => window.ghostlightInstruments!.readFrame());
   let worst = 0;
   let differing = 0;
   // A walk through the maze, the same keys on both pages, with the frame and the state held to each other.

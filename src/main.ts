@@ -1,19 +1,29 @@
 // The page entry: mounts the maze game (or, with ?scene=room, the lit demo room the renderer's tests
 // use) into #app with the options the URL asks for. The game is exposed as window.ghostlightGame,
 // the room's bare instance as window.ghostlight (tests drive them; players can poke at them from
-// the console). Two names, so that nobody steps the game's world past its screens by mistake.
+// the console). Two names, so that nobody steps the game's world past its screens by mistake. In
+// deterministic mode the test instruments (src/testing/) are loaded too, as window.ghostlightInstruments.
 
 import { mountGame, type GameHandle } from './app/game';
 import { mountGhostlight, type GhostlightInstance } from './app/mount';
 import { optionsFromUrl, pageFlagsFromUrl } from './app/urlOptions';
 import { showErrorPanel } from './app/errorPanel';
 import { BUNDLED_LEVELS } from './game/bundledLevels';
+import type { GhostlightWorld } from './ecs/world';
+import type { Instruments } from './testing/instruments';
 
 declare global {
   interface Window {
     ghostlight?: GhostlightInstance;
     ghostlightGame?: GameHandle;
+    ghostlightInstruments?: Instruments;
   }
+}
+
+/** Loaded on demand, so that a page played for real never downloads the tests' code. */
+async function exposeInstruments(currentWorld: () => GhostlightWorld): Promise<void> {
+  const { createInstruments } = await import('./testing/instruments');
+  window.ghostlightInstruments = createInstruments(currentWorld);
 }
 
 const container = document.getElementById('app');
@@ -26,6 +36,7 @@ async function main(app: HTMLElement): Promise<void> {
     const instance = mountGhostlight(app, options);
     window.ghostlight = instance;
     if (instance.deterministic) {
+      await exposeInstruments(() => instance.world);
       // Tests step frames themselves; draw the first one so the page is never blank.
       instance.step(1);
     } else {
@@ -37,6 +48,7 @@ async function main(app: HTMLElement): Promise<void> {
   const { seed, deterministic, fixedStep, size } = options;
   const game = await mountGame(app, { seed, deterministic, fixedStep, size, keyboardTarget: window, levels: flags.levels, startLevel: flags.startLevel, skipTitle: flags.skipTitle, mazeOrigin: flags.mazeOrigin, ...(flags.sound ? { muted: false } : {}), baseUrl: new URL(import.meta.env.BASE_URL, location.href).href });
   window.ghostlightGame = game;
+  if (game.deterministic) await exposeInstruments(() => game.instance.world);
   // Deterministic tests step frames themselves; draw the first one so the page is never blank.
   // (Focus stays where the title screen put it: on its Start button.)
   if (game.deterministic) game.step(1);

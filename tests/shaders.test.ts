@@ -9,6 +9,7 @@ import { describe, expect, it } from 'vitest';
 import { MAX_LIGHT_COUNT } from '../src/lighting/limits';
 import { INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW } from '../src/render/bindings';
 import { PROGRAM_SOURCES, describeShaderLog, type ComposedShader } from '../src/render/shaderSources';
+import { SURFACE_PROBE_SOURCE } from '../src/testing/surfaceProbe';
 
 function findValidator(): string {
   const candidate = process.env.GLSLANG_VALIDATOR ?? 'glslangValidator';
@@ -37,7 +38,8 @@ function runValidator(args: string[]): { ok: boolean; output: string } {
 }
 
 describe('shader validation (glslangValidator, GLSL ES 3.00)', () => {
-  for (const program of Object.values(PROGRAM_SOURCES)) {
+  // The test instruments' probe too: it is built from the renderer's parts, in the browser tests.
+  for (const program of [...Object.values(PROGRAM_SOURCES), SURFACE_PROBE_SOURCE]) {
     it(`${program.name}: both stages compile and link`, () => {
       expect(program.vertex.source.startsWith('#version 300 es\n')).toBe(true);
       expect(program.fragment.source.startsWith('#version 300 es\n')).toBe(true);

@@ -9,8 +9,8 @@
 // the full-quality frame whatever option the measured frame was drawn with.
 
 import { shadeFragment, toDisplayByte, type Vec3 } from '../../src/lighting/model';
-import { PROBE_KIND } from '../../src/app/probeLabels';
-import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/app/instruments';
+import { PROBE_KIND } from '../../src/testing/probeLabels';
+import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/testing/instruments';
 
 export interface ReferenceImage {
   width: number;

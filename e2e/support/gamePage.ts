@@ -81,7 +81,7 @@ export async function openGame(page: Page, options: OpenGameOptions = {}): Promi
     menu: () => page.evaluate(() => document.querySelector('.ghostlight-menu')?.getAttribute('data-screen') ?? null),
     async expectClean() {
       expect(problems).toEqual([]);
-      const errors = await page.evaluate(() => window.ghostlightGame!.instance.instruments!.glErrors());
+      const errors = await page.evaluate(() => window.ghostlightInstruments!.glErrors());
       expect(errors).toEqual([]);
     },
   };

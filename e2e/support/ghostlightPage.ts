@@ -2,7 +2,7 @@
 // with every console error and page error collected so a test can insist there were none.
 
 import { expect, type Page } from '@playwright/test';
-import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/app/instruments';
+import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/testing/instruments';
 import type { SceneDescription } from '../../src/scene/description';
 
 export interface OpenOptions {
@@ -46,7 +46,7 @@ export async function openGhostlight(page: Page, options: OpenOptions = {}): Pro
   const instruments = <T>(call: string, argument?: unknown): Promise<T> =>
     page.evaluate(
       ([name, value]) => {
-        const target = window.ghostlight!.instruments as unknown as Record<string, (argument?: unknown) => unknown>;
+        const target = window.ghostlightInstruments as unknown as Record<string, (argument?: unknown) => unknown>;
         return target[name as string]!(value) as T;
       },
       [call, argument] as const,

@@ -22,8 +22,8 @@
 import { quat } from 'gl-matrix';
 import { safeNormalize, shade, toDisplayByte, type ReferenceLight, type ReferenceMaterial, type Vec3 } from '../../src/lighting/model';
 import { SCENE_LIGHT_LIMIT } from '../../src/lighting/limits';
-import { PROBE_BACKGROUND, PROBE_KIND } from '../../src/app/probeLabels';
-import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/app/instruments';
+import { PROBE_BACKGROUND, PROBE_KIND } from '../../src/testing/probeLabels';
+import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/testing/instruments';
 import type { CameraDescription, EntityDescription, SceneDescription } from '../../src/scene/description';
 import type { ErrorStats } from './errorMeasure';
 

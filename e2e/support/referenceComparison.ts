@@ -5,8 +5,8 @@
 
 import { expect } from '@playwright/test';
 import { safeLength, toDisplayByte, type Vec3 } from '../../src/lighting/model';
-import { PROBE_KIND } from '../../src/app/probeLabels';
-import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/app/instruments';
+import { PROBE_KIND } from '../../src/testing/probeLabels';
+import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/testing/instruments';
 import { entityAt, kindAt, referenceAt, unlitColorAt, vectorAt, type ReferenceOptions } from './errorMeasure';
 
 // The per-pixel reference lives in errorMeasure.ts (free of Playwright, so Node scripts share it);

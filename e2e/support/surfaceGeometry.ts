@@ -5,8 +5,8 @@
 // this can.
 
 import { quat, vec3 } from 'gl-matrix';
-import { PROBE_KIND } from '../../src/app/probeLabels';
-import type { ShadingInputsReadback, SurfaceProbeReadback } from '../../src/app/instruments';
+import { PROBE_KIND } from '../../src/testing/probeLabels';
+import type { ShadingInputsReadback, SurfaceProbeReadback } from '../../src/testing/instruments';
 import type { SceneDescription } from '../../src/scene/description';
 
 export interface SurfaceGeometryCheck {

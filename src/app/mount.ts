@@ -1,12 +1,11 @@
 // Mounting the game into any element of any page: the one entry point the page, embedders and the
 // tests share. Deterministic mode replaces the real clock with a fixed step that advances only on
-// request, turns on GL error checks, and exposes the instruments.
+// request, and turns on GL error checks (the test pages add the instruments, src/testing/).
 
 import { attachKeyboard } from './keyboard';
 import { applyCanvasSize, watchContainerSize, type CanvasSizing } from './canvasSize';
 import { showErrorPanel, showNotice } from './errorPanel';
 import { startFrameLoop, worldLoopCallbacks } from './frameLoop';
-import { createInstruments, type Instruments } from './instruments';
 import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from './quality';
 import { runFrame } from '../ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
@@ -23,7 +22,7 @@ export interface GhostlightOptions {
   scene?: SceneDescription;
   /** Seed of the world's random generator (ghost flicker); random unless deterministic (then 1). */
   seed?: number;
-  /** Fixed time step, frames only on step(), GL error checks on, instruments available. */
+  /** Fixed time step, frames only on step(), GL error checks on. */
   deterministic?: boolean;
   /** Seconds per frame in deterministic mode; default 1/60. */
   fixedStep?: number;
@@ -79,8 +78,6 @@ export interface GhostlightInstance {
    * one running. `setup` defaults to the mount option `setupWorld`.
    */
   loadScene(scene: SceneDescription, setup?: WorldSetup): void;
-  /** Deterministic mode only: frame readback and the surface probe. */
-  readonly instruments: Instruments | null;
   /** The render quality in force (a frozen copy). */
   readonly quality: Readonly<RenderQuality>;
   /**
@@ -307,7 +304,6 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       // A scene that loaded runs again: whatever stopped the last one no longer stands.
       clearErrorPanel();
     },
-    instruments: deterministic ? createInstruments(() => world) : null,
     get quality() {
       return quality;
     },

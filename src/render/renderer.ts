@@ -122,14 +122,9 @@ const LIT_UNIFORMS = [
 const SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Instances', 'Lights'] };
 const UNLIT_SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Instances'] };
 
-const PROBE_UNIFORMS = [
-  'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'light_index', 'camera_position', 'probe_entity', 'probe_kind', 'probe_slot',
-] as const;
-
 /** The uniforms and blocks a program must expose: all of them are set every frame or every draw. */
 export function requiredInterface(name: ProgramName): ProgramInterface {
   if (name === 'emissive') return UNLIT_SLOT_INTERFACE;
-  if (name === 'surfaceProbe') return { uniforms: PROBE_UNIFORMS, blocks: [] };
   // Its one sampler reads texture unit 0, the default.
   if (name === 'present') return { uniforms: [], blocks: [] };
   const slots = /\.(\d+)(?:\.diffuse)?(?:\.unattenuated)?$/.exec(name);

@@ -17,7 +17,6 @@ import litPerFragmentVertex from '../shaders/litPerFragment.vert.glsl?raw';
 import litPerFragmentFragment from '../shaders/litPerFragment.frag.glsl?raw';
 import emissiveVertex from '../shaders/emissive.vert.glsl?raw';
 import emissiveFragment from '../shaders/emissive.frag.glsl?raw';
-import surfaceProbeFragment from '../shaders/surfaceProbe.frag.glsl?raw';
 import presentVertex from '../shaders/present.vert.glsl?raw';
 import presentFragment from '../shaders/present.frag.glsl?raw';
 
@@ -36,7 +35,8 @@ export interface ComposedShader {
 }
 
 export interface ProgramSource {
-  name: ProgramName;
+  /** A ProgramName for the renderer's own programs; the test instruments build one of theirs. */
+  name: string;
   vertex: ComposedShader;
   fragment: ComposedShader;
 }
@@ -72,7 +72,7 @@ export const FEATURE_SETS = ALL_FEATURES + 1;
 function featureSuffix(features: number): string {
   return `${features & FEATURE_SPECULAR ? '' : '.diffuse'}${features & FEATURE_ATTENUATION ? '' : '.unattenuated'}`;
 }
-export type ProgramName = LitProgramName | 'emissive' | 'surfaceProbe' | 'present';
+export type ProgramName = LitProgramName | 'emissive' | 'present';
 
 const LIT_BASE_NAMES: Readonly<Record<LightingMode, 'lit' | 'litPerVertex' | 'litPerFragment'>> = {
   split: 'lit',
@@ -130,27 +130,30 @@ function prelude(floatPrecision: FragmentPrecision, slots: number | null, featur
   return [...lines, ''].join('\n');
 }
 
-function compose(stage: ShaderStage, files: readonly ShaderPart[], floatPrecision: FragmentPrecision = 'highp', slots: number | null = null, features = ALL_FEATURES): ComposedShader {
+/** A stage's source: the prelude (precision, limits, light slots), then the files in order. */
+export function composeShader(stage: ShaderStage, files: readonly ShaderPart[], floatPrecision: FragmentPrecision = 'highp', slots: number | null = null, features = ALL_FEATURES): ComposedShader {
   const parts = [{ file: PRELUDE_FILE, source: prelude(floatPrecision, slots, features) }, ...files];
   const body = parts.map((part, index) => `#line 1 ${index + 1}\n${part.source}`).join('\n');
   return { stage, parts, source: `#version 300 es\n${body}` };
 }
 
-const part = (file: string, source: string): ShaderPart => ({ file: `src/shaders/${file}`, source });
+/** A .glsl file of src/shaders as a part of a stage, named as compiler messages show it. */
+export const shaderPart = (file: string, source: string): ShaderPart => ({ file: `src/shaders/${file}`, source });
 
-const FRAME = part('frame.glsl', frameChunk);
-const INSTANCE = part('instance.glsl', instanceChunk);
-const LIGHTING = part('lighting.glsl', lightingChunk);
-const LIGHT_SUM = part('lightSum.glsl', lightSumChunk);
-const LIT_VERTEX = part('lit.vert.glsl', litVertex);
+const FRAME = shaderPart('frame.glsl', frameChunk);
+const INSTANCE = shaderPart('instance.glsl', instanceChunk);
+const LIGHTING = shaderPart('lighting.glsl', lightingChunk);
+const LIGHT_SUM = shaderPart('lightSum.glsl', lightSumChunk);
+/** The seed's vertex stage, which the test instruments' surface probe shares. */
+export const LIT_VERTEX = shaderPart('lit.vert.glsl', litVertex);
 
 function litVariants(precision: FragmentPrecision): Record<string, ProgramSource> {
   const split = litProgramName('split', precision);
   const variants: Record<string, ProgramSource> = {
     [split]: {
       name: split,
-      vertex: compose('vertex', [LIT_VERTEX]),
-      fragment: compose('fragment', [LIGHTING, part('lit.frag.glsl', litFragment)], precision),
+      vertex: composeShader('vertex', [LIT_VERTEX]),
+      fragment: composeShader('fragment', [LIGHTING, shaderPart('lit.frag.glsl', litFragment)], precision),
     },
   };
   for (let features = 0; features < FEATURE_SETS; features++) {
@@ -159,14 +162,14 @@ function litVariants(precision: FragmentPrecision): Record<string, ProgramSource
       const vertex = litProgramName('vertex', precision, slots, features);
       variants[vertex] = {
         name: vertex,
-        vertex: compose('vertex', [FRAME, INSTANCE, LIGHTING, LIGHT_SUM, part('litPerVertex.vert.glsl', litPerVertexVertex)], 'highp', slots, features),
-        fragment: compose('fragment', [part('litPerVertex.frag.glsl', litPerVertexFragment)], precision, slots, features),
+        vertex: composeShader('vertex', [FRAME, INSTANCE, LIGHTING, LIGHT_SUM, shaderPart('litPerVertex.vert.glsl', litPerVertexVertex)], 'highp', slots, features),
+        fragment: composeShader('fragment', [shaderPart('litPerVertex.frag.glsl', litPerVertexFragment)], precision, slots, features),
       };
       const fragment = litProgramName('fragment', precision, slots, features);
       variants[fragment] = {
         name: fragment,
-        vertex: compose('vertex', [FRAME, INSTANCE, part('litPerFragment.vert.glsl', litPerFragmentVertex)], 'highp', slots, features),
-        fragment: compose('fragment', [FRAME, LIGHTING, LIGHT_SUM, part('litPerFragment.frag.glsl', litPerFragmentFragment)], precision, slots, features),
+        vertex: composeShader('vertex', [FRAME, INSTANCE, shaderPart('litPerFragment.vert.glsl', litPerFragmentVertex)], 'highp', slots, features),
+        fragment: composeShader('fragment', [FRAME, LIGHTING, LIGHT_SUM, shaderPart('litPerFragment.frag.glsl', litPerFragmentFragment)], precision, slots, features),
       };
     }
   }
@@ -179,18 +182,13 @@ export const PROGRAM_SOURCES = {
   ...litVariants('mediump'),
   emissive: {
     name: 'emissive',
-    vertex: compose('vertex', [FRAME, INSTANCE, part('emissive.vert.glsl', emissiveVertex)]),
-    fragment: compose('fragment', [part('emissive.frag.glsl', emissiveFragment)]),
-  },
-  surfaceProbe: {
-    name: 'surfaceProbe',
-    vertex: compose('vertex', [LIT_VERTEX]),
-    fragment: compose('fragment', [part('surfaceProbe.frag.glsl', surfaceProbeFragment)]),
+    vertex: composeShader('vertex', [FRAME, INSTANCE, shaderPart('emissive.vert.glsl', emissiveVertex)]),
+    fragment: composeShader('fragment', [shaderPart('emissive.frag.glsl', emissiveFragment)]),
   },
   present: {
     name: 'present',
-    vertex: compose('vertex', [part('present.vert.glsl', presentVertex)]),
-    fragment: compose('fragment', [part('present.frag.glsl', presentFragment)]),
+    vertex: composeShader('vertex', [shaderPart('present.vert.glsl', presentVertex)]),
+    fragment: composeShader('fragment', [shaderPart('present.frag.glsl', presentFragment)]),
   },
 } as Readonly<Record<ProgramName, ProgramSource>>;
 

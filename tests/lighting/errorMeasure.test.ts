@@ -5,8 +5,8 @@
 import { describe, expect, it } from 'vitest';
 import { measureError, referenceImage, upscaleBilinear, type ReferenceImage } from '../../e2e/support/errorMeasure';
 import { shadeFragment, type Vec3 } from '../../src/lighting/model';
-import { PROBE_BACKGROUND, PROBE_KIND } from '../../src/app/probeLabels';
-import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/app/instruments';
+import { PROBE_BACKGROUND, PROBE_KIND } from '../../src/testing/probeLabels';
+import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/testing/instruments';
 
 /** A reference whose every value is an exact byte b/255, so its display bytes are b. */
 function referenceOfBytes(width: number, height: number, bytes: number[]): ReferenceImage {

@@ -8,9 +8,9 @@ import {
   silhouetteMask, RAY_CAST_FACE, type RayCastImage, type RayCastScene, type RayCastShape,
 } from '../../e2e/support/rayCastReference';
 import { shade, toDisplayByte, type ReferenceMaterial, type Vec3 } from '../../src/lighting/model';
-import { PROBE_BACKGROUND, PROBE_KIND } from '../../src/app/probeLabels';
+import { PROBE_BACKGROUND, PROBE_KIND } from '../../src/testing/probeLabels';
 import { roomScene } from '../../src/scene/room';
-import type { PixelReadback, ShadingInputsReadback } from '../../src/app/instruments';
+import type { PixelReadback, ShadingInputsReadback } from '../../src/testing/instruments';
 import type { SceneDescription } from '../../src/scene/description';
 import { createGhostlightWorld } from '../../src/ecs/world';
 import { createNamedEntity, setTransformation } from '../../src/ecs/entities';

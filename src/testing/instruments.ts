@@ -16,10 +16,10 @@ import { drawMesh } from '../render/gpuMesh';
 import { drawnMesh, libraryMesh } from '../render/levelOfDetail';
 import { beginSurfaces, drawnModel, gpuMeshOf } from '../render/surfaceTessellation';
 import { buildProgram, type LinkedProgram } from '../render/program';
-import { requiredInterface, targetHeight, targetWidth, type Renderer } from '../render/renderer';
+import { targetHeight, targetWidth, type Renderer } from '../render/renderer';
 import { createFloatTarget, deleteTarget, readFloatAttachment, type RenderTarget } from '../render/renderTarget';
-import { PROGRAM_SOURCES } from '../render/shaderSources';
 import { PROBE_BACKGROUND, PROBE_KIND } from './probeLabels';
+import { SURFACE_PROBE_INTERFACE, SURFACE_PROBE_SOURCE } from './surfaceProbe';
 
 export { PROBE_BACKGROUND, PROBE_KIND };
 
@@ -177,7 +177,7 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
       let program = probePrograms.get(renderer);
       if (!program) {
         // Built on first use: only tests ever probe.
-        program = buildProgram(gl, PROGRAM_SOURCES.surfaceProbe, requiredInterface('surfaceProbe'));
+        program = buildProgram(gl, SURFACE_PROBE_SOURCE, SURFACE_PROBE_INTERFACE);
         probePrograms.set(renderer, program);
       }
       const probe = program;
