@@ -9,7 +9,7 @@
 
 import { redraw, SIMULATION, runFrame } from '../ecs/pipeline';
 import type { GhostlightWorld } from '../ecs/world';
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 
 /** Seconds one step simulates, unless the loop is given another (as mount's fixedStep). */
 export const DEFAULT_FIXED_STEP = 1 / 60;

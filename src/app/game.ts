@@ -23,7 +23,7 @@ import { browserStorage, checkSettings, loadSettings, saveSettings, type Setting
 import { attachTouchControls, type TouchpadMode } from './touch';
 import { drawSteppedWorld, startFrameLoop } from './frameLoop';
 import { showErrorPanel } from './errorPanel';
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 
 /** Seconds per deterministic frame unless the options say otherwise (as in mount). */
 const DEFAULT_FIXED_STEP = 1 / 60;

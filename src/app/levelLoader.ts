@@ -1,7 +1,7 @@
 // Fetching and parsing the level files before play starts, so that a bad file is reported at once
 // (with its file, line and column) and moving on to the next level never waits on the network.
 
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 import { parseLevel, type Level } from '../game/level';
 
 /** A level file path as the page may ask for it: relative to the site's root, a .txt file. */

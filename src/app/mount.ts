@@ -10,7 +10,7 @@ import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality,
 import { runFrame } from '../ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
 import { warnIsolated, type IsolationReport } from '../ecs/isolation';
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 import { createRenderer, destroyRenderer, useLitVariant, useSceneFeatures, type Renderer } from '../render/renderer';
 import { sceneFeatureSets } from '../render/sceneFeatures';
 import type { SceneDescription } from '../scene/description';

@@ -3,7 +3,8 @@
 // or by setQuality, behind a menu), never inside a frame.
 
 import { MAX_LIGHT_COUNT } from '../lighting/limits';
-import { GhostlightInputError } from '../lighting/validate';
+import { describeValue } from '../core/describe';
+import { GhostlightInputError } from '../core/errors';
 
 /**
  * Where the seed's lighting formula is evaluated: per vertex (Gouraud), the seed's split
@@ -103,7 +104,7 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
     throw new GhostlightInputError(`${where}: ${field} ${message}`);
   };
   if (typeof value !== 'object' || value === null || Array.isArray(value)) {
-    fail('quality', `is ${describe(value)}; expected { resolutionScale, lighting, lightBudget }, such as QUALITY_PRESETS.high`);
+    fail('quality', `is ${describeValue(value)}; expected { resolutionScale, lighting, lightBudget }, such as QUALITY_PRESETS.high`);
   }
   const quality = value as Record<string, unknown>;
   for (const key of Object.keys(quality)) {
@@ -114,30 +115,30 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
   const { lightCutoff = QUALITY_DEFAULTS.lightCutoff, precision = QUALITY_DEFAULTS.precision, tessellation = QUALITY_DEFAULTS.tessellation } = quality;
   const { lodPixelError = QUALITY_DEFAULTS.lodPixelError, maxTrianglePixels = QUALITY_DEFAULTS.maxTrianglePixels } = quality;
   if (typeof resolutionScale !== 'number' || !(resolutionScale >= MIN_RESOLUTION_SCALE && resolutionScale <= 1)) {
-    fail('quality.resolutionScale', `is ${describe(resolutionScale)}; expected a number from ${MIN_RESOLUTION_SCALE} to 1`);
+    fail('quality.resolutionScale', `is ${describeValue(resolutionScale)}; expected a number from ${MIN_RESOLUTION_SCALE} to 1`);
   }
   if (!LIGHTING_MODES.includes(lighting as LightingMode)) {
-    fail('quality.lighting', `is ${describe(lighting)}; expected one of ${LIGHTING_MODES.map((mode) => `"${mode}"`).join(', ')}`);
+    fail('quality.lighting', `is ${describeValue(lighting)}; expected one of ${LIGHTING_MODES.map((mode) => `"${mode}"`).join(', ')}`);
   }
   if (typeof lightBudget !== 'number' || !Number.isInteger(lightBudget) || lightBudget < 1 || lightBudget > MAX_LIGHT_COUNT) {
-    fail('quality.lightBudget', `is ${describe(lightBudget)}; expected a whole number of lights from 1 to ${MAX_LIGHT_COUNT} (MAX_LIGHT_COUNT)`);
+    fail('quality.lightBudget', `is ${describeValue(lightBudget)}; expected a whole number of lights from 1 to ${MAX_LIGHT_COUNT} (MAX_LIGHT_COUNT)`);
   }
   if (typeof lightCutoff !== 'number' || !(lightCutoff >= 0 && lightCutoff <= 1)) {
-    fail('quality.lightCutoff', `is ${describe(lightCutoff)}; expected a number from 0 (skip nothing) to 1`);
+    fail('quality.lightCutoff', `is ${describeValue(lightCutoff)}; expected a number from 0 (skip nothing) to 1`);
   }
   if (!FRAGMENT_PRECISIONS.includes(precision as FragmentPrecision)) {
-    fail('quality.precision', `is ${describe(precision)}; expected "highp" or "mediump"`);
+    fail('quality.precision', `is ${describeValue(precision)}; expected "highp" or "mediump"`);
   }
   if (typeof tessellation !== 'string' || !Object.hasOwn(TESSELLATIONS, tessellation)) {
-    fail('quality.tessellation', `is ${describe(tessellation)}; expected one of ${Object.keys(TESSELLATIONS).map((name) => `"${name}"`).join(', ')}`);
+    fail('quality.tessellation', `is ${describeValue(tessellation)}; expected one of ${Object.keys(TESSELLATIONS).map((name) => `"${name}"`).join(', ')}`);
   }
   if (typeof lodPixelError !== 'number' || !(lodPixelError >= 0 && lodPixelError <= MAX_LOD_PIXEL_ERROR)) {
-    fail('quality.lodPixelError', `is ${describe(lodPixelError)}; expected a number of pixels from 0 (no level of detail) to ${MAX_LOD_PIXEL_ERROR}`);
+    fail('quality.lodPixelError', `is ${describeValue(lodPixelError)}; expected a number of pixels from 0 (no level of detail) to ${MAX_LOD_PIXEL_ERROR}`);
   }
   if (typeof maxTrianglePixels !== 'number' || !(maxTrianglePixels === 0 || (maxTrianglePixels >= MIN_TRIANGLE_PIXELS && maxTrianglePixels <= MAX_TRIANGLE_PIXELS))) {
     fail(
       'quality.maxTrianglePixels',
-      `is ${describe(maxTrianglePixels)}; expected 0 (faces as they are) or a number of pixels from ${MIN_TRIANGLE_PIXELS} to ${MAX_TRIANGLE_PIXELS}`,
+      `is ${describeValue(maxTrianglePixels)}; expected 0 (faces as they are) or a number of pixels from ${MIN_TRIANGLE_PIXELS} to ${MAX_TRIANGLE_PIXELS}`,
     );
   }
   return Object.freeze({
@@ -155,7 +156,3 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
 const QUALITY_FIELDS: readonly string[] = ['resolutionScale', 'lighting', 'lightBudget', 'lightCutoff', 'precision', 'tessellation', 'lodPixelError', 'maxTrianglePixels'];
 const MIN_RESOLUTION_SCALE = 0.25;
 
-function describe(value: unknown): string {
-  if (typeof value === 'number' || value === undefined || typeof value === 'function') return String(value);
-  return JSON.stringify(value) ?? String(value);
-}

@@ -3,7 +3,8 @@
 // by hand, or be unreadable because storage is blocked, and none of that may stop the game. Saving
 // and checking are strict, because a bad value there is a bug in this build.
 
-import { GhostlightInputError } from '../lighting/validate';
+import { describeValue, quoteText } from '../core/describe';
+import { GhostlightInputError } from '../core/errors';
 import { DEFAULT_QUALITY, QUALITY_NAMES, type QualityName } from './quality';
 
 export interface Settings {
@@ -23,21 +24,9 @@ export const SETTINGS_STORAGE_KEY = 'ghostlight.settings';
 
 const SETTINGS_FIELDS: readonly (keyof Settings)[] = ['volume', 'muted', 'quality'];
 
-/** Longest stretch of a stored value a message quotes: storage may hold a megabyte of anything. */
-const QUOTED_LENGTH = 60;
-
-function shortened(text: string): string {
-  return text.length <= QUOTED_LENGTH ? text : `${text.slice(0, QUOTED_LENGTH)}… (${text.length} characters)`;
-}
-
-function describeValue(value: unknown): string {
-  if (value === undefined) return 'missing';
-  if (typeof value === 'number' || typeof value === 'boolean') return `${value}`;
-  try {
-    return shortened(`${JSON.stringify(value)}`);
-  } catch {
-    return shortened(String(value));
-  }
+/** A field absent from stored settings is named as missing, not as undefined. */
+function describeField(value: unknown): string {
+  return value === undefined ? 'missing' : describeValue(value);
 }
 
 function fail(where: string, field: string, message: string): never {
@@ -57,18 +46,18 @@ export function checkSettings(where: string, value: unknown): Settings {
   const record = value as Record<string, unknown>;
   for (const field of Object.keys(record)) {
     if (!(SETTINGS_FIELDS as readonly string[]).includes(field)) {
-      fail(where, shortened(field), `is not a setting; expected only ${SETTINGS_FIELDS.join(', ')}`);
+      fail(where, quoteText(field), `is not a setting; expected only ${SETTINGS_FIELDS.join(', ')}`);
     }
   }
   const { volume, muted, quality } = record;
   if (typeof volume !== 'number' || !Number.isFinite(volume) || volume < 0 || volume > 1) {
-    fail(where, 'volume', `is ${describeValue(volume)}; expected a number from 0 to 1`);
+    fail(where, 'volume', `is ${describeField(volume)}; expected a number from 0 to 1`);
   }
   if (typeof muted !== 'boolean') {
-    fail(where, 'muted', `is ${describeValue(muted)}; expected true or false`);
+    fail(where, 'muted', `is ${describeField(muted)}; expected true or false`);
   }
   if (typeof quality !== 'string' || !(QUALITY_NAMES as readonly string[]).includes(quality)) {
-    fail(where, 'quality', `is ${describeValue(quality)}; expected one of ${QUALITY_NAMES.map((name) => `"${name}"`).join(', ')}`);
+    fail(where, 'quality', `is ${describeField(quality)}; expected one of ${QUALITY_NAMES.map((name) => `"${name}"`).join(', ')}`);
   }
   return { volume, muted, quality: quality as QualityName };
 }
@@ -107,7 +96,7 @@ export function loadSettings(storage: Pick<Storage, 'getItem'> | null, warn: (me
   try {
     parsed = JSON.parse(text);
   } catch (error) {
-    warn(`Settings: "${SETTINGS_STORAGE_KEY}" is not valid JSON (${shortened(errorMessage(error))}); ignoring it and using the defaults`);
+    warn(`Settings: "${SETTINGS_STORAGE_KEY}" is not valid JSON (${quoteText(errorMessage(error))}); ignoring it and using the defaults`);
     return defaults();
   }
   try {

@@ -2,7 +2,7 @@
 // direction for as long as a thumb rests on it. Both write the same actions the keyboard does.
 
 import { pressAction, releaseAction, type Input } from '../ecs/input';
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 
 export type Direction = 'forward' | 'back' | 'left' | 'right';
 

@@ -11,7 +11,7 @@
 //   &origin=1e7,-2e7      lay the maze with its centre at x = 1e7, z = -2e7 (docs/precision.md)
 // A flag that does not parse is an error naming the flag and the expected form.
 
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 import { MAX_COORDINATE } from '../lighting/limits';
 import type { MazeOrigin } from '../game/grid';
 import { isLevelPath } from './levelLoader';

@@ -4,7 +4,7 @@
 // AudioContext is made lazily: at unlock() (call it from a click or key handler) or at the first
 // sound. It is never made while muted, so a player who muted the game never gets one at all.
 
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 import { ATTACK_SECONDS, RELEASE_SECONDS, SOUND_RECIPES, type SoundName, type SoundNote } from './recipes';
 
 export type { SoundName } from './recipes';

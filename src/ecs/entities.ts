@@ -5,10 +5,9 @@
 import { addComponent, addEntity, entityExists, hasComponent } from 'bitecs';
 import { mat3, quat, vec3 } from 'gl-matrix';
 import { createPosition, createWorldMatrix } from './components';
-import {
-  checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkPositive, checkPositiveVec3, checkScale, checkShininess, checkVec3,
-  describeEntity, describeValue, GhostlightInputError,
-} from '../lighting/validate';
+import { checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkPositive, checkPositiveVec3, checkScale, checkShininess, checkVec3 } from '../lighting/validate';
+import { describeEntity, describeValue } from '../core/describe';
+import { GhostlightInputError } from '../core/errors';
 import { MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES, MIN_NEAR } from '../lighting/limits';
 import type { Vec3 } from '../lighting/model';
 import type { GhostlightWorld } from './world';

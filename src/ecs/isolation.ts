@@ -6,7 +6,8 @@
 // value, through the world's onIsolated hook; the frame goes on with everything else.
 
 import { addComponent, hasComponent } from 'bitecs';
-import { describeEntity, GhostlightInputError } from '../lighting/validate';
+import { describeEntity } from '../core/describe';
+import { GhostlightInputError } from '../core/errors';
 import type { GhostlightWorld } from './world';
 
 export interface IsolationReport {

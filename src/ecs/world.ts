@@ -4,7 +4,7 @@
 import { createWorld, type World } from 'bitecs';
 import { mat4, vec3 } from 'gl-matrix';
 import { createLightSetup, type LightSetup } from '../lighting/lightSetup';
-import { createRandom, type RandomGenerator } from '../random';
+import { createRandom, type RandomGenerator } from '../core/random';
 import type { Renderer } from '../render/renderer';
 import { createMeshLibrary, type MeshLibrary } from '../render/geometry';
 import { createComponents, createPosition, createWorldMatrix, type Components } from './components';

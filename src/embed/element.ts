@@ -35,9 +35,10 @@
 // its first characters and its length.
 
 import { QUALITY_NAMES, type QualityName } from '../app/quality';
-import { parseLevel, quoteText } from '../game/level';
+import { parseLevel } from '../game/level';
+import { quoteText } from '../core/describe';
 import { UINT32_MAX } from '../lighting/limits';
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 import type { GhostlightEventMap, GhostlightEventType, GhostlightGame, GhostlightMountOptions, GhostlightState } from './api';
 import { EVENT_TYPES, mount, resolveLevels } from './mount';
 

@@ -9,4 +9,4 @@ export type * from './api';
 export { QUALITY_NAMES, QUALITY_PRESETS, type QualityName } from '../app/quality';
 export { BUNDLED_LEVELS } from '../game/bundledLevels';
 export { parseLevel, LevelError } from '../game/level';
-export { GhostlightInputError } from '../lighting/validate';
+export { GhostlightInputError } from '../core/errors';

@@ -10,9 +10,9 @@ import type { LevelSource } from '../app/levelLoader';
 import { QUALITY_NAMES, type QualityName } from '../app/quality';
 import { BUNDLED_LEVELS } from '../game/bundledLevels';
 import { BUNDLED_LEVEL_TEXTS } from '../game/bundledLevelTexts';
-import { quoteText } from '../game/level';
+import { describeThrown, describeValue, quoteText } from '../core/describe';
 import { UINT32_MAX } from '../lighting/limits';
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 import type { GhostlightEventMap, GhostlightEventType, GhostlightGame, GhostlightMountOptions } from './api';
 
 const OPTION_NAMES = [
@@ -37,46 +37,6 @@ export const MAX_LEVEL_URL_LENGTH = 2048;
 const MAX_SIZE = 8192;
 
 const bundledName = (file: string): string => file.replace(/^levels\/|\.txt$/g, '');
-
-/**
- * How a message shows a value a page passed: never by calling the page's code (no toString, no
- * JSON.stringify, which throws on a cycle or a BigInt), never at length (quoteText cuts strings).
- */
-export function describeValue(value: unknown): string {
-  switch (typeof value) {
-    case 'string':
-      return quoteText(value);
-    case 'number':
-      return Object.is(value, -0) ? '-0' : String(value);
-    case 'bigint': {
-      const digits = value.toString();
-      return digits.length > 24 ? `a BigInt of ${digits.length} digits` : `${digits}n (a BigInt)`;
-    }
-    case 'symbol':
-      return `a symbol (${quoteText(value.description ?? '')})`;
-    case 'function':
-      return 'a function';
-    case 'object':
-      if (value === null) return 'null';
-      try {
-        return Array.isArray(value) ? 'an array' : 'an object';
-      } catch {
-        return 'a revoked Proxy';
-      }
-    default:
-      return String(value); // undefined, booleans
-  }
-}
-
-/** What a page's own code threw, for a message: its name and message, cut short; never rethrown. */
-function describeThrown(error: unknown): string {
-  try {
-    if (error instanceof Error) return `${quoteText(String(error.name)).slice(1, -1)}: ${quoteText(String(error.message))}`;
-  } catch {
-    // A Proxy or a getter that throws again: described as a value instead.
-  }
-  return describeValue(error);
-}
 
 function optionError(field: string, value: unknown, expected: string): GhostlightInputError {
   return new GhostlightInputError(`mount options: ${field} is ${describeValue(value)}; expected ${expected}`);

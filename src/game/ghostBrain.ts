@@ -7,7 +7,7 @@
 // level's schedule), frightened (after a power orb: it runs from the player, slower), eaten (its
 // eyes hurry back to its house, where it comes back to life).
 
-import type { RandomGenerator } from '../random';
+import type { RandomGenerator } from '../core/random';
 import {
   cellIndex, Direction, DIRECTIONS, distanceField, isOpen, isOpenToward, opposite, STEP_COLUMN, STEP_ROW,
   UNREACHABLE, type MazeGrid,

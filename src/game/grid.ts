@@ -5,7 +5,8 @@
 
 import type { Cell, Level } from './level';
 import { MAX_COORDINATE } from '../lighting/limits';
-import { describeValue, GhostlightInputError } from '../lighting/validate';
+import { describeValue } from '../core/describe';
+import { GhostlightInputError } from '../core/errors';
 
 /** None, then north (-z, up on screen), east (+x), south (+z), west (-x). */
 // A plain object, not an enum: const enums do not survive per-file transpiling (Vite, vitest).

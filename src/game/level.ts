@@ -2,7 +2,8 @@
 // and the parser that refuses any file the game could not play, saying where and why.
 
 import { SCENE_LIGHT_LIMIT } from '../lighting/limits';
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
+import { escapeCodePoint, quoteText, showCodePoint } from '../core/describe';
 import { isWalkable, tileAt } from './levelGrid';
 
 export type Tile = 'wall' | 'lamp' | 'pellet' | 'power' | 'empty' | 'player' | 'house';
@@ -111,12 +112,6 @@ const NUMBER_KEYS: Readonly<Record<string, NumberKey>> = {
 const KEYS = ['name', ...Object.keys(NUMBER_KEYS)];
 /** Longest name: enough for a title, short enough to show on one line. */
 const MAX_NAME_LENGTH = 60;
-/**
- * Most characters of the file's own text an error message quotes: a 60,000-character header line
- * is named by its start and its length, so no message grows with the file (each stays under
- * MAX_LEVEL_PROBLEM_LENGTH characters besides the file's name).
- */
-export const MAX_QUOTED_CHARACTERS = 40;
 /** Longest `problem` of a LevelError (the message is `file:line:column: problem`). */
 export const MAX_LEVEL_PROBLEM_LENGTH = 320;
 
@@ -427,27 +422,6 @@ const NAMED_BY_CODE_POINT: readonly { pattern: RegExp; what: string }[] = [
   { pattern: /^\p{M}$/u, what: 'a combining mark' },
 ];
 
-/**
- * Past what JSON escapes: DEL, the C1 controls, invisible formatting characters, Unicode line
- * breaks, and spaces other than the plain one (a no-break space would look like a space).
- */
-const ESCAPED_IN_MESSAGES = /^(?:[\u007f-\u009f\p{Cf}\p{Zl}\p{Zp}]|(?! )\p{Zs})$/u;
-
-/** "\u200b" or "\u{e0001}": a code point as a message writes it when it would not show as itself. */
-function escapeCodePoint(character: string): string {
-  const code = character.codePointAt(0)!;
-  return code <= 0xffff ? `\\u${code.toString(16).padStart(4, '0')}` : `\\u{${code.toString(16)}}`;
-}
-
-/**
- * One code point as a message shows it inside quotes: itself, or an escape when it would not
- * show (or would break the line): JSON's for quotes, backslashes, C0 controls and lone surrogates
- * ("\r", "\ud800"), escapeCodePoint's for ESCAPED_IN_MESSAGES.
- */
-function showCodePoint(character: string): string {
-  return ESCAPED_IN_MESSAGES.test(character) ? escapeCodePoint(character) : JSON.stringify(character).slice(1, -1);
-}
-
 function describeCharacter(character: string): string {
   if (character === '\t') return '"\\t" (a tab; use spaces)';
   const code = character.codePointAt(0)!;
@@ -457,29 +431,6 @@ function describeCharacter(character: string): string {
   if (code < 0x7f) return shown;
   const named = NAMED_BY_CODE_POINT.find(({ pattern }) => pattern.test(character));
   return named ? `${shown} (U+${code.toString(16).toUpperCase().padStart(4, '0')}, ${named.what})` : shown;
-}
-
-/**
- * Some of the input's own text, quoted for a message: invisible characters escaped, and cut after
- * MAX_QUOTED_CHARACTERS characters of the quotation (escapes counted as written, never a surrogate
- * pair split), the text's length given when it was cut. The embedding API quotes its options with
- * it too: they can be just as long.
- */
-export function quoteText(text: string): string {
-  let shown = '';
-  let cut = false;
-  // Only the start is split into code points (a megabyte string whole would cost more than the
-  // parse): every character shows as at least as many characters as it has UTF-16 units, so this
-  // start always reaches the cut when the text is longer.
-  for (const character of Array.from(text.slice(0, MAX_QUOTED_CHARACTERS + 1))) {
-    const next = showCodePoint(character);
-    if (shown.length + next.length > MAX_QUOTED_CHARACTERS) {
-      cut = true;
-      break;
-    }
-    shown += next;
-  }
-  return cut ? `"${shown}…" (${text.length} characters)` : `"${shown}"`;
 }
 
 /** "levels/level1.txt" → "level1". */

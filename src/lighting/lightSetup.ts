@@ -6,7 +6,7 @@
 // most strongly are kept, and the rest are counted in `dropped` so a scene can tell it is over budget.
 
 import { SCENE_LIGHT_LIMIT } from './limits';
-import { GhostlightInputError } from './validate';
+import { GhostlightInputError } from '../core/errors';
 
 export interface LightSetup {
   /** The seed's light_count: how many slots below hold a light this frame. */

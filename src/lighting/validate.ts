@@ -3,65 +3,8 @@
 
 import { FLOAT32_MAX, FLOAT32_MIN_NORMAL, MAX_COLOR, MAX_COORDINATE, MAX_SCALE, MIN_ATT_FACTOR, MIN_SCALE, UINT32_MAX } from './limits';
 import type { Vec3 } from './model';
-
-export class GhostlightInputError extends Error {
-  override name = 'GhostlightInputError';
-  /**
-   * The field to blame ("position[1]", "attenuation") and the value it held, where a single field
-   * is to blame: what a program reads instead of parsing the message (the isolation reports do).
-   */
-  readonly field: string | undefined;
-  readonly value: unknown;
-
-  constructor(message: string, field?: string, value?: unknown) {
-    super(message);
-    this.field = field;
-    this.value = value;
-  }
-}
-
-/**
- * A value as an error message shows it, whatever it is: numbers as JavaScript writes them (NaN,
- * -Infinity; JSON would write null), strings quoted, arrays element by element with holes shown.
- * Never throws, so a hostile value (a symbol, a BigInt, a cycle) still gets its message.
- */
-export function describeValue(value: unknown): string {
-  switch (typeof value) {
-    case 'number':
-    case 'boolean':
-    case 'undefined':
-      return String(value);
-    case 'string':
-      return JSON.stringify(value);
-    case 'bigint':
-      return `${value.toString()}n`;
-    case 'symbol':
-      return value.toString();
-    case 'function':
-      return 'a function';
-  }
-  if (value === null) return 'null';
-  if (Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView))) {
-    const list = value as ArrayLike<unknown>;
-    const shown: string[] = [];
-    for (let i = 0; i < Math.min(list.length, 8); i++) shown.push(i in list ? describeValue(list[i]) : '<empty>');
-    if (list.length > 8) shown.push(`... (${list.length} in all)`);
-    const kind = Array.isArray(value) ? '' : `${Object.prototype.toString.call(value).slice(8, -1)} `;
-    return `${kind}[${shown.join(',')}]`;
-  }
-  try {
-    const json = JSON.stringify(value);
-    if (json !== undefined) return json;
-  } catch {
-    // A cycle or a BigInt inside: fall through to the object's kind.
-  }
-  return Object.prototype.toString.call(value);
-}
-
-/** "entity 12 ("ghost-2")": how errors name the thing they are about. */
-export function describeEntity(eid: number, name?: string): string {
-  return name ? `entity ${eid} ("${name}")` : `entity ${eid}`;
-}
+import { describeValue } from '../core/describe';
+import { GhostlightInputError } from '../core/errors';
 
 function fail(where: string, field: string, value: unknown, message: string): never {
   throw new GhostlightInputError(`${where}: ${field} ${message}`, field, value);

@@ -1,7 +1,7 @@
 // Geometry on the CPU side (positions, normals, triangle indices) and the world's library of it.
 // The renderer uploads each geometry once; entities refer to it by its index (MeshRef.mesh).
 
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 import { sphereMeshError } from './sphereMeshError';
 
 export interface Geometry {

@@ -9,7 +9,8 @@ import {
 import { addComponent } from 'bitecs';
 import type { GhostlightWorld } from '../ecs/world';
 import { MAX_SCALE } from '../lighting/limits';
-import { checkColor, checkGpuNumber, checkPosition, GhostlightInputError } from '../lighting/validate';
+import { checkColor, checkGpuNumber, checkPosition } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 import { addBoxWithFaceSets, addGeometry, addSphereLevels, boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../render/geometry';
 import type { BuiltInMesh, CameraDescription, EntityDescription, SceneDescription } from './description';
 

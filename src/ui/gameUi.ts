@@ -13,7 +13,7 @@
 //   [data-setting=volume|muted|quality]  the settings controls; [data-menu="score"] digits only
 
 import { checkSettings, type Settings } from '../app/settings';
-import { GhostlightInputError } from '../lighting/validate';
+import { GhostlightInputError } from '../core/errors';
 import { createHud, type HudValues } from './hud';
 import { createMenu, type GameUiActions, type Menu, type MenuScreen } from './menus';
 import { injectStyles } from './styles';

@@ -13,7 +13,7 @@ import {
 import { runFrame, SIMULATION } from '../../src/ecs/pipeline';
 import { columnAt, Direction, isOpen, rowAt, tileCentreX, tileCentreZ } from '../../src/game/grid';
 import { CONTACT_DISTANCE } from '../../src/game/maze';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 import type { Renderer } from '../../src/render/renderer';
 import { lines, mazeWorld, positionOf, type MazeWorld } from '../game/mazeWorld';
 

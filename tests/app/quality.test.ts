@@ -3,7 +3,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { checkRenderQuality, MAX_TRIANGLE_PIXELS, MIN_TRIANGLE_PIXELS, QUALITY_PRESETS } from '../../src/app/quality';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 
 describe('quality.maxTrianglePixels', () => {
   it('accepts 0 (faces as they are) and every value from MIN_TRIANGLE_PIXELS to MAX_TRIANGLE_PIXELS, defaulting to 256', () => {

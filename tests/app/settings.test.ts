@@ -7,7 +7,7 @@ import { DEFAULT_QUALITY, QUALITY_NAMES } from '../../src/app/quality';
 import {
   DEFAULT_SETTINGS, SETTINGS_STORAGE_KEY, browserStorage, checkSettings, loadSettings, saveSettings, type Settings,
 } from '../../src/app/settings';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 
 /** A Storage stand-in backed by a Map, optionally failing every call with `error`. */
 function fakeStorage(initial: Record<string, string> = {}, error?: Error) {
@@ -81,7 +81,7 @@ describe('checkSettings', () => {
 
   it('refuses unknown fields, naming them and the known ones', () => {
     expect(() => checkSettings('where', { ...VALID, volum: 0.5 })).toThrow(
-      /where: volum is not a setting; expected only volume, muted, quality/,
+      /where: "volum" is not a setting; expected only volume, muted, quality/,
     );
   });
 
@@ -115,7 +115,7 @@ describe('loadSettings', () => {
   it.each([
     ['corrupt JSON', '{"volume": 0.5,', /not valid JSON/],
     ['an empty string', '', /not valid JSON/],
-    ['a foreign shape', JSON.stringify({ theme: 'dark' }), /theme is not a setting/],
+    ['a foreign shape', JSON.stringify({ theme: 'dark' }), /"theme" is not a setting/],
     ['an array', '[1,2,3]', /expected an object/],
     ['null', 'null', /expected an object/],
     ['volume out of range', JSON.stringify({ ...VALID, volume: 7 }), /volume is 7; expected a number from 0 to 1/],

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { attachTouchControls, classifySwipe, shouldShowTouchpad, SWIPE_MIN_DISTANCE, TOUCHPAD_MAX_AUTO_WIDTH } from '../../src/app/touch';
 import { createInput } from '../../src/ecs/input';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 
 describe('classifySwipe', () => {
   it('uses 24 CSS px as the game minimum', () => {

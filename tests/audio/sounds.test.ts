@@ -8,7 +8,7 @@ import {
   MAX_VOICES, createSoundBoard, type AudioContextLike, type AudioNodeLike, type AudioParamLike, type GainNodeLike,
   type OscillatorNodeLike,
 } from '../../src/audio/sounds';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 
 type Automation = [method: string, value: number, time: number];
 

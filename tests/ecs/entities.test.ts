@@ -11,7 +11,7 @@ import { runFrame } from '../../src/ecs/pipeline';
 import { buildTransformationMatrixSystem } from '../../src/ecs/systems/buildTransformationMatrix';
 import { updateLightSetupSystem } from '../../src/ecs/systems/updateLightSetup';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 import { MIN_NEAR } from '../../src/lighting/limits';
 import { addGeometry, boxGeometry } from '../../src/render/geometry';
 import type { Vec3 } from '../../src/lighting/model';

@@ -18,7 +18,7 @@ import { cameraSystem } from '../../src/ecs/systems/cameras';
 import { isolateBadValuesSystem } from '../../src/ecs/systems/isolateBadValues';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
 import { FLOAT32_MAX, UINT32_MAX } from '../../src/lighting/limits';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 import { spawnScene } from '../../src/scene/spawn';
 import { fullEntity } from './helpers';
 

@@ -8,7 +8,7 @@ import { runFrame } from '../../src/ecs/pipeline';
 import { movementSystem } from '../../src/ecs/systems/movement';
 import { velocitySystem } from '../../src/ecs/systems/velocity';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
-import { createRandom } from '../../src/random';
+import { createRandom } from '../../src/core/random';
 import { roomScene } from '../../src/scene/room';
 import { spawnScene } from '../../src/scene/spawn';
 import type { CameraDescription, EntityDescription } from '../../src/scene/description';

@@ -2,7 +2,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { createGhostlightWorld } from '../../src/ecs/world';
-import { createRandom } from '../../src/random';
+import { createRandom } from '../../src/core/random';
 
 /** mulberry32 as published (Tommy Ettinger's algorithm, bryc's JavaScript), written out here independently. */
 function referenceMulberry32(seed: number): () => number {

@@ -7,7 +7,7 @@
 import { describe, expect, it } from 'vitest';
 import { createNamedEntity } from '../../src/ecs/entities';
 import type { GhostlightWorld } from '../../src/ecs/world';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 import { formatSoakReport, runSoak, soakProblems, SOAK_BUFFER_GROWTH_LIMIT, SOAK_HEAP_GROWTH_LIMIT } from '../support/soak';
 
 /**

@@ -3,7 +3,7 @@
 
 import { describe, expect, it } from 'vitest';
 import { GAME_ATTRIBUTES, GhostlightGameElement, defineGhostlightGame, parseGameAttributes } from '../../src/embed/element';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 
 function refusal(attributes: Record<string, string | null>): string {
   try {

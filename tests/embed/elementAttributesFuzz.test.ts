@@ -11,7 +11,7 @@ import { describe, expect, it } from 'vitest';
 import { GAME_ATTRIBUTES, LEVEL_ATTRIBUTE_FILE, parseGameAttributes, type GameAttributeName } from '../../src/embed/element';
 import type { GhostlightMountOptions } from '../../src/embed/api';
 import { LevelError, parseLevel } from '../../src/game/level';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 
 /** Longest message a refusal may have, whatever the value's length. */
 const MAX_MESSAGE_LENGTH = 300;

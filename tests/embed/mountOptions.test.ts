@@ -7,7 +7,7 @@ import { describe, expect, it } from 'vitest';
 import { BUNDLED_LEVELS } from '../../src/game/bundledLevels';
 import { BUNDLED_LEVEL_TEXTS } from '../../src/game/bundledLevelTexts';
 import { checkMountOptions, mount, resolveLevels } from '../../src/embed/mount';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 
 describe('BUNDLED_LEVEL_TEXTS', () => {
   it('holds exactly the bundled level files, as they are on disk', () => {
@@ -60,7 +60,7 @@ describe('checkMountOptions', () => {
 
   it.each([
     [null, 'mount options: is null; expected an object such as { level: \'level1\' }'],
-    [[], 'mount options: is an array; expected an object such as { level: \'level1\' }'],
+    [[], 'mount options: is []; expected an object such as { level: \'level1\' }'],
     [{ seed: 'abc' }, 'mount options: seed is "abc"; expected a whole number from 0 to 4294967295'],
     [{ seed: -1 }, 'mount options: seed is -1; expected a whole number from 0 to 4294967295'],
     [{ seed: 1.5 }, 'mount options: seed is 1.5; expected a whole number from 0 to 4294967295'],

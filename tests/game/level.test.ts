@@ -7,20 +7,10 @@ import { fileURLToPath } from 'node:url';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { BUNDLED_LEVELS } from '../../src/game/bundledLevels';
-import {
-  DEFAULT_LEVEL_SETTINGS,
-  LevelError,
-  MAX_GHOSTS,
-  MAX_LEVEL_FILE_BYTES,
-  MAX_LEVEL_SIDE,
-  MIN_LEVEL_SIDE,
-  PLAYER_LIGHT_COUNT,
-  parseLevel,
-  type Level,
-} from '../../src/game/level';
+import { DEFAULT_LEVEL_SETTINGS, LevelError, MAX_GHOSTS, MAX_LEVEL_FILE_BYTES, MAX_LEVEL_SIDE, MIN_LEVEL_SIDE, PLAYER_LIGHT_COUNT, parseLevel, type Level } from '../../src/game/level';
 import { isWalkable, tileAt } from '../../src/game/levelGrid';
 import { MAX_LIGHT_COUNT } from '../../src/lighting/limits';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 
 const PUBLIC = fileURLToPath(new URL('../../public/', import.meta.url));
 const FILE = 'levels/bad.txt';

@@ -9,20 +9,9 @@ import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { BUNDLED_LEVELS } from '../../src/game/bundledLevels';
-import {
-  DEFAULT_LEVEL_SETTINGS,
-  LevelError,
-  MAX_GHOSTS,
-  MAX_LEVEL_FILE_BYTES,
-  MAX_LEVEL_PROBLEM_LENGTH,
-  MAX_LEVEL_SIDE,
-  MIN_LEVEL_SIDE,
-  parseLevel,
-  type Level,
-  type Tile,
-} from '../../src/game/level';
+import { DEFAULT_LEVEL_SETTINGS, LevelError, MAX_GHOSTS, MAX_LEVEL_FILE_BYTES, MAX_LEVEL_PROBLEM_LENGTH, MAX_LEVEL_SIDE, MIN_LEVEL_SIDE, parseLevel, type Level, type Tile } from '../../src/game/level';
 import { SCENE_LIGHT_LIMIT } from '../../src/lighting/limits';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 
 const FILE = 'levels/fuzz.txt';
 /**

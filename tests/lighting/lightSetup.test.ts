@@ -5,7 +5,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { clearLightSetup, createLightSetup, offerLight, setLightCapacity, type LightSetup } from '../../src/lighting/lightSetup';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 import { SCENE_LIGHT_LIMIT } from '../../src/lighting/limits';
 
 const EIGHT = 8;

@@ -2,30 +2,9 @@
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import {
-  ATT_FACTOR_RELATIVE_MARGIN,
-  GhostlightInputError,
-  attFactorMinimum,
-  checkAttenuation,
-  checkColor,
-  checkGpuNumber,
-  checkPosition,
-  checkPositive,
-  checkPositiveVec3,
-  checkRotationQuaternion,
-  checkScale,
-  checkShininess,
-  checkVec3,
-  describeEntity,
-  describeValue,
-  isAttenuationSafe,
-  isColorSafe,
-  isPositionSafe,
-  isPositiveVec3Safe,
-  isRotationSafe,
-  isScaleSafe,
-  ROTATION_NORM_TOLERANCE,
-} from '../../src/lighting/validate';
+import { ATT_FACTOR_RELATIVE_MARGIN, attFactorMinimum, checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkPositive, checkPositiveVec3, checkRotationQuaternion, checkScale, checkShininess, checkVec3, isAttenuationSafe, isColorSafe, isPositionSafe, isPositiveVec3Safe, isRotationSafe, isScaleSafe, ROTATION_NORM_TOLERANCE } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
+import { describeEntity } from '../../src/core/describe';
 import { FLOAT32_MAX, MAX_COORDINATE, MIN_SCALE, UINT32_MAX } from '../../src/lighting/limits';
 
 const WHERE = 'entity 7 ("ghost-2")';
@@ -379,27 +358,6 @@ describe('GhostlightInputError from a check', () => {
       expect((caught as GhostlightInputError).field).toBe(field);
       expect((caught as GhostlightInputError).value).toEqual(value);
     }
-  });
-});
-
-describe('describeValue', () => {
-  it('shows any value, hostile ones included, without throwing', () => {
-    const cycle: Record<string, unknown> = {};
-    cycle.self = cycle;
-    const cases: Array<[unknown, string]> = [
-      [NaN, 'NaN'], [-Infinity, '-Infinity'], [-0, '0'], ['1', '"1"'], [true, 'true'], [undefined, 'undefined'], [null, 'null'],
-      [5n, '5n'], [Symbol('s'), 'Symbol(s)'], [() => 1, 'a function'], [[1, NaN, 3], '[1,NaN,3]'],
-      // eslint-disable-next-line no-sparse-arrays
-      [[1, , 3], '[1,<empty>,3]'], [new Float32Array([0.5, 2]), 'Float32Array [0.5,2]'], [{ x: 1 }, '{"x":1}'],
-      [cycle, '[object Object]'], [Object.create(null), '{}'], [new Array(10).fill(0), '[0,0,0,0,0,0,0,0,... (10 in all)]'],
-    ];
-    for (const [value, shown] of cases) expect(describeValue(value)).toBe(shown);
-  });
-
-  it('property: never throws, whatever it is given', () => {
-    fc.assert(fc.property(fc.anything({ withBigInt: true, withNullPrototype: true, withTypedArray: true, withSparseArray: true }), (value) => {
-      expect(typeof describeValue(value)).toBe('string');
-    }));
   });
 });
 

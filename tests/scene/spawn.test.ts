@@ -4,7 +4,7 @@ import { hasComponent } from 'bitecs';
 import { describe, expect, it } from 'vitest';
 import { runFrame } from '../../src/ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
-import { GhostlightInputError } from '../../src/lighting/validate';
+import { GhostlightInputError } from '../../src/core/errors';
 import type { EntityDescription, SceneDescription } from '../../src/scene/description';
 import { PLAYER_LIGHT, roomScene } from '../../src/scene/room';
 import { spawnScene } from '../../src/scene/spawn';

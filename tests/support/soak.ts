@@ -21,8 +21,8 @@ import { GhostMode } from '../../src/game/ghostBrain';
 import type { Level } from '../../src/game/level';
 import { STARTING_LIVES, type GameProgress, type Maze } from '../../src/game/maze';
 import { mazeScene } from '../../src/game/mazeScene';
-import { GhostlightInputError } from '../../src/lighting/validate';
-import { createRandom, type RandomGenerator } from '../../src/random';
+import { GhostlightInputError } from '../../src/core/errors';
+import { createRandom, type RandomGenerator } from '../../src/core/random';
 import { spawnScene } from '../../src/scene/spawn';
 import { bundledLevels } from '../game/mazeWorld';
 

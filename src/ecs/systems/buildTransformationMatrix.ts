@@ -2,7 +2,7 @@
 // (the inverse transpose of its upper 3×3) that keeps normals perpendicular under uneven scale.
 
 import { mat3, mat4 } from 'gl-matrix';
-import { GhostlightInputError } from '../../lighting/validate';
+import { GhostlightInputError } from '../../core/errors';
 import { isolate } from '../isolation';
 import type { GhostlightWorld } from '../world';
 

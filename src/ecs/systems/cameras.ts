@@ -9,7 +9,8 @@
 
 import { mat4, vec3 } from 'gl-matrix';
 import { FLOAT32_MAX, MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES, MIN_NEAR } from '../../lighting/limits';
-import { checkPosition, GhostlightInputError, isPositionSafe } from '../../lighting/validate';
+import { checkPosition, isPositionSafe } from '../../lighting/validate';
+import { GhostlightInputError } from '../../core/errors';
 import { createPosition, createWorldMatrix } from '../components';
 import { axis } from '../input';
 import { isIsolated, isolate } from '../isolation';
