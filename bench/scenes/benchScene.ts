@@ -56,7 +56,7 @@
 //   8. Output: three.js is set to write linear values (outputColorSpace = LinearSRGBColorSpace, no
 //      tone mapping), as Ghostlight does; with its defaults (sRGB output) every pixel would differ.
 
-import { createRandom } from '../../src/random';
+import { createRandom } from '../../src/core/random';
 import type { Vec3 } from '../../src/lighting/model';
 import { MIN_ATT_FACTOR } from '../../src/lighting/limits';
 import type { EntityDescription, SceneDescription } from '../../src/scene/description';
