@@ -1,4 +1,4 @@
-// A screenshot test of a page that embeds Ghostlight, as a page author would write it (README:
+// A screenshot test of a page that embeds Ghostlight, as a page author would write it (docs/embedding.md:
 // "Screenshot-testing your embed"). Copy it into your own Playwright tests and point goto() at
 // your page: it works with any page that has a <ghostlight-game> element.
 import { expect, test } from '@playwright/test';

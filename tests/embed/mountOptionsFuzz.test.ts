@@ -2,7 +2,7 @@
 // value (NaN, Infinity, -0, huge numbers, BigInts, symbols, megabyte strings, cyclic objects,
 // getters that throw, Proxies, revoked Proxies, prototype-polluting keys). checkMountOptions
 // either accepts them, and then returns a new object holding exactly what was given (checked
-// against a reference written here from the README's option table), or throws a
+// against a reference written here from the option table of docs/embedding.md), or throws a
 // GhostlightInputError naming the option and what it takes, in a short message; never anything
 // else. resolveLevels the same for any level string.
 
@@ -21,7 +21,7 @@ const isBoolean = (value: unknown): boolean => typeof value === 'boolean';
 const isPlainData = (value: unknown): value is Record<string, unknown> => typeof value === 'object' && value !== null && !Array.isArray(value);
 const wholeIn = (min: number, max: number) => (value: unknown): boolean => typeof value === 'number' && Number.isInteger(value) && value >= min && value <= max;
 
-/** The README's option table ("Embedding"), as predicates: what each option takes. */
+/** The option table of docs/embedding.md, as predicates: what each option takes. */
 const TAKES: Readonly<Record<(typeof OPTION_NAMES)[number], (value: unknown) => boolean>> = {
   level: (value) => typeof value === 'string',
   seed: wholeIn(0, 4294967295),
@@ -94,7 +94,7 @@ function anyValue(): fc.Arbitrary<unknown> {
   );
 }
 
-/** Options each of which the README's table takes. */
+/** Options each of which the option table of docs/embedding.md takes. */
 const goodOptions = fc.record(
   {
     level: fc.constantFrom('level1', 'level3', 'levels/mine.txt', '#####\n#P.G#\n#####'),
