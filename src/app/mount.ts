@@ -12,7 +12,7 @@ import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
 import { warnIsolated, type IsolationReport } from '../ecs/isolation';
 import { GhostlightInputError } from '../core/errors';
 import { createRenderer, destroyRenderer, useLitVariant, useSceneFeatures, type Renderer } from '../render/renderer';
-import { sceneFeatureSets } from '../render/sceneFeatures';
+import { sceneFeatureSets } from '../ecs/systems/render';
 import type { SceneDescription } from '../scene/description';
 import { roomScene } from '../scene/room';
 import { spawnScene } from '../scene/spawn';

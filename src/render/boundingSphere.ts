@@ -2,14 +2,14 @@
 // scaled like the entity (a rotation keeps a sphere). Culling and light selection both judge an
 // object by it, the render system and the instruments alike.
 
-import type { GhostlightWorld } from '../ecs/world';
+import type { FrameInputs } from './frameInputs';
 
 /** Writes the centre into `centre` and returns the radius. */
-export function boundingSphere(world: GhostlightWorld, eid: number, centre: Float64Array | number[]): number {
-  const model = world.components.TransformationMatrix.model[eid]!;
-  const scale = world.components.Transformation.scale[eid]!;
+export function boundingSphere(frame: FrameInputs, eid: number, centre: Float64Array | number[]): number {
+  const model = frame.components.TransformationMatrix.model[eid]!;
+  const scale = frame.components.Transformation.scale[eid]!;
   centre[0] = model[12]!;
   centre[1] = model[13]!;
   centre[2] = model[14]!;
-  return world.meshes.radius[world.components.MeshRef.mesh[eid]!]! * Math.max(Math.abs(scale[0]!), Math.abs(scale[1]!), Math.abs(scale[2]!));
+  return frame.meshes.radius[frame.components.MeshRef.mesh[eid]!]! * Math.max(Math.abs(scale[0]!), Math.abs(scale[1]!), Math.abs(scale[2]!));
 }

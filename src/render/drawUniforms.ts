@@ -3,7 +3,7 @@
 // Shared by the render system and the surface probe, so both see identical inputs. Positions go up
 // relative to the camera, subtracted in float64 first (docs/precision.md): camera_position is 0.
 
-import type { GhostlightWorld } from '../ecs/world';
+import type { FrameInputs } from './frameInputs';
 import type { LightSetup } from '../lighting/lightSetup';
 import { MAX_LIGHT_COUNT } from '../lighting/limits';
 import { ALL_LIGHTS, type LightSelection } from './lightSelection';
@@ -14,12 +14,12 @@ import type { LinkedProgram } from './program';
  * seed's split (looped to light_count through light_index) the identity light_index, since each
  * draw's lights arrive packed into slots 0, 1, ... (a program without light_index ignores it).
  */
-export function uploadFrameUniforms(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld): void {
+export function uploadFrameUniforms(gl: WebGL2RenderingContext, program: LinkedProgram, frame: FrameInputs): void {
   const u = program.uniforms;
-  viewProjection32.set(world.view.viewProjection);
+  viewProjection32.set(frame.view.viewProjection);
   gl.uniformMatrix4fv(u.view_projection, false, viewProjection32);
   gl.uniform3fv(u.camera_position, CAMERA_AT_ORIGIN);
-  gl.uniform3fv(u.global_ambient, world.globalAmbient);
+  gl.uniform3fv(u.global_ambient, frame.globalAmbient);
   gl.uniform1iv(u.light_index, ALL_LIGHTS);
 }
 
@@ -67,9 +67,9 @@ export function uploadSelectedLights(gl: WebGL2RenderingContext, program: Linked
 }
 
 /** The object's matrices; `model` is its model matrix as drawn (levelOfDetail.ts, drawnModel). */
-export function uploadObjectTransform(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld, eid: number, model: ArrayLike<number>): void {
-  const { TransformationMatrix } = world.components;
-  const camera = world.view.cameraPosition;
+export function uploadObjectTransform(gl: WebGL2RenderingContext, program: LinkedProgram, frame: FrameInputs, eid: number, model: ArrayLike<number>): void {
+  const { TransformationMatrix } = frame.components;
+  const camera = frame.view.cameraPosition;
   model32.set(model);
   model32[12] = model[12]! - camera[0]!;
   model32[13] = model[13]! - camera[1]!;
@@ -93,8 +93,8 @@ export function createMaterialCache(): MaterialCache {
  * The object's ObjectMaterial, unless `cache` says the program already holds exactly it (pellets,
  * walls and floors share one material: most draws of a maze upload none).
  */
-export function uploadObjectMaterial(gl: WebGL2RenderingContext, program: LinkedProgram, world: GhostlightWorld, eid: number, cache?: MaterialCache): void {
-  const { ObjectMaterial } = world.components;
+export function uploadObjectMaterial(gl: WebGL2RenderingContext, program: LinkedProgram, frame: FrameInputs, eid: number, cache?: MaterialCache): void {
+  const { ObjectMaterial } = frame.components;
   const diffuse = ObjectMaterial.diffuse[eid]!;
   const specular = ObjectMaterial.specular[eid]!;
   const ambient = ObjectMaterial.ambient[eid]!;

@@ -2,7 +2,7 @@
 // ambient, in one uniform buffer uploaded once per frame and bound for every instanced program.
 // The frame is drawn relative to the camera, so its camera_position is the origin.
 
-import type { GhostlightWorld } from '../ecs/world';
+import type { FrameInputs } from './frameInputs';
 import { UNIFORM_BLOCK_BINDINGS } from './bindings';
 
 /** std140 byte offsets of frame.glsl's members (e2e/program.spec.ts checks them against the driver's). */
@@ -23,11 +23,11 @@ export function createFrameBlock(gl: WebGL2RenderingContext): FrameBlock {
   return { buffer, data };
 }
 
-export function uploadFrameBlock(gl: WebGL2RenderingContext, block: FrameBlock, world: GhostlightWorld): void {
+export function uploadFrameBlock(gl: WebGL2RenderingContext, block: FrameBlock, frame: FrameInputs): void {
   const { data } = block;
-  data.set(world.view.viewProjection, FRAME_BLOCK_OFFSETS.view_projection / 4);
+  data.set(frame.view.viewProjection, FRAME_BLOCK_OFFSETS.view_projection / 4);
   data.fill(0, FRAME_BLOCK_OFFSETS.camera_position / 4, FRAME_BLOCK_OFFSETS.camera_position / 4 + 3);
-  data.set(world.globalAmbient, FRAME_BLOCK_OFFSETS.global_ambient / 4);
+  data.set(frame.globalAmbient, FRAME_BLOCK_OFFSETS.global_ambient / 4);
   sendFrameBlock(gl, block);
 }
 

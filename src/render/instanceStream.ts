@@ -6,7 +6,7 @@
 // written, and only the span of those that changed goes to the GPU: a still scene under a still
 // camera uploads nothing (a camera that moves moves every record relative to it).
 
-import type { GhostlightWorld } from '../ecs/world';
+import type { FrameInputs } from './frameInputs';
 import { INSTANCE_RECORD_BYTES, INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW, UNIFORM_BLOCK_BINDINGS } from './bindings';
 
 const RECORD_WORDS = INSTANCE_RECORD_VEC4S * 4;
@@ -108,11 +108,11 @@ function putColumns(floats: Float32Array, at: number, matrix: ArrayLike<number>)
 }
 
 /** Record `index` becomes lit entity `eid`'s TransformationMatrix (its model as drawn: `model`) and ObjectMaterial. */
-export function writeLitInstance(stream: InstanceStream, index: number, world: GhostlightWorld, eid: number, model: ArrayLike<number>): void {
-  const { TransformationMatrix, ObjectMaterial } = world.components;
+export function writeLitInstance(stream: InstanceStream, index: number, frame: FrameInputs, eid: number, model: ArrayLike<number>): void {
+  const { TransformationMatrix, ObjectMaterial } = frame.components;
   const { floats, words } = stream;
   const at = index * RECORD_WORDS;
-  let changed = putRelativeModel(floats, at + MODEL, model, world.view.cameraPosition);
+  let changed = putRelativeModel(floats, at + MODEL, model, frame.view.cameraPosition);
   changed = putColumns(floats, at + NORMAL_MATRIX, TransformationMatrix.normal[eid]!) || changed;
   changed = put(floats, at + COLOUR, ObjectMaterial.diffuse[eid]!, 3) || changed;
   changed = put(floats, at + SPECULAR, ObjectMaterial.specular[eid]!, 3) || changed;
@@ -126,10 +126,10 @@ export function writeLitInstance(stream: InstanceStream, index: number, world: G
 }
 
 /** Record `index` becomes emitter `eid`'s model matrix (as drawn: `model`) and Emissive colour. */
-export function writeEmitterInstance(stream: InstanceStream, index: number, world: GhostlightWorld, eid: number, model: ArrayLike<number>): void {
-  const { Emissive } = world.components;
+export function writeEmitterInstance(stream: InstanceStream, index: number, frame: FrameInputs, eid: number, model: ArrayLike<number>): void {
+  const { Emissive } = frame.components;
   const at = index * RECORD_WORDS;
-  let changed = putRelativeModel(stream.floats, at + MODEL, model, world.view.cameraPosition);
+  let changed = putRelativeModel(stream.floats, at + MODEL, model, frame.view.cameraPosition);
   changed = put(stream.floats, at + COLOUR, Emissive.color[eid]!, 3) || changed;
   if (changed) markChanged(stream, at + MODEL, at + COLOUR + 3);
 }

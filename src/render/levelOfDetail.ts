@@ -5,7 +5,7 @@
 // for a box only the faces that face the camera (addBoxWithFaceSets), the same pixels for half the
 // vertices. The render system and the surface probe both choose here, so the probe sees the frame's surface.
 
-import type { GhostlightWorld } from '../ecs/world';
+import type { FrameInputs } from './frameInputs';
 import { boundingSphere } from './boundingSphere';
 import { targetHeight, type Renderer } from './renderer';
 import { tessellatedMesh } from './surfaceTessellation';
@@ -16,9 +16,9 @@ const centre = new Float64Array(3);
  * An upper bound on the radius in pixels that a sphere of `radius` at `distance` from the camera
  * covers: the perspective scale at its nearest point (at least the near plane's distance away).
  */
-export function pixelRadius(world: GhostlightWorld, renderer: Renderer, distance: number, radius: number): number {
+export function pixelRadius(frame: FrameInputs, renderer: Renderer, distance: number, radius: number): number {
   // projection[5] is 1 / tan(fovY / 2): pixels per world unit at distance 1 is that times half the height.
-  const pixelsAtUnitDistance = world.view.projection[5]! * targetHeight(renderer) * 0.5;
+  const pixelsAtUnitDistance = frame.view.projection[5]! * targetHeight(renderer) * 0.5;
   const nearest = Math.max(distance - radius, 1e-6);
   return (radius / nearest) * pixelsAtUnitDistance;
 }
@@ -34,12 +34,12 @@ function sideOf(local: number): number {
 }
 
 /** The region (geometry.ts, BOX_REGIONS) around box entity `eid` that the camera is in. */
-function cameraRegion(world: GhostlightWorld, eid: number): number {
-  const { Transformation } = world.components;
+function cameraRegion(frame: FrameInputs, eid: number): number {
+  const { Transformation } = frame.components;
   const position = Transformation.position[eid]!;
   const q = Transformation.rotation[eid]!;
   const scale = Transformation.scale[eid]!;
-  const camera = world.view.cameraPosition;
+  const camera = frame.view.cameraPosition;
   const x = camera[0]! - position[0]!;
   const y = camera[1]! - position[1]!;
   const z = camera[2]! - position[2]!;
@@ -62,24 +62,24 @@ function cameraRegion(world: GhostlightWorld, eid: number): number {
  * large on screen a tessellated one (surfaceTessellation.ts; gpuMeshOf and drawnModel take the id).
  * Call it once per object per frame (or probe pass): each tessellated object takes a slot.
  */
-export function drawnMesh(world: GhostlightWorld, renderer: Renderer, eid: number): number {
-  return tessellatedMesh(world, renderer, eid, libraryMesh(world, renderer, eid));
+export function drawnMesh(frame: FrameInputs, renderer: Renderer, eid: number): number {
+  return tessellatedMesh(frame, renderer, eid, libraryMesh(frame, renderer, eid));
 }
 
 /** The library mesh entity `eid` is drawn from this frame: its own, a coarser level, or a box's facing faces. */
-export function libraryMesh(world: GhostlightWorld, renderer: Renderer, eid: number): number {
-  const library = world.meshes;
-  let mesh = world.components.MeshRef.mesh[eid]!;
+export function libraryMesh(frame: FrameInputs, renderer: Renderer, eid: number): number {
+  const library = frame.meshes;
+  let mesh = frame.components.MeshRef.mesh[eid]!;
   const faceSets = library.facesByRegion.get(mesh);
-  if (faceSets) return faceSets[cameraRegion(world, eid)]!;
+  if (faceSets) return faceSets[cameraRegion(frame, eid)]!;
   const tolerance = renderer.lodPixelError;
   if (library.coarser[mesh]! < 0 || tolerance <= 0) return mesh;
-  const radius = boundingSphere(world, eid, centre);
-  const camera = world.view.cameraPosition;
+  const radius = boundingSphere(frame, eid, centre);
+  const camera = frame.view.cameraPosition;
   const dx = centre[0]! - camera[0]!;
   const dy = centre[1]! - camera[1]!;
   const dz = centre[2]! - camera[2]!;
-  const pixels = pixelRadius(world, renderer, Math.sqrt(dx * dx + dy * dy + dz * dz), radius);
+  const pixels = pixelRadius(frame, renderer, Math.sqrt(dx * dx + dy * dy + dz * dz), radius);
   for (let coarser = library.coarser[mesh]!; coarser >= 0 && library.facetDepth[coarser]! * pixels <= tolerance; coarser = library.coarser[coarser]!) {
     mesh = coarser;
   }

@@ -16,7 +16,7 @@ import { createFrameBlock, deleteFrameBlock, type FrameBlock } from './frameBloc
 import { createInstanceStream, deleteInstanceStream, type InstanceStream } from './instanceStream';
 import { createLightSets, deleteLightSets, type LightSets } from './lightSets';
 import type { RenderTarget } from './renderTarget';
-import type { FragmentPrecision, LightingMode } from '../app/quality';
+import type { FragmentPrecision, LightingMode } from './options';
 
 /**
  * The programs built so far. The seed's `lit` and `emissive` are built at start-up, with the starting

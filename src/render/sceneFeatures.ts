@@ -3,12 +3,10 @@
 // maths. When a scene loads, the feature sets it can use are built (useSceneFeatures); per draw,
 // its material and its lights say which it uses.
 
-import type { GhostlightWorld } from '../ecs/world';
 import { ALL_FEATURES, FEATURE_ATTENUATION, FEATURE_SPECULAR } from './shaderSources';
 
-/** FEATURE_SPECULAR unless the entity's material has zero specular in every channel. */
-export function materialFeatures(world: GhostlightWorld, eid: number): number {
-  const specular = world.components.ObjectMaterial.specular[eid]!;
+/** FEATURE_SPECULAR unless a material's specular is zero in every channel. */
+export function materialFeatures(specular: ArrayLike<number>): number {
   return specular[0] === 0 && specular[1] === 0 && specular[2] === 0 ? 0 : FEATURE_SPECULAR;
 }
 
@@ -17,16 +15,14 @@ export function isUnattenuated(attenuation: ArrayLike<number>, offset = 0): bool
   return attenuation[offset] === 0 && attenuation[offset + 1] === 0 && attenuation[offset + 2] === 1;
 }
 
-/** The feature sets the scene's draws can need, the full set first: from its materials and its lights (enabled or not). */
-export function sceneFeatureSets(world: GhostlightWorld): number[] {
-  let diffuseOnly = false;
-  for (const eid of world.queries.litDrawables()) if (materialFeatures(world, eid) === 0) diffuseOnly = true;
-  let unattenuated = false;
-  const { Light } = world.components;
-  for (const eid of world.queries.lights()) if (isUnattenuated(Light.attenuation[eid]!)) unattenuated = true;
+/**
+ * The feature sets a scene's draws can need, the full set first: with a material of zero specular
+ * among its lit objects, and with a light at attenuation (0, 0, 1) among its lights (enabled or not).
+ */
+export function featureSets(hasDiffuseOnly: boolean, hasUnattenuated: boolean): number[] {
   const sets = [ALL_FEATURES];
-  if (diffuseOnly) sets.push(ALL_FEATURES & ~FEATURE_SPECULAR);
-  if (unattenuated) sets.push(ALL_FEATURES & ~FEATURE_ATTENUATION);
-  if (diffuseOnly && unattenuated) sets.push(0);
+  if (hasDiffuseOnly) sets.push(ALL_FEATURES & ~FEATURE_SPECULAR);
+  if (hasUnattenuated) sets.push(ALL_FEATURES & ~FEATURE_ATTENUATION);
+  if (hasDiffuseOnly && hasUnattenuated) sets.push(0);
   return sets;
 }

@@ -41,7 +41,7 @@ export interface ProgramSource {
   fragment: ComposedShader;
 }
 
-import type { FragmentPrecision, LightingMode } from '../app/quality';
+import type { FragmentPrecision, LightingMode } from './options';
 
 /**
  * The lit programs. 'lit' is the seed's (split, highp, looped to the uniform light_count). The Gouraud

@@ -5,7 +5,7 @@
 // object gets a pooled GPU mesh, rewritten each frame, and a model matrix moved to the mesh's
 // anchor; a surface small on screen keeps its library mesh and costs nothing extra.
 
-import type { GhostlightWorld } from '../ecs/world';
+import type { FrameInputs } from './frameInputs';
 import { ATTRIBUTE_LOCATIONS } from './bindings';
 import { boundingSphere } from './boundingSphere';
 import type { GpuMesh } from './gpuMesh';
@@ -51,16 +51,16 @@ export function gpuMeshOf(renderer: Renderer, id: number): GpuMesh {
 }
 
 /** The float64 model matrix an object drawn with mesh `id` goes up with: its own, or its slot's anchored one. */
-export function drawnModel(world: GhostlightWorld, renderer: Renderer, eid: number, id: number): ArrayLike<number> {
-  return isSurfaceMesh(id) ? renderer.surfaces.slots[SURFACE_MESH_BASE - id]!.model : world.components.TransformationMatrix.model[eid]!;
+export function drawnModel(frame: FrameInputs, renderer: Renderer, eid: number, id: number): ArrayLike<number> {
+  return isSurfaceMesh(id) ? renderer.surfaces.slots[SURFACE_MESH_BASE - id]!.model : frame.components.TransformationMatrix.model[eid]!;
 }
 
-export function beginSurfaces(world: GhostlightWorld, renderer: Renderer): void {
+export function beginSurfaces(frame: FrameInputs, renderer: Renderer): void {
   const pool = renderer.surfaces;
   pool.used = 0;
   pool.coarsened = 0;
   pool.vertices = 0;
-  const { cameraPosition, projection, viewProjection, near } = world.view;
+  const { cameraPosition, projection, viewProjection, near } = frame.view;
   setSurfaceView({ cameraPosition, projection, viewProjection, near, width: targetWidth(renderer), height: targetHeight(renderer), reversed: renderer.depth.reversed });
 }
 
@@ -123,14 +123,14 @@ const centre = new Float64Array(3);
  * no flat faces or none of its faces has an edge longer than maxTrianglePixels on screen, else a
  * pool slot holding it tessellated to the screen.
  */
-export function tessellatedMesh(world: GhostlightWorld, renderer: Renderer, eid: number, mesh: number): number {
+export function tessellatedMesh(frame: FrameInputs, renderer: Renderer, eid: number, mesh: number): number {
   const pixels = renderer.maxTrianglePixels;
-  const faces = world.meshes.flatFaces.get(mesh);
+  const faces = frame.meshes.flatFaces.get(mesh);
   if (!faces || !(pixels > 0)) return mesh;
-  const camera = world.view.cameraPosition;
-  const radius = boundingSphere(world, eid, centre);
+  const camera = frame.view.cameraPosition;
+  const radius = boundingSphere(frame, eid, centre);
   const distance = Math.hypot(centre[0]! - camera[0]!, centre[1]! - camera[1]!, centre[2]! - camera[2]!);
-  const model = world.components.TransformationMatrix.model[eid]!;
+  const model = frame.components.TransformationMatrix.model[eid]!;
   if (!needsTessellation(faces, model, radius, distance, pixels)) return mesh;
   const built = buildSurfaceMesh(faces, model, pixels);
   // Nothing of it in view (culling judged its bounding sphere only): its own mesh draws nothing either.

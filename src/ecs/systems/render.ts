@@ -24,12 +24,22 @@ import { beginSurfaces, drawnModel, gpuMeshOf } from '../../render/surfaceTessel
 import { bindInstanceRange, reserveInstances, uploadInstances, writeEmitterInstance, writeLitInstance } from '../../render/instanceStream';
 import { copySelection, createLightSelection, sameSelection, selectLights } from '../../render/lightSelection';
 import { bindLightSet, lightSetOf, resetLightSets, uploadLightSets } from '../../render/lightSets';
-import { materialFeatures } from '../../render/sceneFeatures';
+import { featureSets, isUnattenuated, materialFeatures } from '../../render/sceneFeatures';
 import { warmUpPrograms } from '../../render/warmUp';
 import type { LinkedProgram } from '../../render/program';
 import { litProgram, type Renderer } from '../../render/renderer';
 import { hasLightSlotVariants } from '../../render/shaderSources';
 import type { GhostlightWorld } from '../world';
+
+/** The shader feature sets the world's scene can use (render/sceneFeatures.ts), for useSceneFeatures. */
+export function sceneFeatureSets(world: GhostlightWorld): number[] {
+  const { ObjectMaterial, Light } = world.components;
+  let diffuseOnly = false;
+  for (const eid of world.queries.litDrawables()) if (materialFeatures(ObjectMaterial.specular[eid]!) === 0) diffuseOnly = true;
+  let unattenuated = false;
+  for (const eid of world.queries.lights()) if (isUnattenuated(Light.attenuation[eid]!)) unattenuated = true;
+  return featureSets(diffuseOnly, unattenuated);
+}
 
 // Scratch, grown as needed and reused, so a frame allocates nothing but a sort's view.
 const selection = createLightSelection();
@@ -86,7 +96,7 @@ function batchLitObjects(world: GhostlightWorld, renderer: Renderer): number {
     renderer.frameStats.lightsEvaluated += selection.count;
     const lightSet = lightSetOf(lightSets, selection, world.lightSetup, world.view.cameraPosition);
     drawnOf[i] = drawnMesh(world, renderer, eid);
-    addToBatch(litBatches, lightSet, drawnOf[i]!, materialFeatures(world, eid) | lightSets.features[lightSet]!);
+    addToBatch(litBatches, lightSet, drawnOf[i]!, materialFeatures(world.components.ObjectMaterial.specular[eid]!) | lightSets.features[lightSet]!);
   }
   const end = layOutBatches(litBatches, 0);
   reserveInstances(instances, end);

@@ -1,0 +1,43 @@
+// The renderer's speed-for-accuracy options: how the seed's formula is evaluated, at what
+// precision, with how many lights per object, and how finely spheres and surfaces are drawn. The
+// quality presets (app/quality.ts) are sets of them.
+
+/**
+ * Where the seed's lighting formula is evaluated: per vertex (Gouraud), the seed's split
+ * (to_light per vertex, lambert and phong per fragment), or fully per fragment (the world position
+ * interpolated, to_light formed in the fragment stage).
+ */
+export type LightingMode = 'vertex' | 'split' | 'fragment';
+export const LIGHTING_MODES: readonly LightingMode[] = ['vertex', 'split', 'fragment'];
+
+/** The fragment stage's float precision. SwiftShader runs both as 32-bit; phones run mediump as 16-bit. */
+export type FragmentPrecision = 'highp' | 'mediump';
+export const FRAGMENT_PRECISIONS: readonly FragmentPrecision[] = ['highp', 'mediump'];
+
+export const MAX_LOD_PIXEL_ERROR = 4;
+export const MIN_TRIANGLE_PIXELS = 8;
+export const MAX_TRIANGLE_PIXELS = 4096;
+
+export interface RenderOptions {
+  lighting: LightingMode;
+  /** How many lights each object evaluates at most: those that reach it most strongly (1 to MAX_LIGHT_COUNT). */
+  lightBudget: number;
+  /**
+   * A light whose largest possible contribution at an object (its brightest channel over attFactor
+   * at the object's nearest point) is below this is skipped there; 0 skips nothing. 0 to 1.
+   */
+  lightCutoff: number;
+  precision: FragmentPrecision;
+  /**
+   * Level of detail: a sphere small on screen is drawn with a coarser mesh whose facets fall at
+   * most this many pixels inside the true sphere (render/levelOfDetail.ts); 0 keeps every sphere at
+   * its tessellation. 0 to MAX_LOD_PIXEL_ERROR.
+   */
+  lodPixelError: number;
+  /**
+   * Built-in planes and box faces larger on screen than this many pixels are drawn with triangles
+   * no longer than this (render/surfaceTessellation.ts); 0 draws each face as two triangles.
+   * 0, or MIN_TRIANGLE_PIXELS to MAX_TRIANGLE_PIXELS.
+   */
+  maxTrianglePixels: number;
+}
