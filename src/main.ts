@@ -8,7 +8,7 @@ import { mountGame, type GameHandle } from './app/game';
 import { mountGhostlight, type GhostlightInstance } from './app/mount';
 import { optionsFromUrl, pageFlagsFromUrl } from './app/urlOptions';
 import { showErrorPanel } from './app/errorPanel';
-import { BUNDLED_LEVELS } from './game/bundledLevels';
+import { BUNDLED_LEVELS } from './maze/bundledLevels';
 import type { GhostlightWorld } from './ecs/world';
 import type { Instruments } from './testing/instruments';
 

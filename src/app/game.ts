@@ -3,16 +3,18 @@
 // itself plays inside the world (game/ and the Maze systems); this file decides which screen is
 // up, when the world runs, and what the page shows and plays about it.
 
-import { redraw, runFrame, SIMULATION } from '../ecs/pipeline';
+import { redraw, runFrame } from '../ecs/pipeline';
+import { MAZE_SIMULATION } from '../maze/pipeline';
 import { pressAction, releaseAction, type Action } from '../ecs/input';
 import type { GhostlightEventMap, GhostlightEventType } from '../embed/api';
 import { captureFrame } from './capture';
 import { KEY_BINDINGS } from './keyboard';
-import { attachMaze } from '../game/attachMaze';
-import type { Level } from '../game/level';
-import { STARTING_LIVES, type GameEventKind, type GameProgress } from '../game/maze';
-import { mazeScene } from '../game/mazeScene';
-import { checkMazeOrigin, createMazeGrid, type MazeOrigin } from '../game/grid';
+import { attachMaze } from '../maze/attach';
+import type { Level } from '../maze/level';
+import { mazeOf, STARTING_LIVES, type GameEventKind, type GameProgress } from '../maze/state';
+import { readMaze, type MazeReadout } from '../maze/readout';
+import { mazeScene } from '../maze/scene';
+import { checkMazeOrigin, createMazeGrid, type MazeOrigin } from '../maze/grid';
 import { createSoundBoard, type SoundBoard, type SoundName } from '../audio/sounds';
 import { createGameUi, type HudValues, type MenuScreen } from '../ui/gameUi';
 import { createGamepadPoller, type GamepadPoller } from './gamepad';
@@ -61,25 +63,12 @@ export interface GameOptions extends Pick<GhostlightOptions, 'seed' | 'determini
   mazeOrigin?: MazeOrigin;
 }
 
-/** What a test or a curious player can read about the game. */
-export interface GameReadout {
+/** What a test or a curious player can read about the game: the maze's state (maze/readout.ts) and the screens'. */
+export interface GameReadout extends MazeReadout {
   screen: MenuScreen['kind'] | 'playing';
-  phase: string;
-  score: number;
-  lives: number;
   /** 1-based. */
   level: number;
   levelCount: number;
-  pelletsLeft: number;
-  frightenedLeft: number;
-  /** The cell each heads for. */
-  player: { column: number; row: number };
-  ghosts: { column: number; row: number; mode: number }[];
-  /** Positions on the floor (x east, z south), in tiles from the maze's centre (mazeOrigin). */
-  playerPosition: { x: number; z: number };
-  ghostPositions: { x: number; z: number }[];
-  /** Every light of the scene by entity name, and whether it shines now. */
-  lights: { name: string; on: boolean }[];
   soundsPlayed: number;
 }
 
@@ -171,7 +160,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   let drawnSize = '';
   let stopLoop: (() => void) | null = null;
 
-  const maze = () => instance.world.maze!;
+  const maze = () => mazeOf(instance.world)!;
   const show = (next: MenuScreen | null): void => {
     screen = next;
     ui.show(next);
@@ -292,7 +281,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     devices.gamepad.poll();
     const world = instance.world;
     if (screen === null || screen.kind === 'levelComplete') {
-      runFrame(world, delta, SIMULATION);
+      runFrame(world, delta, MAZE_SIMULATION);
       playEvents();
       afterFrame(delta);
     } else {
@@ -380,23 +369,11 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
       for (let i = 0; i < frames; i++) frame(options.fixedStep ?? DEFAULT_FIXED_STEP);
     },
     state() {
-      const current = maze();
-      const { GridMover: m, GhostBrain: b, Transformation, Name, Light } = instance.world.components;
-      const floorPosition = (eid: number) => ({ x: m.local[eid]![0]!, z: m.local[eid]![2]! });
       return {
         screen: screen ? screen.kind : 'playing',
-        phase: current.phase,
-        score: current.progress.score,
-        lives: current.progress.lives,
         level: levelIndex + 1,
         levelCount: levels.length,
-        pelletsLeft: current.pelletsLeft,
-        frightenedLeft: current.frightenedLeft,
-        player: { column: m.column[current.player]!, row: m.row[current.player]! },
-        ghosts: current.ghosts.map((eid) => ({ column: m.column[eid]!, row: m.row[eid]!, mode: b.mode[eid]! })),
-        playerPosition: floorPosition(current.player),
-        ghostPositions: current.ghosts.map(floorPosition),
-        lights: instance.world.queries.lights().map((eid) => ({ name: Name[eid] ?? `entity ${eid}`, on: Light.enabled[eid] === true })),
+        ...readMaze(instance.world, maze()),
         soundsPlayed: sounds.played,
       };
     },

@@ -2,7 +2,7 @@
 // (with its file, line and column) and moving on to the next level never waits on the network.
 
 import { GhostlightInputError } from '../core/errors';
-import { parseLevel, type Level } from '../game/level';
+import { parseLevel, type Level } from '../maze/level';
 
 /** A level file path as the page may ask for it: relative to the site's root, a .txt file. */
 const LEVEL_PATH = /^[A-Za-z0-9_\-]+(\/[A-Za-z0-9_\-]+)*\.txt$/;

@@ -13,7 +13,7 @@
 
 import { GhostlightInputError } from '../core/errors';
 import { MAX_COORDINATE } from '../lighting/limits';
-import type { MazeOrigin } from '../game/grid';
+import type { MazeOrigin } from '../maze/grid';
 import { isLevelPath } from './levelLoader';
 import type { GhostlightOptions } from './mount';
 

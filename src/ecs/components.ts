@@ -70,40 +70,6 @@ export function createComponents() {
       stiffness: [] as number[],
     },
     /**
-     * Moves from tile centre to tile centre of the world's maze: heading for `column`, `row` in
-     * `direction` (grid/Direction), turning into `wanted` at the next centre where it is open.
-     * `local` is where it is in the maze's own frame (x and z from the maze's centre, y as in the
-     * world): the movement and the rules work on it, so a maze plays exactly alike wherever it lies,
-     * and GridMovement sets Transformation.position to the maze's origin plus it. `previous` is
-     * `local` before this frame's move (for contact along the path).
-     */
-    GridMover: {
-      column: [] as number[],
-      row: [] as number[],
-      direction: [] as number[],
-      wanted: [] as number[],
-      /** Tiles per second. */
-      speed: [] as number[],
-      local: [] as vec3[],
-      previous: [] as vec3[],
-    },
-    /** A maze ghost's mind: see game/ghostBrain.ts for the personalities and modes. */
-    GhostBrain: {
-      personality: [] as number[],
-      mode: [] as number[],
-      /** Seconds into the level when it leaves the house. */
-      releaseAt: [] as number[],
-      /** The cell it starts on and returns to when eaten. */
-      homeColumn: [] as number[],
-      homeRow: [] as number[],
-      /** The cell index its last decision was made for; -1 forces a new one. */
-      decidedCell: [] as number[],
-      /** Its light's own colour (the light turns blue while it is vulnerable). */
-      color: [] as vec3[],
-    },
-    /** Something the player picks up in the maze: 0 a pellet, 1 a power orb. */
-    Pickup: { kind: [] as number[] },
-    /**
      * Taken out of the frame for good: a value of it went bad while the world ran (NaN, Infinity,
      * out of its limits; see ecs/isolation.ts). Every query leaves it out, so it is no longer drawn,
      * lit or simulated; its report is in the world's `isolated`.

@@ -7,13 +7,8 @@ import { buildTransformationMatrixSystem } from './systems/buildTransformationMa
 import { cameraSystem } from './systems/cameras';
 import { collisionSystem } from './systems/collision';
 import { gameControlSystem } from './systems/gameControl';
-import { ghostBrainSystem } from './systems/ghostBrain';
 import { ghostSystem } from './systems/ghostSystem';
-import { gridMovementSystem } from './systems/gridMovement';
 import { isolateBadValuesSystem } from './systems/isolateBadValues';
-import { mazeControlSystem } from './systems/mazeControl';
-import { mazeLookSystem } from './systems/mazeLook';
-import { mazeRulesSystem } from './systems/mazeRules';
 import { movementSystem } from './systems/movement';
 import { renderSystem } from './systems/render';
 import { start3DDrawSystem } from './systems/start3DDraw';
@@ -28,20 +23,15 @@ export interface PipelineStep {
 }
 
 /**
- * Everything up to the draw: what a frame computes. The Maze steps play the maze game and do
- * nothing in a world without one; the physics steps move what has a Velocity.
+ * Everything up to the draw: what a frame computes. The physics steps move what has a Velocity; a
+ * game adds its own steps among these (maze/pipeline.ts).
  */
 export const SIMULATION: readonly PipelineStep[] = [
   { name: 'GameControl', run: gameControlSystem },
-  { name: 'MazeControl', run: mazeControlSystem },
-  { name: 'GhostBrain', run: ghostBrainSystem },
   { name: 'GhostSystem', run: ghostSystem },
-  { name: 'GridMovement', run: gridMovementSystem },
   { name: 'Velocity', run: velocitySystem },
   { name: 'Collision', run: collisionSystem },
   { name: 'Movement', run: movementSystem },
-  { name: 'MazeRules', run: mazeRulesSystem },
-  { name: 'MazeLook', run: mazeLookSystem },
   { name: 'IsolateBadValues', run: isolateBadValuesSystem },
   { name: 'Cameras', run: cameraSystem },
   { name: 'UpdateLightSetup', run: updateLightSetupSystem },

@@ -8,7 +8,8 @@ import type { Components } from './components';
 
 type QueryReader = () => readonly number[];
 
-function cachedQuery(world: World, terms: unknown[]): QueryReader {
+/** A query registered with the world, read without building anything; a feature's own queries (maze/) use it too. */
+export function cachedQuery(world: World, terms: unknown[]): QueryReader {
   const registered = registerQuery(world, terms);
   return () => {
     commitRemovals(world);
@@ -31,7 +32,6 @@ export function createQueries(world: World, c: Components) {
     placed: cachedQuery(world, [c.Transformation, running]),
     transformed: cachedQuery(world, [c.Transformation, c.TransformationMatrix, running]),
     litDrawables: cachedQuery(world, [c.MeshRef, c.TransformationMatrix, c.ObjectMaterial, running]),
-    gridMovers: cachedQuery(world, [c.GridMover, c.Transformation, running]),
     emissiveDrawables: cachedQuery(world, [c.MeshRef, c.TransformationMatrix, c.Emissive, running]),
   };
 }

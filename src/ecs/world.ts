@@ -11,7 +11,6 @@ import { createComponents, createPosition, createWorldMatrix, type Components } 
 import { createInput, type Input } from './input';
 import { createQueries, type Queries } from './queries';
 import { warnIsolated, type IsolationReport } from './isolation';
-import type { Maze } from '../game/maze';
 
 export interface Time {
   /** Seconds this frame advances the simulation by. */
@@ -76,8 +75,6 @@ export interface Resources {
   meshes: MeshLibrary;
   /** How finely spawnScene tessellates built-in spheres (the quality's tessellation). */
   sphereDetail: { rings: number; segments: number };
-  /** The maze game played in this world, or null for a plain scene (the room, the tests' scenes). */
-  maze: Maze | null;
   /** Null for a world simulated without drawing (unit tests, servers). */
   renderer: Renderer | null;
   /** The error that stopped a frame part-way; such a world runs no further frames. */
@@ -121,7 +118,6 @@ export function createGhostlightWorld(options: WorldOptions): GhostlightWorld {
     cameras: { active: -1, follow: -1, free: -1 },
     meshes: createMeshLibrary(),
     sphereDetail: { rings: 16, segments: 24 },
-    maze: null,
     renderer: null,
     failure: null,
     isolated: [],

@@ -35,7 +35,7 @@
 // its first characters and its length.
 
 import { QUALITY_NAMES, type QualityName } from '../app/quality';
-import { parseLevel } from '../game/level';
+import { parseLevel } from '../maze/level';
 import { quoteText } from '../core/describe';
 import { UINT32_MAX } from '../lighting/limits';
 import { GhostlightInputError } from '../core/errors';

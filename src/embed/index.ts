@@ -6,6 +6,6 @@ export { defineGhostlightGame, GhostlightGameElement } from './element';
 export type * from './api';
 
 export { QUALITY_NAMES, QUALITY_PRESETS, type QualityName } from '../app/quality';
-export { BUNDLED_LEVELS } from '../game/bundledLevels';
-export { parseLevel, LevelError } from '../game/level';
+export { BUNDLED_LEVELS } from '../maze/bundledLevels';
+export { parseLevel, LevelError } from '../maze/level';
 export { GhostlightInputError } from '../core/errors';

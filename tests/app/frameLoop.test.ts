@@ -10,12 +10,13 @@ import { describe, expect, it } from 'vitest';
 import {
   advanceClock, createFixedStepClock, DEFAULT_FIXED_STEP, drawSteppedWorld, MAX_CATCH_UP_SECONDS, startFrameLoop, type FixedStepClock, type FrameLoopCallbacks,
 } from '../../src/app/frameLoop';
-import { runFrame, SIMULATION } from '../../src/ecs/pipeline';
-import { columnAt, Direction, isOpen, rowAt, tileCentreX, tileCentreZ } from '../../src/game/grid';
-import { CONTACT_DISTANCE } from '../../src/game/maze';
+import { runFrame } from '../../src/ecs/pipeline';
+import { MAZE_SIMULATION } from '../../src/maze/pipeline';
+import { columnAt, Direction, isOpen, rowAt, tileCentreX, tileCentreZ } from '../../src/maze/grid';
+import { CONTACT_DISTANCE } from '../../src/maze/state';
 import { GhostlightInputError } from '../../src/core/errors';
 import type { Renderer } from '../../src/render/renderer';
-import { lines, mazeWorld, positionOf, type MazeWorld } from '../game/mazeWorld';
+import { lines, mazeWorld, positionOf, type MazeWorld } from '../maze/mazeWorld';
 
 const STEP = DEFAULT_FIXED_STEP;
 /** 1/60 s in milliseconds, as a 60 Hz display's timestamps advance. */
@@ -254,17 +255,17 @@ describe('drawing the latest step', () => {
 
   it('a draw that throws stops the world, as a frame that throws does', () => {
     const w = mazeWorld(LEVEL);
-    runFrame(w.world, STEP, SIMULATION);
+    runFrame(w.world, STEP, MAZE_SIMULATION);
     w.world.renderer = brokenRenderer;
     expect(() => drawSteppedWorld(w.world)).toThrow(TypeError);
     expect(w.world.failure).toBeInstanceOf(TypeError);
     w.world.renderer = null;
-    expect(() => runFrame(w.world, STEP, SIMULATION)).toThrow(/^this world stopped at frame 1/);
+    expect(() => runFrame(w.world, STEP, MAZE_SIMULATION)).toThrow(/^this world stopped at frame 1/);
   });
 });
 
 /**
- * The maze world run by the loop as mount runs it (a step is SIMULATION, a frame draws), every
+ * The maze world run by the loop as mount runs it (a step is MAZE_SIMULATION, a frame draws), every
  * animation frame a second after the last: each frame simulates the most the loop allows.
  * `afterStep` sees the world after every step.
  */
@@ -273,7 +274,7 @@ function playSlowFrames(w: MazeWorld, frameCount: number, afterStep: () => void)
   const clock = createFixedStepClock();
   const stop = startFrameLoop({
     step: (seconds) => {
-      runFrame(w.world, seconds, SIMULATION);
+      runFrame(w.world, seconds, MAZE_SIMULATION);
       afterStep();
     },
     draw: () => drawSteppedWorld(w.world),
@@ -286,8 +287,8 @@ function playSlowFrames(w: MazeWorld, frameCount: number, afterStep: () => void)
 describe('no tunnelling at the largest catch-up', () => {
   it('the player at 12 tiles a second, a second a frame, stops at the wall and never stands in it', () => {
     const w = mazeWorld(lines('player-speed: 12', '---', '#########', '#P......#', '#.#######', '#G......#', '#########'));
-    w.world.components.GhostBrain.releaseAt[w.ghosts[0]!] = Infinity;
-    w.world.components.GridMover.wanted[w.player] = Direction.East;
+    w.maze.components.GhostBrain.releaseAt[w.ghosts[0]!] = Infinity;
+    w.maze.components.GridMover.wanted[w.player] = Direction.East;
     const grid = w.maze.grid;
     const rowZ = tileCentreZ(grid, 1);
     let steps = 0;
@@ -308,14 +309,14 @@ describe('no tunnelling at the largest catch-up', () => {
     expect(clock.dropped).toBeCloseTo(10 - 1, 9);
     // 60 steps of 0.2 tiles would be 12 tiles; the corridor has 6, and the player waits at its end.
     expect(positionOf(w, w.player)).toEqual([tileCentreX(grid, 7), rowZ]);
-    expect(w.world.components.GridMover.direction[w.player]).toBe(Direction.None);
+    expect(w.maze.components.GridMover.direction[w.player]).toBe(Direction.None);
   });
 
   it('a ghost met head-on, both at 12 tiles a second, a second a frame, is touched, not passed through', () => {
     // The chaser leaves (9,1) westward for its corner, (1,1), where the player starts.
     const w = mazeWorld(lines('player-speed: 12', 'ghost-speed: 12', '---', '###########', '#P.......G#', '#.#######.#', '#.........#', '###########'));
     const [ghost] = w.ghosts as [number];
-    w.world.components.GridMover.wanted[w.player] = Direction.East;
+    w.maze.components.GridMover.wanted[w.player] = Direction.East;
     let closest = Infinity;
     let diedAtStep = -1;
     let steps = 0;

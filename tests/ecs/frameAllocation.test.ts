@@ -10,8 +10,9 @@ import v8 from 'node:v8';
 import { describe, expect, it } from 'vitest';
 import { pressAction, releaseAction, type Action } from '../../src/ecs/input';
 import { runFrame } from '../../src/ecs/pipeline';
-import { GhostMode } from '../../src/game/ghostBrain';
-import { mazeWorld } from '../game/mazeWorld';
+import { MAZE_PIPELINE } from '../../src/maze/pipeline';
+import { GhostMode } from '../../src/maze/ghostPolicy';
+import { mazeWorld } from '../maze/mazeWorld';
 
 /**
  * V8 optimises a system only once it has run enough bytecode, and the cheap ones (collision,
@@ -87,7 +88,7 @@ describe('the frame loop', () => {
     // ends: deaths and respawns stay in the frames measured, a game over would make them trivial.
     const w = mazeWorld(text, { progress: { score: 0, lives: 1_000_000 } });
     const { world, maze, player } = w;
-    const m = world.components.GridMover;
+    const m = maze.components.GridMover;
     const position = world.components.Transformation.position;
     expect(maze.level.tiles[12 * maze.level.width + 9]).toBe('player');
 
@@ -122,13 +123,13 @@ describe('the frame loop', () => {
         last[2 * i] = position[movers[i]!]![0]!;
         last[2 * i + 1] = position[movers[i]!]![2]!;
       }
-      runFrame(world, DT);
+      runFrame(world, DT, MAZE_PIPELINE);
       for (let i = 0; i < movers.length; i++) {
         travelled[i]! += Math.abs(position[movers[i]!]![0]! - last[2 * i]!) + Math.abs(position[movers[i]!]![2]! - last[2 * i + 1]!);
       }
       if (maze.phase === 'playing') playingFrames++;
       for (let i = 0; i < maze.ghosts.length; i++) {
-        if (world.components.GhostBrain.mode[maze.ghosts[i]!] === GhostMode.Roaming) roamingGhostFrames++;
+        if (maze.components.GhostBrain.mode[maze.ghosts[i]!] === GhostMode.Roaming) roamingGhostFrames++;
       }
     };
     const play = (frames: number): void => {

@@ -8,10 +8,11 @@ import { readFileSync } from 'node:fs';
 import { quat, vec3 } from 'gl-matrix';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import type { IsolationReport } from '../../src/ecs/isolation';
-import { PIPELINE, redraw, runFrame, SIMULATION, type PipelineStep } from '../../src/ecs/pipeline';
+import { redraw, runFrame, type PipelineStep } from '../../src/ecs/pipeline';
+import { MAZE_PIPELINE, MAZE_SIMULATION } from '../../src/maze/pipeline';
 import type { GhostlightWorld } from '../../src/ecs/world';
 import { roomScene } from '../../src/scene/room';
-import { mazeWorld } from '../game/mazeWorld';
+import { mazeWorld } from '../maze/mazeWorld';
 import { DT, spawn, type Spawned } from './helpers';
 
 function room(): Spawned & { reports: IsolationReport[] } {
@@ -86,7 +87,7 @@ describe('the room, with a bad value written directly in the middle of a run', (
     const { world, id, reports } = room();
     const bad = id(entity);
     const ghosts = ['ghost-ember', 'ghost-rose', 'ghost-frost', 'ghost-amber'].map(id).filter((eid) => eid !== bad);
-    for (let i = 0; i < 30; i++) runFrame(world, DT);
+    for (let i = 0; i < 30; i++) runFrame(world, DT, MAZE_PIPELINE);
     const drawnBefore = world.queries.litDrawables().length + world.queries.emissiveDrawables().length;
     expect(world.isolated).toEqual([]);
 
@@ -94,7 +95,7 @@ describe('the room, with a bad value written directly in the middle of a run', (
     const badFrame = world.time.frame;
     const before = ghosts.map((eid) => positionOf(world, eid));
     for (let i = 0; i < 60; i++) {
-      runFrame(world, DT);
+      runFrame(world, DT, MAZE_PIPELINE);
       expectUploadsFinite(world);
       // Written again and again: still one report.
       if (i % 10 === 0) write(world, bad);
@@ -124,34 +125,34 @@ describe('the room, with a bad value written directly in the middle of a run', (
   it('a NaN position of the player, which the camera follows: the view holds still and stays finite', () => {
     const { world, id, reports } = room();
     const player = id('player');
-    for (let i = 0; i < 20; i++) runFrame(world, DT);
+    for (let i = 0; i < 20; i++) runFrame(world, DT, MAZE_PIPELINE);
     world.components.Transformation.position[player]![1] = NaN;
     for (let i = 0; i < 30; i++) {
-      runFrame(world, DT);
+      runFrame(world, DT, MAZE_PIPELINE);
       expectUploadsFinite(world);
     }
     expect(reports.map((r) => [r.entity, r.field])).toEqual([[player, 'position[1]']]);
     // The frame the NaN was found in had already eased the camera toward the player's last good
     // spot; from then on it holds.
     const held = Array.from(world.view.viewProjection);
-    runFrame(world, DT);
+    runFrame(world, DT, MAZE_PIPELINE);
     expect(Array.from(world.view.viewProjection)).toEqual(held);
     // The free camera still flies.
     world.input.pressed.add('toggleCamera');
-    runFrame(world, DT);
+    runFrame(world, DT, MAZE_PIPELINE);
     world.input.held.add('forward');
-    for (let i = 0; i < 10; i++) runFrame(world, DT);
+    for (let i = 0; i < 10; i++) runFrame(world, DT, MAZE_PIPELINE);
     expect(Array.from(world.view.viewProjection)).not.toEqual(held);
     expectUploadsFinite(world);
   });
 
   it('a camera set out of its limits is isolated and the view stays as the last good frame left it', () => {
     const { world, reports } = room();
-    for (let i = 0; i < 10; i++) runFrame(world, DT);
+    for (let i = 0; i < 10; i++) runFrame(world, DT, MAZE_PIPELINE);
     const active = world.cameras.active;
     const view = Array.from(world.view.viewProjection);
     world.components.Camera.near[active] = 0;
-    for (let i = 0; i < 5; i++) runFrame(world, DT);
+    for (let i = 0; i < 5; i++) runFrame(world, DT, MAZE_PIPELINE);
     expect(reports.map((r) => [r.entity, r.component, r.field, r.value])).toEqual([[active, 'Camera', 'near', 0]]);
     expect(Array.from(world.view.viewProjection)).toEqual(view);
     expectUploadsFinite(world);
@@ -166,7 +167,7 @@ describe('the physics, with a bad body among good ones', () => {
     const pillar = id('pillar');
     const ghost = id('ghost-ember');
     const others = ['ghost-rose', 'ghost-frost', 'ghost-amber', 'player'].map(id);
-    for (let i = 0; i < 10; i++) runFrame(world, DT);
+    for (let i = 0; i < 10; i++) runFrame(world, DT, MAZE_PIPELINE);
     // Bodies sitting inside the boxes, so that collision meets the bad values this very frame.
     vec3.copy(c.Transformation.position[others[0]!]!, c.Transformation.position[crate]!);
     vec3.copy(c.Transformation.position[others[1]!]!, c.Transformation.position[pillar]!);
@@ -174,7 +175,7 @@ describe('the physics, with a bad body among good ones', () => {
     c.Transformation.position[pillar]![0] = NaN;
     vec3.set(c.Velocity.linear[ghost]!, NaN, 0, NaN);
     for (let i = 0; i < 120; i++) {
-      runFrame(world, DT);
+      runFrame(world, DT, MAZE_PIPELINE);
       for (const eid of others) {
         expect(allFinite(positionOf(world, eid)), `position of ${c.Name[eid]} at frame ${i}`).toBe(true);
         expect(allFinite(c.Velocity.linear[eid]!), `velocity of ${c.Name[eid]} at frame ${i}`).toBe(true);
@@ -200,8 +201,8 @@ describe('the physics, with a bad body among good ones', () => {
         if (w.time.frame === poisonAt) w.components.Transformation.position[ghost]![2] = Infinity;
       },
     };
-    const movement = SIMULATION.findIndex((step) => step.name === 'Movement');
-    const steps = [...PIPELINE.slice(0, movement + 1), poison, ...PIPELINE.slice(movement + 1)];
+    const movement = MAZE_SIMULATION.findIndex((step) => step.name === 'Movement');
+    const steps = [...MAZE_PIPELINE.slice(0, movement + 1), poison, ...MAZE_PIPELINE.slice(movement + 1)];
     for (let i = 0; i < 40; i++) {
       runFrame(world, DT, steps);
       expectUploadsFinite(world);
@@ -224,11 +225,11 @@ describe('a maze level, with bad values in the middle of play', () => {
     expect(lamp, 'level 1 has a lamp').toBeDefined();
     const released = maze.ghosts[0]!;
     let poison = false;
-    const gridMovement = PIPELINE.findIndex((step) => step.name === 'GridMovement');
+    const gridMovement = MAZE_PIPELINE.findIndex((step) => step.name === 'GridMovement');
     const steps: PipelineStep[] = [
-      ...PIPELINE.slice(0, gridMovement + 1),
+      ...MAZE_PIPELINE.slice(0, gridMovement + 1),
       { name: 'Poison', run: (wd) => { if (poison) wd.components.Transformation.position[released]![0] = NaN; } },
-      ...PIPELINE.slice(gridMovement + 1),
+      ...MAZE_PIPELINE.slice(gridMovement + 1),
     ];
     world.input.pressed.add('left');
     for (let i = 0; i < 120; i++) runFrame(world, DT, steps);
@@ -266,18 +267,18 @@ describe('a maze level, with bad values in the middle of play', () => {
     const { world, maze } = w;
     const reports: IsolationReport[] = [];
     world.onIsolated = (report) => reports.push(report);
-    for (let i = 0; i < 60; i++) runFrame(world, DT);
+    for (let i = 0; i < 60; i++) runFrame(world, DT, MAZE_PIPELINE);
     // After GridMovement, which would put a NaN position back on its cell centre.
-    const gridMovement = PIPELINE.findIndex((step) => step.name === 'GridMovement');
+    const gridMovement = MAZE_PIPELINE.findIndex((step) => step.name === 'GridMovement');
     const steps: PipelineStep[] = [
-      ...PIPELINE.slice(0, gridMovement + 1),
+      ...MAZE_PIPELINE.slice(0, gridMovement + 1),
       { name: 'Poison', run: (wd) => { wd.components.Transformation.position[w.player]![2] = NaN; } },
-      ...PIPELINE.slice(gridMovement + 1),
+      ...MAZE_PIPELINE.slice(gridMovement + 1),
     ];
     runFrame(world, DT, steps);
     const before = maze.ghosts.map((eid) => positionOf(world, eid));
     for (let i = 0; i < 600; i++) {
-      runFrame(world, DT);
+      runFrame(world, DT, MAZE_PIPELINE);
       expectUploadsFinite(world);
     }
     expect(reports.map((r) => [r.entity, r.field])).toEqual([[w.player, 'position[2]']]);
@@ -292,10 +293,10 @@ describe('reporting', () => {
   it('by default, one console.warn per isolated entity, with the report’s message', () => {
     const warn = vi.spyOn(console, 'warn').mockImplementation(() => {});
     const { world, id } = spawn(roomScene().entities, { camera: roomScene().camera });
-    runFrame(world, DT);
+    runFrame(world, DT, MAZE_PIPELINE);
     world.components.Transformation.position[id('sphere-moss')]![0] = NaN;
     world.components.Light.color[id('lamp')]![0] = -1;
-    for (let i = 0; i < 10; i++) runFrame(world, DT);
+    for (let i = 0; i < 10; i++) runFrame(world, DT, MAZE_PIPELINE);
     expect(warn).toHaveBeenCalledTimes(2);
     expect(warn.mock.calls.map((call) => call[0])).toEqual(world.isolated.map((report) => report.message));
     expect(warn.mock.calls[0]![0]).toMatch(/^Transformation of entity \d+ \("sphere-moss"\): position\[0\] is NaN; expected a finite number\. Frame 1: /);
@@ -303,7 +304,7 @@ describe('reporting', () => {
 
   it('redraw checks what game code wrote since the last frame before drawing it', () => {
     const { world, id, reports } = room();
-    runFrame(world, DT);
+    runFrame(world, DT, MAZE_PIPELINE);
     const crate = id('crate-lacquer');
     world.components.ObjectMaterial.specular[crate]![2] = Infinity;
     redraw(world);

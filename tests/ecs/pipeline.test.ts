@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { pressAction } from '../../src/ecs/input';
 import { DRAW, PIPELINE, SIMULATION, redraw, runFrame, type PipelineStep } from '../../src/ecs/pipeline';
+import { MAZE_PIPELINE, MAZE_SIMULATION } from '../../src/maze/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
 import { roomScene } from '../../src/scene/room';
 import { spawnScene } from '../../src/scene/spawn';
@@ -23,15 +24,16 @@ const SEED_ORDER = [
 ];
 
 /**
- * The maze game's steps, in their places among the seed's: input first, rules after movement; and
- * the check of every value after the last step that writes one, before the first that builds an
- * upload from them (the camera's view).
+ * The maze game's frame: its steps in their places among the seed's (input first, rules after
+ * movement), and the check of every value after the last step that writes one, before the first
+ * that builds an upload from them (the camera's view).
  */
 const FULL_ORDER = [
   'GameControl', 'MazeControl', 'GhostBrain', 'GhostSystem', 'GridMovement', 'Velocity', 'Collision', 'Movement',
   'MazeRules', 'MazeLook', 'IsolateBadValues', 'Cameras', 'UpdateLightSetup', 'BuildTransformationMatrix', 'Start3DDraw', 'Render', 'Stop3DDraw',
 ];
-const ADDED_STEPS = ['MazeControl', 'GhostBrain', 'GridMovement', 'MazeRules', 'MazeLook', 'IsolateBadValues'];
+/** The maze game's own steps (maze/pipeline.ts). */
+const MAZE_STEPS = ['MazeControl', 'GhostBrain', 'GridMovement', 'MazeRules', 'MazeLook'];
 
 function roomWorld(seed = 7): { world: GhostlightWorld; ids: Map<string, number> } {
   const world = createGhostlightWorld({ seed });
@@ -65,13 +67,13 @@ function recording(steps: readonly PipelineStep[], calls: Call[]): PipelineStep[
 }
 
 describe('PIPELINE', () => {
-  it('keeps the seed order of systems, with the maze steps in between', () => {
-    expect(PIPELINE.map((step) => step.name)).toEqual(FULL_ORDER);
-    expect(PIPELINE.map((step) => step.name).filter((name) => !ADDED_STEPS.includes(name))).toEqual(SEED_ORDER);
+  it('keeps the seed order of systems, with IsolateBadValues before the first that builds an upload', () => {
+    expect(PIPELINE.map((step) => step.name)).toEqual(FULL_ORDER.filter((name) => !MAZE_STEPS.includes(name)));
+    expect(PIPELINE.map((step) => step.name).filter((name) => name !== 'IsolateBadValues')).toEqual(SEED_ORDER);
   });
 
   it('is the simulation followed by the draw', () => {
-    expect(SIMULATION.map((s) => s.name)).toEqual(FULL_ORDER.slice(0, 14));
+    expect(SIMULATION.map((s) => s.name)).toEqual(FULL_ORDER.slice(0, 14).filter((name) => !MAZE_STEPS.includes(name)));
     expect(DRAW.map((s) => s.name)).toEqual(['Start3DDraw', 'Render', 'Stop3DDraw']);
     expect(PIPELINE.map((s) => s.run)).toEqual([...SIMULATION, ...DRAW].map((s) => s.run));
   });
@@ -81,11 +83,20 @@ describe('PIPELINE', () => {
   });
 });
 
+describe('MAZE_PIPELINE', () => {
+  it('is the engine\'s steps, the same functions in the same order, with the maze steps in their places', () => {
+    expect(MAZE_PIPELINE.map((step) => step.name)).toEqual(FULL_ORDER);
+    expect(MAZE_PIPELINE.filter((step) => !MAZE_STEPS.includes(step.name)).map((step) => step.run)).toEqual(PIPELINE.map((step) => step.run));
+    expect(MAZE_PIPELINE.map((s) => s.run)).toEqual([...MAZE_SIMULATION, ...DRAW].map((s) => s.run));
+    expect(new Set(MAZE_PIPELINE.map((step) => step.run)).size).toBe(MAZE_PIPELINE.length);
+  });
+});
+
 describe('runFrame', () => {
   it('runs every step exactly once, in order, each frame', () => {
     const { world } = roomWorld();
     const calls: Call[] = [];
-    const steps = recording(PIPELINE, calls);
+    const steps = recording(MAZE_PIPELINE, calls);
     runFrame(world, DT, steps);
     expect(calls.map((c) => c.name)).toEqual(FULL_ORDER);
     runFrame(world, DT, steps);
@@ -96,7 +107,7 @@ describe('runFrame', () => {
   it('gives every step this frame’s delta, and advances elapsed and frame only after the steps', () => {
     const { world } = roomWorld();
     const calls: Call[] = [];
-    const steps = recording(PIPELINE, calls);
+    const steps = recording(MAZE_PIPELINE, calls);
     runFrame(world, 0.25, steps);
     runFrame(world, 0.125, steps);
     const first = calls.slice(0, FULL_ORDER.length);

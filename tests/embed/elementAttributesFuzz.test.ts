@@ -10,7 +10,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { GAME_ATTRIBUTES, LEVEL_ATTRIBUTE_FILE, parseGameAttributes, type GameAttributeName } from '../../src/embed/element';
 import type { GhostlightMountOptions } from '../../src/embed/api';
-import { LevelError, parseLevel } from '../../src/game/level';
+import { LevelError, parseLevel } from '../../src/maze/level';
 import { GhostlightInputError } from '../../src/core/errors';
 
 /** Longest message a refusal may have, whatever the value's length. */

@@ -7,9 +7,9 @@ import { glMatrix, mat4, quat, vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { boxGeometry, planeGeometry, rectanglesOf, type FlatFace } from '../../src/render/geometry';
 import { buildSurfaceMesh, needsTessellation, setSurfaceView, type SurfaceMesh } from '../../src/render/surfaceMesh';
-import { createMazeGrid } from '../../src/game/grid';
-import { mazeChunks } from '../../src/game/mazeGeometry';
-import { bundledLevels } from '../game/mazeWorld';
+import { createMazeGrid } from '../../src/maze/grid';
+import { mazeChunks } from '../../src/maze/geometry';
+import { bundledLevels } from '../maze/mazeWorld';
 
 // gl-matrix makes float32 arrays by default: the oracle works in float64.
 glMatrix.setMatrixArrayType(Array as unknown as Float32ArrayConstructor);

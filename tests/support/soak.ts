@@ -14,17 +14,18 @@ import { LEVEL_BANNER_SECONDS } from '../../src/app/game';
 import { QUALITY_PRESETS, TESSELLATIONS } from '../../src/app/quality';
 import { pressAction, releaseAction, type Action } from '../../src/ecs/input';
 import { runFrame } from '../../src/ecs/pipeline';
+import { MAZE_PIPELINE } from '../../src/maze/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
-import { attachMaze } from '../../src/game/attachMaze';
-import { cellIndex, columnAt, Direction, DIRECTIONS, isOpenToward, rowAt, STEP_COLUMN, STEP_ROW } from '../../src/game/grid';
-import { GhostMode } from '../../src/game/ghostBrain';
-import type { Level } from '../../src/game/level';
-import { STARTING_LIVES, type GameProgress, type Maze } from '../../src/game/maze';
-import { mazeScene } from '../../src/game/mazeScene';
+import { attachMaze } from '../../src/maze/attach';
+import { cellIndex, columnAt, Direction, DIRECTIONS, isOpenToward, rowAt, STEP_COLUMN, STEP_ROW } from '../../src/maze/grid';
+import { GhostMode } from '../../src/maze/ghostPolicy';
+import type { Level } from '../../src/maze/level';
+import { STARTING_LIVES, type GameProgress, type Maze } from '../../src/maze/state';
+import { mazeScene } from '../../src/maze/scene';
 import { GhostlightInputError } from '../../src/core/errors';
 import { createRandom, type RandomGenerator } from '../../src/core/random';
 import { spawnScene } from '../../src/scene/spawn';
-import { bundledLevels } from '../game/mazeWorld';
+import { bundledLevels } from '../maze/mazeWorld';
 
 /** The real-time game's step, and the deterministic mode's default (mount's fixedStep). */
 export const SOAK_STEP = 1 / 60;
@@ -166,7 +167,7 @@ function createDriver(random: RandomGenerator): Driver {
   /** Fills ghostDistance: steps from every cell to the nearest dangerous ghost (-1: none reaches it). */
   const measureGhosts = (world: GhostlightWorld, maze: Maze): void => {
     const grid = maze.grid;
-    const { GridMover: m, GhostBrain: b, Transformation } = world.components;
+    const { GridMover: m, GhostBrain: b, Transformation } = maze.components;
     ghostDistance.fill(-1);
     let tail = 0;
     const seed = (column: number, row: number): void => {
@@ -271,7 +272,7 @@ function createDriver(random: RandomGenerator): Driver {
       // Every other step is quick enough: the player covers a fifteenth of a tile in between.
       if (++sinceDecision < DECIDE_EVERY_STEPS) return;
       sinceDecision = 0;
-      const m = world.components.GridMover;
+      const m = maze.components.GridMover;
       const player = maze.player;
       // The cell it heads for: a turn asked for now is taken there (or at once, if it is back).
       const column = m.column[player]!;
@@ -294,7 +295,7 @@ function createDriver(random: RandomGenerator): Driver {
 function isFood(world: GhostlightWorld, maze: Maze, index: number, huntGhosts: boolean): boolean {
   if (maze.pickupAt[index]! >= 0) return true;
   if (!huntGhosts) return false;
-  const { GridMover: m, GhostBrain: b } = world.components;
+  const { GridMover: m, GhostBrain: b } = maze.components;
   for (let i = 0; i < maze.ghosts.length; i++) {
     const eid = maze.ghosts[i]!;
     if (b.mode[eid] === GhostMode.Frightened && cellIndex(maze.grid, m.column[eid]!, m.row[eid]!) === index) return true;
@@ -368,7 +369,7 @@ export async function runSoak(options: SoakOptions): Promise<SoakReport> {
 
   const step = (): void => {
     driver.steer(world, maze);
-    runFrame(world, SOAK_STEP);
+    runFrame(world, SOAK_STEP, MAZE_PIPELINE);
     const events = maze.events;
     for (let i = 0; i < events.length; i++) {
       const kind = events[i]!.kind;

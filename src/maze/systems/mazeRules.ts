@@ -6,18 +6,17 @@
 
 import { addComponent, hasComponent, removeComponent, removeEntity } from 'bitecs';
 import { vec3 } from 'gl-matrix';
-import { cellIndex, columnAt, opposite, rowAt, STEP_COLUMN, STEP_ROW, tileCentreX, tileCentreZ, worldX, worldZ, type Direction } from '../../game/grid';
-import { GhostMode } from '../../game/ghostBrain';
+import { cellIndex, columnAt, opposite, rowAt, STEP_COLUMN, STEP_ROW, tileCentreX, tileCentreZ, worldX, worldZ, type Direction } from '../grid';
+import { GhostMode } from '../ghostPolicy';
 import {
   addEvent, CONTACT_DISTANCE, DEATH_SECONDS, EATEN_SPEED_FACTOR, FRIGHTENED_SPEED_FACTOR, FIRST_GHOST_POINTS, GHOST_RELEASE_INTERVAL, PELLET_POINTS, PICKUP_REACH,
-  POWER_POINTS, type Maze,
-} from '../../game/maze';
-import type { GhostlightWorld } from '../world';
+  POWER_POINTS, type Maze, mazeOf } from '../state';
+import type { GhostlightWorld } from '../../ecs/world';
 
 export const PickupKind = { Pellet: 0, Power: 1 } as const;
 
 export function mazeRulesSystem(world: GhostlightWorld): void {
-  const maze = world.maze;
+  const maze = mazeOf(world);
   if (!maze) return;
   maze.events.length = 0;
   const delta = world.time.delta;
@@ -43,7 +42,7 @@ export function mazeRulesSystem(world: GhostlightWorld): void {
 
   for (let i = 0; i < maze.visitedCount; i++) eatAt(world, maze, maze.visited[i]!);
   // Also what the player is close enough to already, before reaching its centre.
-  const position = world.components.GridMover.local[maze.player]!;
+  const position = maze.components.GridMover.local[maze.player]!;
   const column = columnAt(maze.grid, position[0]!);
   const row = rowAt(maze.grid, position[2]!);
   if (Math.abs(position[0]! - tileCentreX(maze.grid, column)) + Math.abs(position[2]! - tileCentreZ(maze.grid, row)) <= PICKUP_REACH) {
@@ -67,7 +66,7 @@ function eatAt(world: GhostlightWorld, maze: Maze, cell: number): void {
   if (eid < 0) return;
   maze.pickupAt[cell] = -1;
   maze.pelletsLeft--;
-  const power = world.components.Pickup.kind[eid] === PickupKind.Power;
+  const power = maze.components.Pickup.kind[eid] === PickupKind.Power;
   removeEntity(world, eid);
   const points = power ? POWER_POINTS : PELLET_POINTS;
   maze.progress.score += points;
@@ -76,8 +75,8 @@ function eatAt(world: GhostlightWorld, maze: Maze, cell: number): void {
 }
 
 /** Turns a mover around on the spot: it heads back for the centre it came from. */
-function reverse(world: GhostlightWorld, eid: number): void {
-  const m = world.components.GridMover;
+function reverse(maze: Maze, eid: number): void {
+  const m = maze.components.GridMover;
   const direction = m.direction[eid]! as Direction;
   if (direction === 0) return;
   m.column[eid]! -= STEP_COLUMN[direction]!;
@@ -87,14 +86,14 @@ function reverse(world: GhostlightWorld, eid: number): void {
 }
 
 function startFrightened(world: GhostlightWorld, maze: Maze): void {
-  const { GhostBrain: b, GridMover: m } = world.components;
+  const { GhostBrain: b, GridMover: m } = maze.components;
   maze.frightenedLeft = maze.level.settings.frightenedSeconds;
   maze.combo = 0;
   if (maze.frightenedLeft === 0) return;
   for (let i = 0; i < maze.ghosts.length; i++) {
     const eid = maze.ghosts[i]!;
     if (b.mode[eid] !== GhostMode.Roaming && b.mode[eid] !== GhostMode.Frightened) continue;
-    if (b.mode[eid] === GhostMode.Roaming) reverse(world, eid);
+    if (b.mode[eid] === GhostMode.Roaming) reverse(maze, eid);
     b.mode[eid] = GhostMode.Frightened;
     b.decidedCell[eid] = -1;
     m.speed[eid] = ghostSpeed(maze, GhostMode.Frightened);
@@ -102,7 +101,7 @@ function startFrightened(world: GhostlightWorld, maze: Maze): void {
 }
 
 function endFrightened(world: GhostlightWorld, maze: Maze): void {
-  const { GhostBrain: b, GridMover: m } = world.components;
+  const { GhostBrain: b, GridMover: m } = maze.components;
   maze.combo = 0;
   for (let i = 0; i < maze.ghosts.length; i++) {
     const eid = maze.ghosts[i]!;
@@ -142,7 +141,7 @@ function cameWithin(p0: vec3, p1: vec3, g0: vec3, g1: vec3, reach: number): bool
 }
 
 function checkGhostContacts(world: GhostlightWorld, maze: Maze): void {
-  const { GhostBrain: b, GridMover: m, Light } = world.components;
+  const { GhostBrain: b, GridMover: m, Light } = maze.components;
   const p0 = m.previous[maze.player]!;
   const p1 = m.local[maze.player]!;
   for (let i = 0; i < maze.ghosts.length; i++) {
@@ -159,7 +158,7 @@ function checkGhostContacts(world: GhostlightWorld, maze: Maze): void {
       m.speed[eid] = ghostSpeed(maze, GhostMode.Eaten);
       // Only its eyes go home: no light, and out of the GhostSystem's reach until then.
       Light.enabled[eid] = false;
-      removeComponent(world, eid, world.components.Ghost);
+      removeComponent(world, eid, maze.components.Ghost);
       addEvent(maze, 'ghostEaten', points);
       continue;
     }
@@ -172,7 +171,7 @@ function checkGhostContacts(world: GhostlightWorld, maze: Maze): void {
 
 /** After a death: the player back on its start, the ghosts back in the house; pellets stay eaten. */
 export function respawn(world: GhostlightWorld, maze: Maze): void {
-  const c = world.components;
+  const c = maze.components;
   const { GridMover: m, GhostBrain: b } = c;
   const start = maze.level.playerStart;
   placeOnCell(world, maze, maze.player, start.column, start.row);
@@ -194,7 +193,7 @@ export function respawn(world: GhostlightWorld, maze: Maze): void {
 }
 
 function placeOnCell(world: GhostlightWorld, maze: Maze, eid: number, column: number, row: number): void {
-  const { GridMover: m, Transformation } = world.components;
+  const { GridMover: m, Transformation } = maze.components;
   const local = m.local[eid]!;
   local[0] = tileCentreX(maze.grid, column);
   local[2] = tileCentreZ(maze.grid, row);

@@ -5,13 +5,14 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { runFrame } from '../../src/ecs/pipeline';
+import { MAZE_PIPELINE } from '../../src/maze/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
-import { attachMaze } from '../../src/game/attachMaze';
-import { BUNDLED_LEVELS } from '../../src/game/bundledLevels';
-import { columnAt, createMazeGrid, rowAt, type MazeGrid, type MazeOrigin } from '../../src/game/grid';
-import { parseLevel, type Level, type Tile } from '../../src/game/level';
-import type { GameEvent, GameProgress, Maze } from '../../src/game/maze';
-import { mazeScene } from '../../src/game/mazeScene';
+import { attachMaze } from '../../src/maze/attach';
+import { BUNDLED_LEVELS } from '../../src/maze/bundledLevels';
+import { columnAt, createMazeGrid, rowAt, type MazeGrid, type MazeOrigin } from '../../src/maze/grid';
+import { parseLevel, type Level, type Tile } from '../../src/maze/level';
+import type { GameEvent, GameProgress, Maze } from '../../src/maze/state';
+import { mazeScene } from '../../src/maze/scene';
 import { spawnScene } from '../../src/scene/spawn';
 
 export const lines = (...rows: string[]): string => rows.join('\n');
@@ -56,7 +57,7 @@ export function mazeWorld(text: string, options: { seed?: number; progress?: Gam
 export function runFrames(w: MazeWorld, count: number, delta: number): GameEvent[] {
   const events: GameEvent[] = [];
   for (let i = 0; i < count; i++) {
-    runFrame(w.world, delta);
+    runFrame(w.world, delta, MAZE_PIPELINE);
     events.push(...w.maze.events);
   }
   return events;
@@ -64,12 +65,12 @@ export function runFrames(w: MazeWorld, count: number, delta: number): GameEvent
 
 /** Keeps ghosts in the house for good, so a test of other rules is not cut short by a death. */
 export function keepHome(w: MazeWorld, ghosts: readonly number[] = w.ghosts): void {
-  for (const eid of ghosts) w.world.components.GhostBrain.releaseAt[eid] = Infinity;
+  for (const eid of ghosts) w.maze.components.GhostBrain.releaseAt[eid] = Infinity;
 }
 
 /** World x and z of an entity. */
 export function positionOf(w: MazeWorld, eid: number): [number, number] {
-  const p = w.world.components.Transformation.position[eid]!;
+  const p = w.maze.components.Transformation.position[eid]!;
   return [p[0]!, p[2]!];
 }
 
@@ -80,5 +81,5 @@ export function cellOf(w: MazeWorld, eid: number): { column: number; row: number
 }
 
 export function modeOf(w: MazeWorld, eid: number): number {
-  return w.world.components.GhostBrain.mode[eid]!;
+  return w.maze.components.GhostBrain.mode[eid]!;
 }

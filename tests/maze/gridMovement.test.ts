@@ -1,12 +1,12 @@
-// Checks src/game/gridMovement.ts: buffered turns taken exactly at junctions, stops on centres, reversal, the centres reported, and (fast-check) that no sequence of moves leaves the corridors' centre lines or travels further than asked.
+// Checks src/maze/gridSteps.ts: buffered turns taken exactly at junctions, stops on centres, reversal, the centres reported, and (fast-check) that no sequence of moves leaves the corridors' centre lines or travels further than asked.
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   columnAt, createMazeGrid, Direction, isOpen, rowAt, tileCentreX, tileCentreZ, type MazeGrid,
-} from '../../src/game/grid';
-import { advanceMover, placeMover, type MoverState } from '../../src/game/gridMovement';
-import type { Tile } from '../../src/game/level';
+} from '../../src/maze/grid';
+import { advanceMover, placeMover, type MoverState } from '../../src/maze/gridSteps';
+import type { Tile } from '../../src/maze/level';
 import { bundledLevels, gridOf } from './mazeWorld';
 
 // Width 7, height 5: x = column - 3, z = row - 2. A ring with a spur down the middle (column 3)

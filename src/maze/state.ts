@@ -1,7 +1,9 @@
-// The maze game's state in a world (the `maze` resource): the level, its grid, what is left to
+// The maze game's state in a world (mazeOf(world)): the level, its grid, what is left to
 // eat, the phase of play, the timers, and the events of the frame for the page (sounds, HUD).
 // The rules' numbers live here too, so the tests and the systems read the same ones.
 
+import type { GhostlightWorld } from '../ecs/world';
+import type { MazeComponents } from './components';
 import type { Cell, Level } from './level';
 import type { MazeGrid } from './grid';
 
@@ -49,6 +51,10 @@ export interface GameProgress {
 }
 
 export interface Maze {
+  /** The world's components and the maze's own (maze/components.ts). */
+  readonly components: MazeComponents;
+  /** The player and the ghosts, as a registered query (not isolated, with a Transformation). */
+  readonly gridMovers: () => readonly number[];
   readonly level: Level;
   readonly grid: MazeGrid;
   /** The pickup entity on each cell, or -1. */
@@ -96,4 +102,17 @@ export function isChasing(time: number): boolean {
     if (time < end) return phase % 2 === 1;
   }
   return true;
+}
+
+// Keyed weakly by world: a world that is dropped takes its maze with it, and the engine's world
+// carries nothing of the game.
+const MAZES = new WeakMap<GhostlightWorld, Maze>();
+
+/** The maze played in `world`, or null for a plain scene (the room, the tests' scenes). */
+export function mazeOf(world: GhostlightWorld): Maze | null {
+  return MAZES.get(world) ?? null;
+}
+
+export function setMaze(world: GhostlightWorld, maze: Maze): void {
+  MAZES.set(world, maze);
 }

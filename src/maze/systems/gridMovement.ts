@@ -1,24 +1,25 @@
 // Grid movement: every maze mover (the player, the ghosts) advances along the corridors at its
-// speed (game/gridMovement.ts), in the maze's own frame (GridMover.local), and is placed in the world. The cells whose centre the player reaches are kept for the rules,
+// speed (maze/gridSteps.ts), in the maze's own frame (GridMover.local), and is placed in the world. The cells whose centre the player reaches are kept for the rules,
 // so a fast frame cannot skip a pellet.
 
 import { vec3 } from 'gl-matrix';
-import { cellIndex, worldX, worldZ, type Direction } from '../../game/grid';
-import { advanceMoverBy, type MoverDistance, type MoverState } from '../../game/gridMovement';
-import type { Maze } from '../../game/maze';
-import type { GhostlightWorld } from '../world';
+import { cellIndex, worldX, worldZ, type Direction } from '../grid';
+import { advanceMoverBy, type MoverDistance, type MoverState } from '../gridSteps';
+import type { Maze } from '../state';
+import type { GhostlightWorld } from '../../ecs/world';
+import { mazeOf } from '../state';
 
 // One scratch mover, filled from and written back to the components, so a frame allocates nothing.
 const mover: MoverState = { x: 0, z: 0, column: 0, row: 0, direction: 0, wanted: 0 };
 const step: MoverDistance = { tiles: 0 };
 
 export function gridMovementSystem(world: GhostlightWorld): void {
-  const maze = world.maze;
+  const maze = mazeOf(world);
   if (!maze) return;
-  const { GridMover: m, Transformation } = world.components;
+  const { GridMover: m, Transformation } = maze.components;
   maze.visitedCount = 0;
   const playing = maze.phase === 'playing';
-  const movers = world.queries.gridMovers();
+  const movers = maze.gridMovers();
   for (let i = 0; i < movers.length; i++) {
     const eid = movers[i]!;
     const local = m.local[eid]!;

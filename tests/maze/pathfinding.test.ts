@@ -1,4 +1,4 @@
-// Checks the ghosts' pathfinding (src/game/ghostBrain.ts): stepToward walks shortest paths on every bundled level, chooseDirection's rules, each personality's target, the scatter corners, and (through the ECS) that a ghost reaches a dead end.
+// Checks the ghosts' pathfinding (src/maze/ghostPolicy.ts): stepToward walks shortest paths on every bundled level, chooseDirection's rules, each personality's target, the scatter corners, and (through the ECS) that a ghost reaches a dead end.
 
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -6,13 +6,13 @@ import { describe, expect, it } from 'vitest';
 import {
   cellIndex, Direction, DIRECTIONS, distanceField, isOpen, isOpenToward, opposite, STEP_COLUMN, STEP_ROW, UNREACHABLE,
   createMazeGrid, type MazeGrid,
-} from '../../src/game/grid';
+} from '../../src/maze/grid';
 import {
   chooseDirection, GhostMode, Personality, roamingTarget, scatterCorners, stepToward, type PlayerView,
-} from '../../src/game/ghostBrain';
-import type { Cell } from '../../src/game/level';
-import { REVIVED_WAIT_SECONDS } from '../../src/game/maze';
-import { ghostSpeed } from '../../src/ecs/systems/mazeRules';
+} from '../../src/maze/ghostPolicy';
+import type { Cell } from '../../src/maze/level';
+import { REVIVED_WAIT_SECONDS } from '../../src/maze/state';
+import { ghostSpeed } from '../../src/maze/systems/mazeRules';
 import { bundledLevels, cellOf, gridOf, lines, modeOf, mazeWorld, runFrames } from './mazeWorld';
 
 const LEVELS = bundledLevels().map((level) => ({ level, grid: createMazeGrid(level) }));
@@ -205,10 +205,10 @@ describe('ghosts through the ECS', () => {
     expect(modeOf(w, ghost)).toBe(GhostMode.Roaming);
     // Eaten as the rules would eat it; it cannot turn back, so it goes round by the player's dead
     // end: about 21 tiles at twice the ghost speed.
-    const b = w.world.components.GhostBrain;
+    const b = w.maze.components.GhostBrain;
     b.mode[ghost] = GhostMode.Eaten;
     b.decidedCell[ghost] = -1;
-    w.world.components.GridMover.speed[ghost] = ghostSpeed(w.maze, GhostMode.Eaten);
+    w.maze.components.GridMover.speed[ghost] = ghostSpeed(w.maze, GhostMode.Eaten);
     let home = -1;
     let out = -1;
     for (let frame = 0; frame < 8 * 60 && out < 0; frame++) {
@@ -231,14 +231,14 @@ describe('ghosts through the ECS', () => {
     const w = mazeWorld(level2);
     const ends = w.ghosts.filter((_, i) => [0, 4].includes(i));
     expect(ends.map((eid) => cellOf(w, eid))).toEqual([{ column: 9, row: 9 }, { column: 13, row: 9 }]);
-    for (const eid of w.ghosts) w.world.components.GhostBrain.releaseAt[eid] = ends.includes(eid) ? 0 : Infinity;
+    for (const eid of w.ghosts) w.maze.components.GhostBrain.releaseAt[eid] = ends.includes(eid) ? 0 : Infinity;
     runFrames(w, 3 * 60, 1 / 60); // out of the house
-    const b = w.world.components.GhostBrain;
+    const b = w.maze.components.GhostBrain;
     for (const eid of ends) {
       expect(cellOf(w, eid).row).toBeLessThan(9);
       b.mode[eid] = GhostMode.Eaten;
       b.decidedCell[eid] = -1;
-      w.world.components.GridMover.speed[eid] = ghostSpeed(w.maze, GhostMode.Eaten);
+      w.maze.components.GridMover.speed[eid] = ghostSpeed(w.maze, GhostMode.Eaten);
     }
     // About 3.8 s home at twice the speed, REVIVED_WAIT_SECONDS in the house, then out again.
     runFrames(w, 6 * 60, 1 / 60);

@@ -1,25 +1,25 @@
 // Ghost brains: release ghosts from the house on their schedule, bring eaten ghosts back to life
 // at home, and at each cell pick the way the ghost's mode and personality ask for
-// (game/ghostBrain.ts). Decisions are made once per cell, when the ghost starts heading for it.
+// (maze/ghostPolicy.ts). Decisions are made once per cell, when the ghost starts heading for it.
 
 import { addComponent } from 'bitecs';
-import { cellIndex, columnAt, distanceField, rowAt, type Direction } from '../../game/grid';
+import { cellIndex, columnAt, distanceField, rowAt, type Direction } from '../grid';
 import {
   chooseDirection, ERRATIC_TURN_CHANCE, GhostMode, Personality, randomDirection, roamingTarget, stepToward, type PlayerView,
-} from '../../game/ghostBrain';
-import { isChasing, REVIVED_WAIT_SECONDS } from '../../game/maze';
+} from '../ghostPolicy';
+import { isChasing, REVIVED_WAIT_SECONDS, mazeOf } from '../state';
 import { ghostSpeed } from './mazeRules';
-import type { Cell } from '../../game/level';
-import type { GhostlightWorld } from '../world';
+import type { Cell } from '../level';
+import type { GhostlightWorld } from '../../ecs/world';
 
 const player: PlayerView = { column: 0, row: 0, direction: 0, distances: new Int32Array(0) };
 const ghostCell: Cell = { column: 0, row: 0 };
 const target: Cell = { column: 0, row: 0 };
 
 export function ghostBrainSystem(world: GhostlightWorld): void {
-  const maze = world.maze;
+  const maze = mazeOf(world);
   if (!maze || maze.phase !== 'playing') return;
-  const c = world.components;
+  const c = maze.components;
   const { GridMover: m, GhostBrain: b } = c;
   const { grid } = maze;
 
@@ -67,9 +67,9 @@ export function ghostBrainSystem(world: GhostlightWorld): void {
 }
 
 function decide(world: GhostlightWorld, eid: number, mode: number, column: number, row: number, arriving: Direction, chasing: boolean): Direction {
-  const maze = world.maze!;
+  const maze = mazeOf(world)!;
   const { grid } = maze;
-  const b = world.components.GhostBrain;
+  const b = maze.components.GhostBrain;
   if (mode === GhostMode.Frightened) return chooseDirection(grid, column, row, arriving, maze.playerDistances, true, world.random);
   if (mode === GhostMode.Eaten) {
     target.column = b.homeColumn[eid]!;

@@ -3,11 +3,12 @@
 
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { BUNDLED_LEVELS } from '../../src/game/bundledLevels';
-import { cellIndex, Direction, DIRECTIONS, distanceField, STEP_COLUMN, STEP_ROW, UNREACHABLE } from '../../src/game/grid';
-import { PELLET_POINTS, POWER_POINTS } from '../../src/game/maze';
+import { BUNDLED_LEVELS } from '../../src/maze/bundledLevels';
+import { cellIndex, Direction, DIRECTIONS, distanceField, STEP_COLUMN, STEP_ROW, UNREACHABLE } from '../../src/maze/grid';
+import { PELLET_POINTS, POWER_POINTS } from '../../src/maze/state';
 import { pressAction, releaseAction, type Action } from '../../src/ecs/input';
 import { runFrame } from '../../src/ecs/pipeline';
+import { MAZE_PIPELINE } from '../../src/maze/pipeline';
 import { keepHome, mazeWorld, type MazeWorld } from './mazeWorld';
 
 const DIRECTION_ACTIONS: Record<number, Action> = {
@@ -20,7 +21,7 @@ const DIRECTION_ACTIONS: Record<number, Action> = {
 /** The way from the player's next cell one step nearer to the nearest pickup, or None when none is left. */
 function autopilot(w: MazeWorld, toPickup: Int32Array): Direction {
   const { grid, pickupAt } = w.maze;
-  const m = w.world.components.GridMover;
+  const m = w.maze.components.GridMover;
   const column = m.column[w.player]!;
   const row = m.row[w.player]!;
   // Nearest pickup by path from the cell the player heads for.
@@ -55,7 +56,7 @@ describe('every bundled level can be cleared', () => {
           pressAction(w.world.input, DIRECTION_ACTIONS[direction]!);
           releaseAction(w.world.input, DIRECTION_ACTIONS[direction]!);
         }
-        runFrame(w.world, 1 / 60);
+        runFrame(w.world, 1 / 60, MAZE_PIPELINE);
         frames++;
       }
       expect(w.maze.phase).toBe('cleared');

@@ -2,9 +2,10 @@
 // (the last direction pressed wins and is kept until the maze lets the player take it). While
 // the free camera looks around, the keys fly the camera instead.
 
-import { Direction } from '../../game/grid';
-import type { Action } from '../input';
-import type { GhostlightWorld } from '../world';
+import { Direction } from '../grid';
+import type { Action } from '../../ecs/input';
+import type { GhostlightWorld } from '../../ecs/world';
+import { mazeOf } from '../state';
 
 const ACTION_DIRECTIONS: Partial<Record<Action, Direction>> = {
   forward: Direction.North,
@@ -14,12 +15,12 @@ const ACTION_DIRECTIONS: Partial<Record<Action, Direction>> = {
 };
 
 export function mazeControlSystem(world: GhostlightWorld): void {
-  const maze = world.maze;
+  const maze = mazeOf(world);
   if (!maze || maze.phase !== 'playing') return;
   if (world.cameras.active === world.cameras.free) return;
   // Most frames see no press, and then no Set iterator is made.
   if (world.input.pressed.size === 0) return;
-  const wanted = world.components.GridMover.wanted;
+  const wanted = maze.components.GridMover.wanted;
   for (const action of world.input.pressed) {
     const direction = ACTION_DIRECTIONS[action];
     if (direction !== undefined) wanted[maze.player] = direction;

@@ -9,7 +9,7 @@ import { PLAYER_LIGHT } from '../scene/room';
 import { sphereGeometry } from '../render/geometry';
 import { createMazeGrid, tileCentreX, tileCentreZ, worldX, worldZ, type MazeGrid } from './grid';
 import type { Level } from './level';
-import { mazeChunks } from './mazeGeometry';
+import { mazeChunks } from './geometry';
 
 export const PLAYER_HEIGHT = 0.7;
 export const PLAYER_RADIUS = 0.25;

@@ -6,9 +6,10 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { runFrame } from '../../src/ecs/pipeline';
+import { MAZE_PIPELINE } from '../../src/maze/pipeline';
 import { pressAction, releaseAction, type Action } from '../../src/ecs/input';
 import { MAX_COORDINATE } from '../../src/lighting/limits';
-import { cellIndex, Direction, DIRECTIONS, isOpenToward, STEP_COLUMN, STEP_ROW } from '../../src/game/grid';
+import { cellIndex, Direction, DIRECTIONS, isOpenToward, STEP_COLUMN, STEP_ROW } from '../../src/maze/grid';
 import { mazeWorld, type MazeWorld } from './mazeWorld';
 
 const LEVEL_1 = readFileSync(new URL('../../public/levels/level1.txt', import.meta.url), 'utf8');
@@ -19,7 +20,7 @@ const ACTION_OF: Record<number, Action> = { [Direction.North]: 'forward', [Direc
 /** The first step from the player's cell toward the nearest pellet, by breadth-first search (the script's one rule). */
 function towardNearestPellet(w: MazeWorld): Direction {
   const { grid, pickupAt } = w.maze;
-  const m = w.world.components.GridMover;
+  const m = w.maze.components.GridMover;
   const start = cellIndex(grid, m.column[w.player]!, m.row[w.player]!);
   const firstStep = new Map<number, Direction>([[start, Direction.None]]);
   const queue = [start];
@@ -40,7 +41,7 @@ function towardNearestPellet(w: MazeWorld): Direction {
 }
 
 function snapshot(w: MazeWorld, originX: number, originZ: number) {
-  const { Transformation, GridMover, GhostBrain, Light } = w.world.components;
+  const { Transformation, GridMover, GhostBrain, Light } = w.maze.components;
   const at = (eid: number) => [Transformation.position[eid]![0]! - originX, Transformation.position[eid]![1]!, Transformation.position[eid]![2]! - originZ];
   return {
     state: {
@@ -63,7 +64,7 @@ function play(originX: number, originZ: number): { frames: ReturnType<typeof sna
       pressAction(w.world.input, ACTION_OF[way]!);
       releaseAction(w.world.input, ACTION_OF[way]!);
     }
-    runFrame(w.world, DT);
+    runFrame(w.world, DT, MAZE_PIPELINE);
     frames.push(snapshot(w, originX, originZ));
   }
   return { frames };

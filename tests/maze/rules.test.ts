@@ -3,18 +3,19 @@
 import { vec3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { runFrame } from '../../src/ecs/pipeline';
-import { Direction, tileCentreX, tileCentreZ } from '../../src/game/grid';
-import { GhostMode } from '../../src/game/ghostBrain';
+import { MAZE_PIPELINE } from '../../src/maze/pipeline';
+import { Direction, tileCentreX, tileCentreZ } from '../../src/maze/grid';
+import { GhostMode } from '../../src/maze/ghostPolicy';
 import {
   DEATH_SECONDS, FIRST_GHOST_POINTS, GHOST_RELEASE_INTERVAL, isChasing, MODE_SCHEDULE, PELLET_POINTS, POWER_POINTS,
-} from '../../src/game/maze';
+} from '../../src/maze/state';
 import { cellOf, keepHome, lines, modeOf, mazeWorld, positionOf, runFrames, type MazeWorld } from './mazeWorld';
 
 /** A quarter second: at 4 tiles a second the player goes exactly one tile a frame, and timers add up exactly. */
 const QUARTER = 0.25;
 
 function steer(w: MazeWorld, direction: Direction): void {
-  w.world.components.GridMover.wanted[w.player] = direction;
+  w.maze.components.GridMover.wanted[w.player] = direction;
 }
 
 function kinds(events: readonly { kind: string }[]): string[] {
@@ -23,7 +24,7 @@ function kinds(events: readonly { kind: string }[]): string[] {
 
 /** Puts a ghost standing on a cell's centre, to decide afresh (test set-up, not a rule). */
 function placeGhost(w: MazeWorld, eid: number, column: number, row: number): void {
-  const { GridMover: m, GhostBrain: b } = w.world.components;
+  const { GridMover: m, GhostBrain: b } = w.maze.components;
   // In the maze's frame, where the movement and the rules work (GridMovement places it in the world).
   const local = m.local[eid]!;
   local[0] = tileCentreX(w.maze.grid, column);
@@ -59,14 +60,14 @@ describe('eating', () => {
     const before = w.maze.pelletsLeft;
     expect(before).toBe(7 + 3 + 8 + 3); // row 1, column 9, row 5 (the orb included), column 1
     steer(w, Direction.East);
-    runFrame(w.world, QUARTER);
+    runFrame(w.world, QUARTER, MAZE_PIPELINE);
     expect(w.maze.events).toEqual([{ kind: 'pellet', points: PELLET_POINTS }]);
     expect(w.maze.progress.score).toBe(PELLET_POINTS);
     expect(w.maze.pelletsLeft).toBe(before - 1);
     expect(w.names.has('pickup-9-5')).toBe(true);
     expect(w.maze.pickupAt[5 * 11 + 9]).toBe(-1);
     // Standing at the wall: nothing more to eat, nothing more happens.
-    runFrame(w.world, QUARTER);
+    runFrame(w.world, QUARTER, MAZE_PIPELINE);
     expect(w.maze.events).toEqual([]);
     expect(w.maze.progress.score).toBe(PELLET_POINTS);
   });
@@ -76,7 +77,7 @@ describe('eating', () => {
     const [roamer, waiting] = w.ghosts as [number, number];
     keepHome(w, [waiting]);
     steer(w, Direction.West);
-    runFrame(w.world, QUARTER);
+    runFrame(w.world, QUARTER, MAZE_PIPELINE);
     expect(w.maze.events).toEqual([{ kind: 'power', points: POWER_POINTS }]);
     expect(w.maze.progress.score).toBe(POWER_POINTS);
     expect(modeOf(w, roamer)).toBe(GhostMode.Frightened);
@@ -89,10 +90,10 @@ describe('eating', () => {
     expect(modeOf(w, roamer)).toBe(GhostMode.Frightened);
     expect(w.maze.frightenedLeft).toBe(QUARTER);
     expect(w.maze.scheduleTime).toBe(schedule); // frightened time is not scatter/chase time
-    runFrame(w.world, QUARTER);
+    runFrame(w.world, QUARTER, MAZE_PIPELINE);
     expect(modeOf(w, roamer)).toBe(GhostMode.Roaming);
     expect(w.maze.frightenedLeft).toBe(0);
-    expect(w.world.components.GridMover.speed[roamer]).toBe(1);
+    expect(w.maze.components.GridMover.speed[roamer]).toBe(1);
     expect(w.maze.phase).toBe('playing');
   });
 
@@ -110,7 +111,7 @@ describe('eating', () => {
       '#########',
     ));
     const [a, b] = w.ghosts as [number, number];
-    w.world.components.GhostBrain.releaseAt[b] = 0;
+    w.maze.components.GhostBrain.releaseAt[b] = 0;
     steer(w, Direction.East);
     runFrames(w, 2, QUARTER); // (2,1), then the orb
     expect(modeOf(w, a)).toBe(GhostMode.Frightened);
@@ -145,7 +146,7 @@ describe('dying', () => {
   function runIntoGhost(w: MazeWorld): number {
     steer(w, Direction.East);
     for (let frame = 1; frame <= 40; frame++) {
-      runFrame(w.world, QUARTER);
+      runFrame(w.world, QUARTER, MAZE_PIPELINE);
       if (kinds(w.maze.events).includes('death')) return frame;
     }
     throw new Error('the player never met the ghost');
@@ -164,13 +165,13 @@ describe('dying', () => {
     expect(during).toEqual([]);
     expect(w.maze.phase).toBe('dying');
     expect(positionOf(w, w.player)).toEqual(player); // nothing moves while the player dies
-    runFrame(w.world, QUARTER);
+    runFrame(w.world, QUARTER, MAZE_PIPELINE);
     expect(w.maze.phase).toBe('playing');
     expect(cellOf(w, w.player)).toEqual({ column: 1, row: 1 });
     expect(positionOf(w, w.player)).toEqual([tileCentreX(w.maze.grid, 1), tileCentreZ(w.maze.grid, 1)]);
     expect(positionOf(w, ghost)).toEqual([tileCentreX(w.maze.grid, 9), tileCentreZ(w.maze.grid, 1)]);
     expect(modeOf(w, ghost)).toBe(GhostMode.House);
-    expect(w.world.components.GridMover.direction[w.player]).toBe(Direction.None);
+    expect(w.maze.components.GridMover.direction[w.player]).toBe(Direction.None);
     expect(w.maze.playTime).toBe(0);
   });
 
@@ -217,7 +218,7 @@ describe('clearing the level', () => {
     const events: string[] = [];
     for (let frame = 1; frame <= 11; frame++) {
       if (turns[frame] !== undefined) steer(w, turns[frame]!);
-      runFrame(w.world, QUARTER);
+      runFrame(w.world, QUARTER, MAZE_PIPELINE);
       left.push(w.maze.pelletsLeft);
       events.push(...kinds(w.maze.events));
     }
@@ -237,16 +238,16 @@ describe('ghost releases', () => {
     const w = mazeWorld(lines('ghost-speed: 1', '---', '###########', '#GGG......#', '#.#######.#', '#........P#', '###########'));
     expect(GHOST_RELEASE_INTERVAL / QUARTER).toBe(10);
     const modes = (): number[] => w.ghosts.map((eid) => modeOf(w, eid));
-    runFrame(w.world, QUARTER);
+    runFrame(w.world, QUARTER, MAZE_PIPELINE);
     expect(modes()).toEqual([GhostMode.Roaming, GhostMode.House, GhostMode.House]);
     // The brain reads the play time before this frame adds to it: 2.5 s is seen in frame 11.
     runFrames(w, 9, QUARTER);
     expect(modes()).toEqual([GhostMode.Roaming, GhostMode.House, GhostMode.House]);
-    runFrame(w.world, QUARTER);
+    runFrame(w.world, QUARTER, MAZE_PIPELINE);
     expect(modes()).toEqual([GhostMode.Roaming, GhostMode.Roaming, GhostMode.House]);
     runFrames(w, 9, QUARTER);
     expect(modes()).toEqual([GhostMode.Roaming, GhostMode.Roaming, GhostMode.House]);
-    runFrame(w.world, QUARTER);
+    runFrame(w.world, QUARTER, MAZE_PIPELINE);
     expect(modes()).toEqual([GhostMode.Roaming, GhostMode.Roaming, GhostMode.Roaming]);
     expect(w.maze.phase).toBe('playing');
   });
@@ -280,7 +281,7 @@ describe('the scatter/chase schedule', () => {
     const [ghost] = w.ghosts as [number];
     let death = -1;
     for (let frame = 1; frame <= 14 * 4 && death < 0; frame++) {
-      runFrame(w.world, QUARTER);
+      runFrame(w.world, QUARTER, MAZE_PIPELINE);
       if (w.maze.scheduleTime <= 7) expect(cellOf(w, ghost).column).toBeLessThanOrEqual(3);
       if (kinds(w.maze.events).includes('death')) death = frame;
     }
@@ -317,10 +318,10 @@ describe('fast frames', () => {
     const w = mazeWorld(lines('player-speed: 12', 'ghost-speed: 12', '---', '#########', '#P   G..#', '#########'));
     const [ghost] = w.ghosts as [number];
     steer(w, Direction.East);
-    runFrame(w.world, 0.1); // 2.2 and 3.8: 1.6 apart
+    runFrame(w.world, 0.1, MAZE_PIPELINE); // 2.2 and 3.8: 1.6 apart
     expect(w.maze.events).toEqual([]);
     expect(positionOf(w, ghost)[0] - positionOf(w, w.player)[0]).toBeCloseTo(1.6, 5); // positions are float32
-    runFrame(w.world, 0.1); // 3.4 and 2.6: passed each other, 0.8 apart at the end
+    runFrame(w.world, 0.1, MAZE_PIPELINE); // 3.4 and 2.6: passed each other, 0.8 apart at the end
     expect(positionOf(w, w.player)[0] - positionOf(w, ghost)[0]).toBeCloseTo(0.8, 5);
     expect(w.maze.events).toEqual([{ kind: 'death', points: 0 }]);
     expect(w.maze.phase).toBe('dying');

@@ -1,4 +1,4 @@
-// Holds src/game/level.ts (the level file parser) to the format in public/levels/README.md: the
+// Holds src/maze/level.ts (the level file parser) to the format in public/levels/README.md: the
 // bundled levels parse and grow harder, every bad file is refused with its exact message and
 // position, and no input makes it throw anything but a LevelError.
 
@@ -6,9 +6,9 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { BUNDLED_LEVELS } from '../../src/game/bundledLevels';
-import { DEFAULT_LEVEL_SETTINGS, LevelError, MAX_GHOSTS, MAX_LEVEL_FILE_BYTES, MAX_LEVEL_SIDE, MIN_LEVEL_SIDE, PLAYER_LIGHT_COUNT, parseLevel, type Level } from '../../src/game/level';
-import { isWalkable, tileAt } from '../../src/game/levelGrid';
+import { BUNDLED_LEVELS } from '../../src/maze/bundledLevels';
+import { DEFAULT_LEVEL_SETTINGS, LevelError, MAX_GHOSTS, MAX_LEVEL_FILE_BYTES, MAX_LEVEL_SIDE, MIN_LEVEL_SIDE, PLAYER_LIGHT_COUNT, parseLevel, type Level } from '../../src/maze/level';
+import { isWalkable, tileAt } from '../../src/maze/levelGrid';
 import { MAX_LIGHT_COUNT } from '../../src/lighting/limits';
 import { GhostlightInputError } from '../../src/core/errors';
 

@@ -1,17 +1,19 @@
-// Turns a spawned level scene into a game: the maze resource, the grid movers of the player and the
+// Turns a spawned level scene into a game: the maze state (mazeOf), the grid movers of the player and the
 // ghosts, the ghosts' brains and the pickups' kinds. Run on a fresh world (mount's setupWorld),
 // so a refusal leaves the running game untouched.
 
-import { addComponent } from 'bitecs';
+import { addComponent, Not } from 'bitecs';
 import { vec3 } from 'gl-matrix';
 import { createPosition } from '../ecs/components';
+import { cachedQuery } from '../ecs/queries';
 import type { GhostlightWorld } from '../ecs/world';
-import { PickupKind, ghostSpeed } from '../ecs/systems/mazeRules';
+import { createMazeComponents, type MazeComponents } from './components';
+import { PickupKind, ghostSpeed } from './systems/mazeRules';
 import { cellIndex, createMazeGrid, tileCentreX, tileCentreZ, type MazeGrid } from './grid';
-import { GhostMode, PERSONALITY_COUNT, scatterCorners } from './ghostBrain';
+import { GhostMode, PERSONALITY_COUNT, scatterCorners } from './ghostPolicy';
 import type { Level } from './level';
-import { GHOST_RELEASE_INTERVAL, type GameProgress, type Maze } from './maze';
-import { ghostName, pickupName } from './mazeScene';
+import { GHOST_RELEASE_INTERVAL, setMaze, type GameProgress, type Maze } from './state';
+import { ghostName, pickupName } from './scene';
 
 function entityNamed(names: ReadonlyMap<string, number>, name: string, level: Level): number {
   const eid = names.get(name);
@@ -19,8 +21,9 @@ function entityNamed(names: ReadonlyMap<string, number>, name: string, level: Le
   return eid;
 }
 
-function addGridMover(world: GhostlightWorld, grid: MazeGrid, eid: number, column: number, row: number, speed: number): void {
-  const m = world.components.GridMover;
+function addGridMover(world: GhostlightWorld, maze: Maze, eid: number, column: number, row: number, speed: number): void {
+  const { grid } = maze;
+  const m = maze.components.GridMover;
   addComponent(world, eid, m);
   m.column[eid] = column;
   m.row[eid] = row;
@@ -33,11 +36,13 @@ function addGridMover(world: GhostlightWorld, grid: MazeGrid, eid: number, colum
 }
 
 export function attachMaze(world: GhostlightWorld, names: ReadonlyMap<string, number>, level: Level, progress: GameProgress, grid: MazeGrid = createMazeGrid(level)): Maze {
-  const c = world.components;
+  const c: MazeComponents = { ...world.components, ...createMazeComponents() };
   const cells = level.width * level.height;
   const player = entityNamed(names, 'player', level);
   const ghosts = level.ghostStarts.map((_, index) => entityNamed(names, ghostName(index), level));
   const maze: Maze = {
+    components: c,
+    gridMovers: cachedQuery(world, [c.GridMover, c.Transformation, Not(c.Isolated)]),
     level,
     grid,
     pickupAt: new Int32Array(cells).fill(-1),
@@ -60,12 +65,12 @@ export function attachMaze(world: GhostlightWorld, names: ReadonlyMap<string, nu
     visited: new Int32Array(cells),
     visitedCount: 0,
   };
-  world.maze = maze;
+  setMaze(world, maze);
 
-  addGridMover(world, grid, player, level.playerStart.column, level.playerStart.row, level.settings.playerSpeed);
+  addGridMover(world, maze, player, level.playerStart.column, level.playerStart.row, level.settings.playerSpeed);
   ghosts.forEach((eid, index) => {
     const home = level.ghostStarts[index]!;
-    addGridMover(world, grid, eid, home.column, home.row, ghostSpeed(maze, GhostMode.Roaming));
+    addGridMover(world, maze, eid, home.column, home.row, ghostSpeed(maze, GhostMode.Roaming));
     addComponent(world, eid, c.GhostBrain);
     c.GhostBrain.personality[eid] = index % PERSONALITY_COUNT;
     c.GhostBrain.mode[eid] = GhostMode.House;

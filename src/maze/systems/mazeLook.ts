@@ -3,10 +3,10 @@
 // it dies. Only components are written; the draw shows them like any other scene.
 
 import { vec3 } from 'gl-matrix';
-import { GhostMode } from '../../game/ghostBrain';
-import { DEATH_SECONDS, FRIGHTENED_WARNING_SECONDS } from '../../game/maze';
-import { GHOST_MATERIAL, GHOST_RADIUS, PLAYER_RADIUS } from '../../game/mazeScene';
-import type { GhostlightWorld } from '../world';
+import { GhostMode } from '../ghostPolicy';
+import { DEATH_SECONDS, FRIGHTENED_WARNING_SECONDS, mazeOf } from '../state';
+import { GHOST_MATERIAL, GHOST_RADIUS, PLAYER_RADIUS } from '../scene';
+import type { GhostlightWorld } from '../../ecs/world';
 
 const FRIGHTENED_BODY = vec3.fromValues(0.12, 0.16, 0.75);
 const FRIGHTENED_LIGHT = vec3.fromValues(0.15, 0.25, 1);
@@ -17,9 +17,9 @@ const EYES_RADIUS = 0.12;
 const WARNING_FLASH_RATE = 4;
 
 export function mazeLookSystem(world: GhostlightWorld): void {
-  const maze = world.maze;
+  const maze = mazeOf(world);
   if (!maze) return;
-  const { GhostBrain: b, ObjectMaterial, Light, Transformation } = world.components;
+  const { GhostBrain: b, ObjectMaterial, Light, Transformation } = maze.components;
   const warning = maze.frightenedLeft > 0 && maze.frightenedLeft < FRIGHTENED_WARNING_SECONDS
     && Math.floor(maze.frightenedLeft * WARNING_FLASH_RATE * 2) % 2 === 0;
   for (let i = 0; i < maze.ghosts.length; i++) {

@@ -1,15 +1,15 @@
 // Hostile level text, fuzzed with fast-check: random bytes, hostile Unicode, every kind of line
 // ending, files of megabytes, files of nothing, and the bundled levels broken one edit at a time.
 // Whatever the text, parseLevel either returns a Level that an independent checker (below, which
-// shares no code with src/game/level.ts) finds sound and true to the text, or throws a LevelError
+// shares no code with src/maze/level.ts) finds sound and true to the text, or throws a LevelError
 // that points inside the text, says what would be right, and stays short; never another error,
 // never a slow parse.
 
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { BUNDLED_LEVELS } from '../../src/game/bundledLevels';
-import { DEFAULT_LEVEL_SETTINGS, LevelError, MAX_GHOSTS, MAX_LEVEL_FILE_BYTES, MAX_LEVEL_PROBLEM_LENGTH, MAX_LEVEL_SIDE, MIN_LEVEL_SIDE, parseLevel, type Level, type Tile } from '../../src/game/level';
+import { BUNDLED_LEVELS } from '../../src/maze/bundledLevels';
+import { DEFAULT_LEVEL_SETTINGS, LevelError, MAX_GHOSTS, MAX_LEVEL_FILE_BYTES, MAX_LEVEL_PROBLEM_LENGTH, MAX_LEVEL_SIDE, MIN_LEVEL_SIDE, parseLevel, type Level, type Tile } from '../../src/maze/level';
 import { SCENE_LIGHT_LIMIT } from '../../src/lighting/limits';
 import { GhostlightInputError } from '../../src/core/errors';
 

@@ -1,11 +1,11 @@
-// Checks src/game/grid.ts: breadth-first distances on a hand-drawn maze, the grid's edges, directions, and tile <-> world coordinates.
+// Checks src/maze/grid.ts: breadth-first distances on a hand-drawn maze, the grid's edges, directions, and tile <-> world coordinates.
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   Direction, DIRECTIONS, columnAt, distanceField, isOpen, isOpenToward, nearestOpenCell, opposite, rowAt, tileCentreX,
   tileCentreZ, UNREACHABLE, checkMazeOrigin, createMazeGrid, worldX, worldZ,
-} from '../../src/game/grid';
+} from '../../src/maze/grid';
 import { gridOf } from './mazeWorld';
 
 const U = UNREACHABLE;

@@ -1,0 +1,29 @@
+// The maze game's frame: the engine's steps (ecs/pipeline.ts) with the maze's in their places among
+// them. Input first; the ghosts decide before anything moves; the rules and the look after the
+// movement and before IsolateBadValues, so what they write is checked before it is drawn.
+
+import { DRAW, SIMULATION, type PipelineStep } from '../ecs/pipeline';
+import { ghostBrainSystem } from './systems/ghostBrain';
+import { gridMovementSystem } from './systems/gridMovement';
+import { mazeControlSystem } from './systems/mazeControl';
+import { mazeLookSystem } from './systems/mazeLook';
+import { mazeRulesSystem } from './systems/mazeRules';
+
+/** `steps` with `added` put in after the engine's step `after`. */
+function insertAfter(steps: readonly PipelineStep[], after: string, added: readonly PipelineStep[]): PipelineStep[] {
+  const at = steps.findIndex((step) => step.name === after);
+  if (at < 0) throw new Error(`maze pipeline: the engine has no step "${after}" to follow`);
+  return [...steps.slice(0, at + 1), ...added, ...steps.slice(at + 1)];
+}
+
+const withInput = insertAfter(SIMULATION, 'GameControl', [
+  { name: 'MazeControl', run: mazeControlSystem },
+  { name: 'GhostBrain', run: ghostBrainSystem },
+]);
+const withMoves = insertAfter(withInput, 'GhostSystem', [{ name: 'GridMovement', run: gridMovementSystem }]);
+export const MAZE_SIMULATION: readonly PipelineStep[] = insertAfter(withMoves, 'Movement', [
+  { name: 'MazeRules', run: mazeRulesSystem },
+  { name: 'MazeLook', run: mazeLookSystem },
+]);
+
+export const MAZE_PIPELINE: readonly PipelineStep[] = [...MAZE_SIMULATION, ...DRAW];
