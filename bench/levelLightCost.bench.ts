@@ -28,8 +28,8 @@ import { join } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { openGame } from '../e2e/support/gamePage';
 import { DEFAULT_QUALITY, QUALITY_PRESETS } from '../src/app/quality';
-import { BUNDLED_LEVELS } from '../src/game/bundledLevels';
-import { parseLevel, type Level } from '../src/game/level';
+import { BUNDLED_LEVELS } from '../src/maze/bundledLevels';
+import { parseLevel, type Level } from '../src/maze/level';
 import { envInteger, interleave, median, ratioText, summarise } from './interleave';
 
 const ROUNDS = envInteger('GHOSTLIGHT_LEVEL_ROUNDS', 20);

@@ -12,7 +12,8 @@ import { openGhostlight } from './support/ghostlightPage';
 import { openGame, type GamePage } from './support/gamePage';
 import { compareToRayCast, describeRayCastComparison, rayCast, rayCastSceneFromDescription } from './support/rayCastReference';
 import type { PixelReadback } from '../src/testing/instruments';
-import { LIGHTING_MODES, QUALITY_PRESETS, type LightingMode } from '../src/app/quality';
+import { LIGHTING_MODES, type LightingMode } from '../src/render/options';
+import { QUALITY_PRESETS } from '../src/app/quality';
 
 const WIDTH = 128;
 const HEIGHT = 96;
