@@ -12,9 +12,9 @@
 
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { test, type Page } from '@playwright/test';
-import { DEFAULT_QUALITY, QUALITY_NAMES, QUALITY_PRESETS } from '../src/app/quality';
+import { DEFAULT_QUALITY, QUALITY_NAMES, QUALITY_PRESETS } from '../src/settings/quality';
 import { benchScene } from './scenes/benchScene';
-import { ghostlightBench, SERVED_QUALITY_MODULE } from './ghostlightBench';
+import { ghostlightBench, SERVED_QUALITY_MODULES } from './ghostlightBench';
 import { envInteger, interleave, median, ratioText, type Interleaved } from './interleave';
 
 const BASELINE = process.env.GHOSTLIGHT_BASELINE_URL ?? '';
@@ -74,15 +74,20 @@ test.describe('this build against a baseline build', () => {
     const pages = [await open(''), await open(BASELINE)];
     for (const name of QUALITY_NAMES) {
       for (const page of pages) {
-        await page.evaluate(async ({ name, qualityModule }) => {
+        await page.evaluate(async ({ name, qualityModules }) => {
           const game = window.ghostlightGame!;
           game.restart();
-          game.instance.setQuality(((await import(/* @vite-ignore */ qualityModule)) as typeof import('../src/app/quality')).QUALITY_PRESETS[name]);
+          let presets: typeof import('../src/settings/quality').QUALITY_PRESETS | undefined;
+          for (const path of qualityModules) {
+            presets ??= await import(/* @vite-ignore */ path).then((module: typeof import('../src/settings/quality')) => module.QUALITY_PRESETS, () => undefined);
+          }
+          if (!presets) throw new Error(`no quality module at ${qualityModules.join(' or ')}`);
+          game.instance.setQuality(presets[name]);
           // The player runs along its corridor, so the camera and the light move; ghosts come out.
           window.dispatchEvent(new KeyboardEvent('keydown', { code: 'ArrowLeft' }));
           window.dispatchEvent(new KeyboardEvent('keyup', { code: 'ArrowLeft' }));
           game.step(10);
-        }, { name, qualityModule: SERVED_QUALITY_MODULE });
+        }, { name, qualityModules: SERVED_QUALITY_MODULES });
       }
       const run = (page: Page) => (frames: number) =>
         page.evaluate((n) => {

@@ -4,7 +4,7 @@
 // cost little) with 1,000 and 5,000 objects. Prints figures; asserts nothing about time.
 
 import { test } from '@playwright/test';
-import { QUALITY_PRESETS } from '../src/app/quality';
+import { QUALITY_PRESETS } from '../src/settings/quality';
 import { ghostlightBench } from './ghostlightBench';
 import { benchScene } from './scenes/benchScene';
 

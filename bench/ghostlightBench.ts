@@ -14,10 +14,13 @@
 // GhostSystem (exactly `budget` at a time) never does. three.js does the same (bench/pages/three.ts).
 
 import type { Page } from '@playwright/test';
-import { QUALITY_PRESETS, type QualityName, type RenderQuality } from '../src/app/quality';
+import { QUALITY_PRESETS, type QualityName, type RenderQuality } from '../src/settings/quality';
 
-/** The quality module as the page's server serves it (each build its own presets). */
-export const SERVED_QUALITY_MODULE = '/src/app/quality.ts';
+/**
+ * The quality module as the page's server serves it (each build its own presets): where it is now,
+ * then where a baseline build from before src/settings/ kept it.
+ */
+export const SERVED_QUALITY_MODULES = ['/src/settings/quality.ts', '/src/app/quality.ts'];
 import { BENCH_WORLD_SEED, DEFAULT_FLICKER_EVERY, FIXED_STEP, toSceneDescription, type BenchScene } from './scenes/benchScene';
 import { installLinkCounter } from './pages/linkCounter';
 import type { BenchLoadOptions, BenchRunOptions, BenchRunResult, BenchSize, FrameCounts, PixelFrame, RendererBench } from './pages/threeDriver';
@@ -85,9 +88,14 @@ export function ghostlightBench(page: Page, origin = ''): GhostlightBench {
         options.ghostSystem === false ? { ...withoutFlicker, entities: full.entities.map(({ ghost: _ghost, ...entity }) => entity) } : full;
       const quality = options.quality ?? QUALITY_PRESETS.high;
       await page.evaluate(
-        async ({ description, quality, preset, qualityModule }) => {
+        async ({ description, quality, preset, qualityModules }) => {
           const game = window.ghostlight!;
-          const served = preset ? ((await import(/* @vite-ignore */ qualityModule)) as typeof import('../src/app/quality')).QUALITY_PRESETS[preset] : quality;
+          let presets: typeof QUALITY_PRESETS | undefined;
+          for (const path of preset ? qualityModules : []) {
+            presets ??= await import(/* @vite-ignore */ path).then((module: typeof import('../src/settings/quality')) => module.QUALITY_PRESETS, () => undefined);
+          }
+          if (preset && !presets) throw new Error(`no quality module at ${qualityModules.join(' or ')}`);
+          const served = preset ? presets![preset] : quality;
           // Quality first: tessellation is built as a scene spawns, so it applies only to the next loadScene.
           game.setQuality(served);
           game.loadScene(description);
@@ -97,7 +105,7 @@ export function ghostlightBench(page: Page, origin = ''): GhostlightBench {
           gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
           (window as { __benchLinksAtLoad?: number }).__benchLinksAtLoad = window.__benchProgramLinks ?? 0;
         },
-        { description, quality, preset: options.preset, qualityModule: SERVED_QUALITY_MODULE },
+        { description, quality, preset: options.preset, qualityModules: SERVED_QUALITY_MODULES },
       );
     },
     run: (frames, options = {}) =>

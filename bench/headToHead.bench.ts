@@ -6,7 +6,7 @@
 
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { test } from '@playwright/test';
-import { DEFAULT_QUALITY, QUALITY_PRESETS } from '../src/app/quality';
+import { DEFAULT_QUALITY, QUALITY_PRESETS } from '../src/settings/quality';
 import { benchScene } from './scenes/benchScene';
 import { ghostlightBench } from './ghostlightBench';
 import { threeBench } from './pages/threeDriver';

@@ -8,7 +8,7 @@
 import { expect, test } from '@playwright/test';
 import type { Vec3 } from '../src/lighting/model';
 import { LIGHTING_MODES } from '../src/render/options';
-import { QUALITY_PRESETS } from '../src/app/quality';
+import { QUALITY_PRESETS } from '../src/settings/quality';
 import type { SceneDescription } from '../src/scene/description';
 import { openGhostlight } from '../e2e/support/ghostlightPage';
 import { compareToRayCast, describeRayCastComparison, rayCast, rayCastSceneFromDescription } from '../e2e/support/rayCastReference';

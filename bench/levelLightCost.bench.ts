@@ -27,7 +27,7 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { expect, test, type Page } from '@playwright/test';
 import { openGame } from '../e2e/support/gamePage';
-import { DEFAULT_QUALITY, QUALITY_PRESETS } from '../src/app/quality';
+import { DEFAULT_QUALITY, QUALITY_PRESETS } from '../src/settings/quality';
 import { BUNDLED_LEVELS } from '../src/maze/bundledLevels';
 import { parseLevel, type Level } from '../src/maze/level';
 import { envInteger, interleave, median, ratioText, summarise } from './interleave';

@@ -5,7 +5,7 @@
 // end of each run so the GPU has finished. Deterministic mode also checks gl.getError() every frame.
 
 import { test } from '@playwright/test';
-import { QUALITY_NAMES, QUALITY_PRESETS } from '../src/app/quality';
+import { QUALITY_NAMES, QUALITY_PRESETS } from '../src/settings/quality';
 
 const RUNS = 15;
 const FRAMES = 10;

@@ -4,7 +4,7 @@
 // spheres) for lighting modes that matter, so a row's cost and error belong to that one option;
 // the presets are there as the player meets them.
 
-import { QUALITY_DEFAULTS, QUALITY_NAMES, QUALITY_PRESETS, type RenderQuality } from '../src/app/quality';
+import { QUALITY_DEFAULTS, QUALITY_NAMES, QUALITY_PRESETS, type RenderQuality } from '../src/settings/quality';
 
 export interface OptionSet {
   label: string;

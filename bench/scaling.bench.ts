@@ -27,7 +27,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { arch, cpus, release, totalmem, type } from 'node:os';
 import { join } from 'node:path';
 import { test, type Browser, type Page } from '@playwright/test';
-import { DEFAULT_QUALITY, QUALITY_PRESETS } from '../src/app/quality';
+import { DEFAULT_QUALITY, QUALITY_PRESETS } from '../src/settings/quality';
 import { SCENE_LIGHT_LIMIT } from '../src/lighting/limits';
 import { ghostlightBench } from './ghostlightBench';
 import { envInteger, interleave, median, ratioText, summarise, type TimeSummary } from './interleave';

@@ -25,7 +25,7 @@ import { threeBench, type BenchRunResult, type PixelFrame } from './pages/threeD
 import { flickerTable, markdownTable, parseResults, PEER, stringifyResults, writeReport, type BenchResults, type FlickerRow, type ResultPoint } from './report';
 import { benchScene, FLICKER_BUDGET, toSceneDescription, type BenchScene } from './scenes/benchScene';
 import { sphereMeshError } from '../src/render/sphereMeshError';
-import { TESSELLATIONS, type Tessellation } from '../src/app/quality';
+import { TESSELLATIONS, type Tessellation } from '../src/settings/quality';
 import { sphereGeometry } from '../src/render/geometry';
 
 /** Served by the Vite dev server to the page, which computes the reference there. */

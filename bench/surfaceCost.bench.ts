@@ -5,7 +5,7 @@
 // the bound. Prints, per setting, the median frame time and the most objects and vertices tessellated.
 
 import { test } from '@playwright/test';
-import { QUALITY_PRESETS, type QualityName } from '../src/app/quality';
+import { QUALITY_PRESETS, type QualityName } from '../src/settings/quality';
 
 const ROUNDS = 7;
 const FRAMES = 10;

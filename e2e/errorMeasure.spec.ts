@@ -5,7 +5,7 @@
 // lighting and a half-size drawing buffer trade that accuracy for speed, and must show it.
 
 import { expect, test, type Page } from '@playwright/test';
-import type { RenderQuality } from '../src/app/quality';
+import type { RenderQuality } from '../src/settings/quality';
 import { openGhostlight } from './support/ghostlightPage';
 import { describeError, measureError, referenceImage } from './support/errorMeasure';
 

@@ -5,7 +5,7 @@
 // two triangles (maxTrianglePixels 0), where Gouraud has vertices only at the corners.
 
 import { expect, test } from '@playwright/test';
-import { DEFAULT_QUALITY, QUALITY_PRESETS, type RenderQuality } from '../src/app/quality';
+import { DEFAULT_QUALITY, QUALITY_PRESETS, type RenderQuality } from '../src/settings/quality';
 import { MAX_SCALE } from '../src/lighting/limits';
 import type { Vec3 } from '../src/lighting/model';
 import type { SceneDescription } from '../src/scene/description';

@@ -20,7 +20,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { dot, safeLength, shade, subtract, toDisplayByte, type Vec3 } from '../src/lighting/model';
 import { MAX_LIGHT_COUNT } from '../src/lighting/limits';
 import { PROBE_KIND } from '../src/testing/probeLabels';
-import { checkRenderQuality, QUALITY_NAMES, QUALITY_PRESETS, type RenderQualityOptions } from '../src/app/quality';
+import { checkRenderQuality, QUALITY_NAMES, QUALITY_PRESETS, type RenderQualityOptions } from '../src/settings/quality';
 import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../src/testing/instruments';
 import type { GeometryDescription, SceneDescription } from '../src/scene/description';
 import { openGhostlight, type GhostlightPage } from './support/ghostlightPage';

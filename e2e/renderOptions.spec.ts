@@ -4,7 +4,7 @@
 
 import { expect, test, type Page } from '@playwright/test';
 import type { Vec3 } from '../src/lighting/model';
-import { QUALITY_PRESETS, type RenderQualityOptions } from '../src/app/quality';
+import { QUALITY_PRESETS, type RenderQualityOptions } from '../src/settings/quality';
 import type { SceneDescription } from '../src/scene/description';
 import { openGhostlight } from './support/ghostlightPage';
 import { entityAt } from './support/errorMeasure';

@@ -1,10 +1,10 @@
 // The settings in the browser's real localStorage: a corrupt or foreign stored value is ignored
 // with one warning and the game plays with the defaults (the next save replaces it, and that one
 // survives a reload); a browser that blocks storage outright still plays. The unit tests of
-// tests/app/settings.test.ts hold loadSettings to the same with fake storages.
+// tests/settings/playerSettings.test.ts hold loadSettings to the same with fake storages.
 
 import { expect, test, type Page } from '@playwright/test';
-import { DEFAULT_SETTINGS, SETTINGS_STORAGE_KEY } from '../src/app/settings';
+import { DEFAULT_SETTINGS, SETTINGS_STORAGE_KEY } from '../src/settings/playerSettings';
 
 function warnings(page: Page): string[] {
   const seen: string[] = [];

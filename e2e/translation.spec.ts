@@ -13,7 +13,7 @@ import { openGame, type GamePage } from './support/gamePage';
 import { compareToRayCast, describeRayCastComparison, rayCast, rayCastSceneFromDescription } from './support/rayCastReference';
 import type { PixelReadback } from '../src/testing/instruments';
 import { LIGHTING_MODES, type LightingMode } from '../src/render/options';
-import { QUALITY_PRESETS } from '../src/app/quality';
+import { QUALITY_PRESETS } from '../src/settings/quality';
 
 const WIDTH = 128;
 const HEIGHT = 96;

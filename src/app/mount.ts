@@ -6,7 +6,7 @@ import { attachKeyboard } from './keyboard';
 import { applyCanvasSize, watchContainerSize, type CanvasSizing } from './canvasSize';
 import { showErrorPanel, showNotice } from './errorPanel';
 import { startFrameLoop, worldLoopCallbacks } from './frameLoop';
-import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from './quality';
+import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from '../settings/quality';
 import { runFrame } from '../ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
 import { warnIsolated, type IsolationReport } from '../ecs/isolation';
@@ -31,7 +31,7 @@ export interface GhostlightOptions {
   /** Cap on the device pixel ratio used for the drawing buffer; default 2. */
   maxPixelRatio?: number;
   /**
-   * The renderer's speed-for-accuracy options (src/app/quality.ts); default QUALITY_PRESETS.high.
+   * The renderer's speed-for-accuracy options (src/settings/quality.ts); default QUALITY_PRESETS.high.
    * Change it later with setQuality.
    */
   quality?: RenderQualityOptions;

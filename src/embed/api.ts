@@ -2,7 +2,7 @@
 // implementation is mount.ts; the custom element (element.ts) is a thin layer over it.
 
 import type { GameReadout } from '../app/game';
-import type { QualityName } from '../app/quality';
+import type { QualityName } from '../settings/quality';
 
 /** Events an embedded game fires, with what each carries. */
 export interface GhostlightEventMap {

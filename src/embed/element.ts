@@ -34,7 +34,7 @@
 // Error messages quote at most the start of a value (quoteText): a megabyte attribute is named by
 // its first characters and its length.
 
-import { QUALITY_NAMES, type QualityName } from '../app/quality';
+import { QUALITY_NAMES, type QualityName } from '../settings/quality';
 import { parseLevel } from '../maze/level';
 import { quoteText } from '../core/describe';
 import { UINT32_MAX } from '../lighting/limits';

@@ -5,7 +5,7 @@ export { mount } from './mount';
 export { defineGhostlightGame, GhostlightGameElement } from './element';
 export type * from './api';
 
-export { QUALITY_NAMES, QUALITY_PRESETS, type QualityName } from '../app/quality';
+export { QUALITY_NAMES, QUALITY_PRESETS, type QualityName } from '../settings/quality';
 export { BUNDLED_LEVELS } from '../maze/bundledLevels';
 export { parseLevel, LevelError } from '../maze/level';
 export { GhostlightInputError } from '../core/errors';

@@ -7,7 +7,7 @@
 import { showErrorPanel } from '../app/errorPanel';
 import { mountGame, type GameHandle } from '../app/game';
 import type { LevelSource } from '../app/levelLoader';
-import { QUALITY_NAMES, type QualityName } from '../app/quality';
+import { QUALITY_NAMES, type QualityName } from '../settings/quality';
 import { BUNDLED_LEVELS } from '../maze/bundledLevels';
 import { BUNDLED_LEVEL_TEXTS } from '../maze/bundledLevelTexts';
 import { describeThrown, describeValue, quoteText } from '../core/describe';

@@ -1,6 +1,6 @@
 // The renderer's speed-for-accuracy options: how the seed's formula is evaluated, at what
 // precision, with how many lights per object, and how finely spheres and surfaces are drawn. The
-// quality presets (app/quality.ts) are sets of them.
+// quality presets (settings/quality.ts) are sets of them.
 
 /**
  * Where the seed's lighting formula is evaluated: per vertex (Gouraud), the seed's split

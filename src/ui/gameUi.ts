@@ -12,7 +12,7 @@
 //   button[data-action=start|resume|restart|settings|back]
 //   [data-setting=volume|muted|quality]  the settings controls; [data-menu="score"] digits only
 
-import { checkSettings, type Settings } from '../app/settings';
+import { checkSettings, type Settings } from '../settings/playerSettings';
 import { GhostlightInputError } from '../core/errors';
 import { createHud, type HudValues } from './hud';
 import { createMenu, type GameUiActions, type Menu, type MenuScreen } from './menus';

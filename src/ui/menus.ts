@@ -3,8 +3,8 @@
 // game answers with show()). Text is set with textContent only and listeners with
 // addEventListener only, so the page can run under a strict Content Security Policy.
 
-import type { Settings } from '../app/settings';
-import { QUALITY_NAMES, QUALITY_PRESETS, type QualityName } from '../app/quality';
+import type { Settings } from '../settings/playerSettings';
+import { QUALITY_NAMES, QUALITY_PRESETS, type QualityName } from '../settings/quality';
 import { formatCount } from './hud';
 
 export type MenuScreen =

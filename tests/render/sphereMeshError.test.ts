@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { TESSELLATIONS } from '../../src/app/quality';
+import { TESSELLATIONS } from '../../src/settings/quality';
 import { sphereGeometry } from '../../src/render/geometry';
 import { nearestDistanceToOrigin, sphereMeshError } from '../../src/render/sphereMeshError';
 

@@ -11,7 +11,7 @@ import { Session } from 'node:inspector/promises';
 import v8 from 'node:v8';
 import { getAllEntities } from 'bitecs';
 import { LEVEL_BANNER_SECONDS } from '../../src/app/game';
-import { QUALITY_PRESETS, TESSELLATIONS } from '../../src/app/quality';
+import { QUALITY_PRESETS, TESSELLATIONS } from '../../src/settings/quality';
 import { pressAction, releaseAction, type Action } from '../../src/ecs/input';
 import { runFrame } from '../../src/ecs/pipeline';
 import { MAZE_PIPELINE } from '../../src/maze/pipeline';

@@ -2,7 +2,7 @@
 // that names the field, the value and what is expected.
 
 import { describe, expect, it } from 'vitest';
-import { checkRenderQuality, QUALITY_PRESETS } from '../../src/app/quality';
+import { checkRenderQuality, QUALITY_PRESETS } from '../../src/settings/quality';
 import { MAX_TRIANGLE_PIXELS, MIN_TRIANGLE_PIXELS } from '../../src/render/options';
 import { GhostlightInputError } from '../../src/core/errors';
 

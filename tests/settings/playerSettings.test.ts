@@ -3,10 +3,10 @@
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_QUALITY, QUALITY_NAMES } from '../../src/app/quality';
+import { DEFAULT_QUALITY, QUALITY_NAMES } from '../../src/settings/quality';
 import {
   DEFAULT_SETTINGS, SETTINGS_STORAGE_KEY, browserStorage, checkSettings, loadSettings, saveSettings, type Settings,
-} from '../../src/app/settings';
+} from '../../src/settings/playerSettings';
 import { GhostlightInputError } from '../../src/core/errors';
 
 /** A Storage stand-in backed by a Map, optionally failing every call with `error`. */
