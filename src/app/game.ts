@@ -6,7 +6,7 @@
 import { redraw, runFrame } from '../ecs/pipeline';
 import { MAZE_SIMULATION } from '../maze/pipeline';
 import { pressAction, releaseAction, type Action } from '../ecs/input';
-import type { GhostlightEventMap, GhostlightEventType } from '../embed/api';
+import type { GhostlightEventMap, GhostlightEventType } from './events';
 import { captureFrame } from './capture';
 import { KEY_BINDINGS } from './keyboard';
 import { attachMaze } from '../maze/attach';

@@ -9,7 +9,7 @@ import { startFrameLoop, worldLoopCallbacks } from './frameLoop';
 import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from '../settings/quality';
 import { runFrame } from '../ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
-import { warnIsolated, type IsolationReport } from '../ecs/isolation';
+import { warnIsolated, type IsolationReport } from '../ecs/isolationReport';
 import { GhostlightInputError } from '../core/errors';
 import { createRenderer, destroyRenderer, useLitVariant, useSceneFeatures, type Renderer } from '../render/renderer';
 import { sceneFeatureSets } from '../ecs/systems/render';

@@ -8,23 +8,8 @@
 import { addComponent, hasComponent } from 'bitecs';
 import { describeEntity } from '../core/describe';
 import { GhostlightInputError } from '../core/errors';
+import type { IsolationReport } from './isolationReport';
 import type { GhostlightWorld } from './world';
-
-export interface IsolationReport {
-  readonly entity: number;
-  /** The entity's name, if it has one. */
-  readonly name: string | undefined;
-  /** The component whose value was refused ("Transformation", "Light", ...). */
-  readonly component: string;
-  /** The field within it, down to the element where one is to blame ("position[1]", "attenuation"). */
-  readonly field: string;
-  /** The value refused, copied as it was (a number, or the numbers of a vector). */
-  readonly value: unknown;
-  /** The frame it was found in (world.time.frame). */
-  readonly frame: number;
-  /** What was wrong, what would be right, and what was done: one line for a console or a log. */
-  readonly message: string;
-}
 
 /**
  * The check that explains a refused value: one of validate.ts's checks (where, field, value),
@@ -33,11 +18,6 @@ export interface IsolationReport {
  * frame's checks make no closures.
  */
 export type FieldRule = (where: string, field: string, value: unknown, world: GhostlightWorld) => unknown;
-
-/** The default onIsolated: the report's message as a console warning. */
-export function warnIsolated(report: IsolationReport): void {
-  console.warn(report.message);
-}
 
 export function isIsolated(world: GhostlightWorld, eid: number): boolean {
   return hasComponent(world, eid, world.components.Isolated);

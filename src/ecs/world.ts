@@ -10,7 +10,7 @@ import { createMeshLibrary, type MeshLibrary } from '../render/geometry';
 import { createComponents, createPosition, createWorldMatrix, type Components } from './components';
 import { createInput, type Input } from './input';
 import { createQueries, type Queries } from './queries';
-import { warnIsolated, type IsolationReport } from './isolation';
+import { warnIsolated, type IsolationReport } from './isolationReport';
 
 export interface Time {
   /** Seconds this frame advances the simulation by. */

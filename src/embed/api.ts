@@ -1,32 +1,11 @@
 // The embedding API's types: what a page that embeds Ghostlight passes in and gets back. The
 // implementation is mount.ts; the custom element (element.ts) is a thin layer over it.
 
+import type { GhostlightEventMap, GhostlightEventType } from '../app/events';
 import type { GameReadout } from '../app/game';
 import type { QualityName } from '../settings/quality';
 
-/** Events an embedded game fires, with what each carries. */
-export interface GhostlightEventMap {
-  /** The score changed (a pellet, an orb, a ghost eaten). */
-  score: { score: number; points: number };
-  /** The player touched a ghost. */
-  'life-lost': { lives: number };
-  /** Every pellet of a level was eaten; `level` is 1-based. */
-  'level-complete': { level: number; levelName: string; score: number };
-  'game-over': { score: number; level: number };
-  /** The browser took the WebGL context away; the game waits, paused, with its state kept. */
-  'context-lost': Record<string, never>;
-  /** The context is back and every GL resource rebuilt; the game shows its pause screen. */
-  'context-restored': Record<string, never>;
-  /**
-   * A value went bad while the game ran (NaN, Infinity, out of its limits): that one entity is no
-   * longer drawn, lit or simulated, and the game goes on. Once per entity; a console warning too.
-   */
-  'entity-isolated': { name: string; component: string; field: string; frame: number; message: string };
-  /** Mounting failed (bad options, a bad level) or a frame failed; the host page goes on. */
-  error: { error: Error; message: string };
-}
-
-export type GhostlightEventType = keyof GhostlightEventMap;
+export type { GhostlightEventMap, GhostlightEventType } from '../app/events';
 
 /**
  * The options of mount(). They are read once, as the object's own properties, and checked before

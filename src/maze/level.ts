@@ -4,9 +4,20 @@
 import { SCENE_LIGHT_LIMIT } from '../lighting/limits';
 import { GhostlightInputError } from '../core/errors';
 import { escapeCodePoint, quoteText, showCodePoint } from '../core/describe';
-import { isWalkable, tileAt } from './levelGrid';
 
 export type Tile = 'wall' | 'lamp' | 'pellet' | 'power' | 'empty' | 'player' | 'house';
+
+/** The tile at (column, row); everything outside the grid is wall, so no one can walk off it. */
+export function tileAt(level: Pick<Level, 'width' | 'height' | 'tiles'>, column: number, row: number): Tile {
+  if (!Number.isInteger(column) || !Number.isInteger(row)) return 'wall';
+  if (column < 0 || row < 0 || column >= level.width || row >= level.height) return 'wall';
+  return level.tiles[row * level.width + column] ?? 'wall';
+}
+
+/** Walls and lamps (a lamp is a wall with a light on it) block; every other tile is floor. */
+export function isWalkable(tile: Tile): boolean {
+  return tile !== 'wall' && tile !== 'lamp';
+}
 
 export interface Cell {
   column: number;

@@ -11,7 +11,7 @@ import {
 } from './shaderSources';
 import { deleteMesh, uploadGeometry, type GpuMesh } from './gpuMesh';
 import type { MeshLibrary } from './geometry';
-import { createSurfacePool, deleteSurfacePool, type SurfacePool } from './surfaceTessellation';
+import { createSurfacePool, deleteSurfacePool, type SurfacePool } from './surfacePool';
 import { createFrameBlock, deleteFrameBlock, type FrameBlock } from './frameBlock';
 import { createInstanceStream, deleteInstanceStream, type InstanceStream } from './instanceStream';
 import { createLightSets, deleteLightSets, type LightSets } from './lightSets';

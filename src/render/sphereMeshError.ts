@@ -5,7 +5,11 @@
 // when that lies inside the triangle; otherwise it lies on an edge, nearest at the edge's midpoint
 // (the corners are equidistant from the centre). Exact, so no sampling density to choose.
 
-import type { Geometry } from './geometry';
+/** A triangle mesh: three numbers per vertex, three vertex indices per triangle (a Geometry, geometry.ts). */
+interface Triangles {
+  readonly positions: ArrayLike<number>;
+  readonly indices: ArrayLike<number>;
+}
 
 type V = [number, number, number];
 
@@ -14,7 +18,7 @@ const dot = (a: V, b: V): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 const cross = (a: V, b: V): V => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 const length = (a: V): number => Math.sqrt(dot(a, a));
 
-function corner(geometry: Geometry, index: number): V {
+function corner(geometry: Triangles, index: number): V {
   const p = geometry.positions;
   return [p[index * 3]!, p[index * 3 + 1]!, p[index * 3 + 2]!];
 }
@@ -47,7 +51,7 @@ function nearestOnSegment(a: V, b: V): number {
  * The deepest any facet of a unit-sphere mesh falls below the sphere, as a share of the radius:
  * 1 − the smallest distance from the centre to any triangle.
  */
-export function sphereMeshError(geometry: Geometry): number {
+export function sphereMeshError(geometry: Triangles): number {
   let nearest = Infinity;
   const indices = geometry.indices;
   for (let i = 0; i < indices.length; i += 3) {

@@ -7,7 +7,7 @@
 import { readFileSync } from 'node:fs';
 import { quat, vec3 } from 'gl-matrix';
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import type { IsolationReport } from '../../src/ecs/isolation';
+import type { IsolationReport } from '../../src/ecs/isolationReport';
 import { redraw, runFrame, type PipelineStep } from '../../src/ecs/pipeline';
 import { MAZE_PIPELINE, MAZE_SIMULATION } from '../../src/maze/pipeline';
 import type { GhostlightWorld } from '../../src/ecs/world';

@@ -9,7 +9,7 @@ import { updateLightSetupSystem } from '../../src/ecs/systems/updateLightSetup';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
 import { MAX_LIGHT_COUNT, SCENE_LIGHT_LIMIT } from '../../src/lighting/limits';
 import { setLightCapacity } from '../../src/lighting/lightSetup';
-import type { IsolationReport } from '../../src/ecs/isolation';
+import type { IsolationReport } from '../../src/ecs/isolationReport';
 import { DT } from './helpers';
 
 type V3 = [number, number, number];

@@ -8,7 +8,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { BUNDLED_LEVELS } from '../../src/maze/bundledLevels';
 import { DEFAULT_LEVEL_SETTINGS, LevelError, MAX_GHOSTS, MAX_LEVEL_FILE_BYTES, MAX_LEVEL_SIDE, MIN_LEVEL_SIDE, PLAYER_LIGHT_COUNT, parseLevel, type Level } from '../../src/maze/level';
-import { isWalkable, tileAt } from '../../src/maze/levelGrid';
+import { isWalkable, tileAt } from '../../src/maze/level';
 import { MAX_LIGHT_COUNT } from '../../src/lighting/limits';
 import { GhostlightInputError } from '../../src/core/errors';
 

@@ -1,0 +1,26 @@
+// What a game tells the page that runs it: each event, with what it carries. The game fires them
+// (game.ts); the embedding API (embed/) hands them to the page's listeners and the element's DOM events.
+
+/** Events an embedded game fires, with what each carries. */
+export interface GhostlightEventMap {
+  /** The score changed (a pellet, an orb, a ghost eaten). */
+  score: { score: number; points: number };
+  /** The player touched a ghost. */
+  'life-lost': { lives: number };
+  /** Every pellet of a level was eaten; `level` is 1-based. */
+  'level-complete': { level: number; levelName: string; score: number };
+  'game-over': { score: number; level: number };
+  /** The browser took the WebGL context away; the game waits, paused, with its state kept. */
+  'context-lost': Record<string, never>;
+  /** The context is back and every GL resource rebuilt; the game shows its pause screen. */
+  'context-restored': Record<string, never>;
+  /**
+   * A value went bad while the game ran (NaN, Infinity, out of its limits): that one entity is no
+   * longer drawn, lit or simulated, and the game goes on. Once per entity; a console warning too.
+   */
+  'entity-isolated': { name: string; component: string; field: string; frame: number; message: string };
+  /** Mounting failed (bad options, a bad level) or a frame failed; the host page goes on. */
+  error: { error: Error; message: string };
+}
+
+export type GhostlightEventType = keyof GhostlightEventMap;
