@@ -20,13 +20,16 @@ const PORT = Number(process.env.GHOSTLIGHT_TEST_PORT ?? 5199);
 export default defineConfig({
   testDir: 'e2e',
   outputDir: 'test-results',
-  timeout: 120_000,
+  // Generous, so that the suite passes on a machine shared with other work (another suite beside it
+  // included): a timeout is at least three times a test's time on a quiet machine.
+  timeout: 300_000,
   expect: {
-    timeout: 15_000,
+    timeout: 60_000,
     toHaveScreenshot: { threshold: 0.01, maxDiffPixels: 0, animations: 'disabled', caret: 'hide' },
   },
+  // Two workers, each its own browser: the frames are the same as with one (every golden passes).
   fullyParallel: false,
-  workers: 1,
+  workers: 2,
   reporter: [['list']],
   snapshotPathTemplate: '{testDir}/{testFileDir}/__screenshots__/{testFileName}/{arg}{ext}',
   use: {

@@ -53,7 +53,8 @@ async function playStretch(game: GamePage, turn: number): Promise<void> {
 }
 
 test(`${LOSSES} lost and restored contexts in one game lose nothing`, async ({ browser }) => {
-  test.setTimeout(240_000);
+  // The longest test of the suite: its timeout leaves room for a machine shared with another suite.
+  test.setTimeout(600_000);
   const lossy = await openGame(await browser.newPage(), { play: true });
   const steady = await openGame(await browser.newPage(), { play: true });
   await watchContext(lossy.page);

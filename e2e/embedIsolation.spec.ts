@@ -51,7 +51,7 @@ test('in a sandboxed iframe (allow-scripts only) the game plays without storage'
     await route.fulfill({ response, headers: { ...response.headers(), 'access-control-allow-origin': '*' } });
   });
   await page.goto('/e2e/pages/sandbox.html');
-  await page.waitForFunction(() => (window.sandboxMessages?.length ?? 0) > 0, null, { timeout: 60_000 });
+  await page.waitForFunction(() => (window.sandboxMessages?.length ?? 0) > 0);
   const [report] = await page.evaluate(() => window.sandboxMessages!);
   expect(report).toMatchObject({ ok: true, storageBlocked: true, origin: 'null' });
   const { score, events, pngBytes } = report as { score: number; events: string[]; pngBytes: number };

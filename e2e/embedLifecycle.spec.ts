@@ -107,9 +107,8 @@ test.beforeEach(async ({ page }) => {
 });
 
 test('50 mount/destroy cycles leave no context, listener, GL object, frame or observer behind', async ({ page }) => {
-  // The whole test took 1.4 and 1.9 min on a quieter machine; at a load average of 10 a cycle took
-  // 2.8 s (2.3 min for 50), past the default 2 min.
-  test.setTimeout(300_000);
+  // A cycle takes seconds on a loaded machine: 50 of them need more than the default timeout.
+  test.setTimeout(600_000);
   await page.goto('/e2e/pages/embed.html');
   await page.waitForFunction(() => document.body.dataset.embed === 'loaded');
   const result = await page.evaluate(async () => {
@@ -125,8 +124,11 @@ test('50 mount/destroy cycles leave no context, listener, GL object, frame or ob
       if (cycle === 0) whileRunning = window.ghostlightCounts!();
       game.destroy();
     }
-    // Context loss is reported asynchronously; give the browser a moment to deliver the events.
-    await new Promise((resolve) => setTimeout(resolve, 200));
+    // Context loss is reported asynchronously: wait until the browser has let the contexts go (a
+    // busy machine takes longer), then compare every count below; a context never let go shows
+    // there as a count, after a minute's wait.
+    const giveUpAt = performance.now() + 60_000;
+    while (window.ghostlightCounts!().contexts > before.contexts && performance.now() < giveUpAt) await new Promise((resolve) => setTimeout(resolve, 50));
     return { before, whileRunning: whileRunning!, after: window.ghostlightCounts!(), children: box.childElementCount };
   });
   console.log(`before ${JSON.stringify(result.before)}; one game running ${JSON.stringify(result.whileRunning)}; after 50 cycles ${JSON.stringify(result.after)}`);

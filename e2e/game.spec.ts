@@ -223,7 +223,7 @@ test('in real time (no flags) the game runs on its own once started', async ({ p
   expect(await page.evaluate(() => window.ghostlightGame!.state().screen)).toBe('title');
   await page.keyboard.press('Enter');
   // Ghosts leave the house within a few seconds of real play; no test steps this page.
-  await page.waitForFunction(() => window.ghostlightGame!.state().ghosts.some((ghost) => ghost.mode !== 0), null, { timeout: 20_000 });
+  await page.waitForFunction(() => window.ghostlightGame!.state().ghosts.some((ghost) => ghost.mode !== 0));
   expect(await page.evaluate(() => window.ghostlightGame!.state().screen)).toBe('playing');
   expect(problems).toEqual([]);
 });

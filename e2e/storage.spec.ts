@@ -31,7 +31,7 @@ async function expectPlays(page: Page): Promise<void> {
 
 for (const [what, stored, warning] of [
   ['corrupt JSON', '{"volume": 0.4, "muted": tr', 'is not valid JSON'],
-  ['a foreign shape', JSON.stringify({ volume: 0.4, muted: false, quality: 'low', theme: 'dark' }), 'theme is not a setting'],
+  ['a foreign shape', JSON.stringify({ volume: 0.4, muted: false, quality: 'low', theme: 'dark' }), '"theme" is not a setting'],
   ['a value out of range', JSON.stringify({ volume: 7, muted: false, quality: 'low' }), 'volume is 7; expected a number from 0 to 1'],
   ['another program\'s data', 'hello', 'is not valid JSON'],
 ] as const) {
