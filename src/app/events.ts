@@ -24,3 +24,14 @@ export interface GhostlightEventMap {
 }
 
 export type GhostlightEventType = keyof GhostlightEventMap;
+
+/**
+ * Every event a game fires: for on() and off() to refuse a misspelt one, and for the element to
+ * re-dispatch. `satisfies` plus the check below keep it complete as events are added to the API.
+ */
+export const EVENT_TYPES = [
+  'score', 'life-lost', 'level-complete', 'game-over', 'context-lost', 'context-restored', 'entity-isolated', 'error',
+] as const satisfies readonly GhostlightEventType[];
+type MissingEvents = Exclude<GhostlightEventType, (typeof EVENT_TYPES)[number]>;
+const everyEventListed: MissingEvents extends never ? true : never = true;
+void everyEventListed;

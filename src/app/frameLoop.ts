@@ -10,9 +10,8 @@
 import { redraw, SIMULATION, runFrame } from '../ecs/pipeline';
 import type { GhostlightWorld } from '../ecs/world';
 import { GhostlightInputError } from '../core/errors';
+import { DEFAULT_FIXED_STEP } from './optionLimits';
 
-/** Seconds one step simulates, unless the loop is given another (as mount's fixedStep). */
-export const DEFAULT_FIXED_STEP = 1 / 60;
 
 /**
  * The most game time one animation frame catches up, in seconds: 6 steps of 1/60 s. A device

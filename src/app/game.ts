@@ -25,10 +25,9 @@ import { browserStorage, checkSettings, loadSettings, saveSettings, type Setting
 import { attachTouchControls, type TouchpadMode } from './touch';
 import { drawSteppedWorld, startFrameLoop } from './frameLoop';
 import { showErrorPanel } from './errorPanel';
+import { DEFAULT_FIXED_STEP } from './optionLimits';
 import { GhostlightInputError } from '../core/errors';
 
-/** Seconds per deterministic frame unless the options say otherwise (as in mount). */
-const DEFAULT_FIXED_STEP = 1 / 60;
 
 /** How long the level-complete banner stays before the next level starts. */
 export const LEVEL_BANNER_SECONDS = 2.5;

@@ -10,7 +10,9 @@ import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality,
 import { runFrame } from '../ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
 import { warnIsolated, type IsolationReport } from '../ecs/isolationReport';
+import { describeValue } from '../core/describe';
 import { GhostlightInputError } from '../core/errors';
+import { DEFAULT_FIXED_STEP, DEFAULT_PIXEL_RATIO_CAP, EXPECTED, isCanvasSide, isFixedStep, isPixelRatioCap, isSeed, MAX_SEED } from './optionLimits';
 import { createRenderer, destroyRenderer, useLitVariant, useSceneFeatures, type Renderer } from '../render/renderer';
 import { sceneFeatureSets } from '../ecs/systems/render';
 import type { SceneDescription } from '../scene/description';
@@ -95,20 +97,18 @@ function checkOptions(options: GhostlightOptions): void {
   const fail = (field: string, message: string): never => {
     throw new GhostlightInputError(`mountGhostlight options: ${field} ${message}`);
   };
-  if (options.seed !== undefined && !(Number.isInteger(options.seed) && options.seed >= 0 && options.seed <= 0xffffffff)) {
-    fail('seed', `is ${options.seed}; expected a whole number from 0 to 4294967295`);
-  }
-  if (options.fixedStep !== undefined && !(options.fixedStep > 0 && options.fixedStep <= 1)) {
-    fail('fixedStep', `is ${options.fixedStep}; expected seconds in (0, 1]`);
+  if (options.seed !== undefined && !isSeed(options.seed)) fail('seed', `is ${describeValue(options.seed)}; expected ${EXPECTED.seed}`);
+  if (options.fixedStep !== undefined && !isFixedStep(options.fixedStep)) {
+    fail('fixedStep', `is ${describeValue(options.fixedStep)}; expected ${EXPECTED.fixedStep}`);
   }
   if (options.size) {
     for (const side of ['width', 'height'] as const) {
       const value = options.size[side];
-      if (!(Number.isInteger(value) && value >= 1 && value <= 8192)) fail(`size.${side}`, `is ${value}; expected whole pixels from 1 to 8192`);
+      if (!isCanvasSide(value)) fail(`size.${side}`, `is ${describeValue(value)}; expected ${EXPECTED.canvasSide}`);
     }
   }
-  if (options.maxPixelRatio !== undefined && !(options.maxPixelRatio >= 0.25 && options.maxPixelRatio <= 8)) {
-    fail('maxPixelRatio', `is ${options.maxPixelRatio}; expected a number from 0.25 to 8`);
+  if (options.maxPixelRatio !== undefined && !isPixelRatioCap(options.maxPixelRatio)) {
+    fail('maxPixelRatio', `is ${describeValue(options.maxPixelRatio)}; expected ${EXPECTED.pixelRatioCap}`);
   }
   for (const flag of ['deterministic', 'antialias', 'keyboard'] as const) {
     if (options[flag] !== undefined && typeof options[flag] !== 'boolean') fail(flag, `is ${JSON.stringify(options[flag])}; expected true or false`);
@@ -136,12 +136,12 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   }
   checkOptions(options);
   const deterministic = options.deterministic ?? false;
-  const seed = options.seed ?? (deterministic ? 1 : Math.floor(Math.random() * 0xffffffff));
-  const fixedStep = options.fixedStep ?? 1 / 60;
+  const seed = options.seed ?? (deterministic ? 1 : Math.floor(Math.random() * MAX_SEED));
+  const fixedStep = options.fixedStep ?? DEFAULT_FIXED_STEP;
   let quality = checkRenderQuality('mountGhostlight options', options.quality ?? QUALITY_PRESETS.high);
   const sizing: CanvasSizing = {
     ...(options.size ? { fixed: options.size } : {}),
-    maxPixelRatio: options.maxPixelRatio ?? 2,
+    maxPixelRatio: options.maxPixelRatio ?? DEFAULT_PIXEL_RATIO_CAP,
     resolutionScale: quality.resolutionScale,
   };
 

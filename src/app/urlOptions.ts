@@ -12,6 +12,7 @@
 // A flag that does not parse is an error naming the flag and the expected form.
 
 import { GhostlightInputError } from '../core/errors';
+import { EXPECTED, isCanvasSide, isFixedStep, isSeed, MAX_FIXED_STEP } from './optionLimits';
 import { MAX_COORDINATE } from '../lighting/limits';
 import type { MazeOrigin } from '../maze/grid';
 import { isLevelPath } from './levelLoader';
@@ -49,20 +50,19 @@ export function optionsFromUrl(search: string): GhostlightOptions {
   }
   const seed = params.get('seed');
   if (seed !== null) {
-    if (!/^\d+$/.test(seed) || Number(seed) > 0xffffffff) throw flagError('seed', seed, 'a whole number from 0 to 4294967295');
+    if (!/^\d+$/.test(seed) || !isSeed(Number(seed))) throw flagError('seed', seed, EXPECTED.seed);
     options.seed = Number(seed);
   }
   const step = params.get('step');
   if (step !== null) {
     const value = Number(step);
-    if (step.trim() === '' || !(value > 0 && value <= 1)) throw flagError('step', step, 'seconds per frame in (0, 1], like 0.016666');
+    if (step.trim() === '' || !isFixedStep(value)) throw flagError('step', step, `seconds per frame in (0, ${MAX_FIXED_STEP}], like 0.016666`);
     options.fixedStep = value;
   }
   const size = params.get('size');
   if (size !== null) {
     const match = /^(\d{1,4})x(\d{1,4})$/.exec(size);
-    const valid = (side: string | undefined): boolean => Number(side) >= 1 && Number(side) <= 8192;
-    if (!match || !valid(match[1]) || !valid(match[2])) throw flagError('size', size, 'WIDTHxHEIGHT in pixels (1 to 8192 each), like 160x120');
+    if (!match || !isCanvasSide(Number(match[1])) || !isCanvasSide(Number(match[2]))) throw flagError('size', size, `${EXPECTED.canvasSize}, like 160x120`);
     options.size = { width: Number(match[1]), height: Number(match[2]) };
   }
   return options;

@@ -7,9 +7,8 @@
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import {
-  advanceClock, createFixedStepClock, DEFAULT_FIXED_STEP, drawSteppedWorld, MAX_CATCH_UP_SECONDS, startFrameLoop, type FixedStepClock, type FrameLoopCallbacks,
-} from '../../src/app/frameLoop';
+import { advanceClock, createFixedStepClock, drawSteppedWorld, MAX_CATCH_UP_SECONDS, startFrameLoop, type FixedStepClock, type FrameLoopCallbacks } from '../../src/app/frameLoop';
+import { DEFAULT_FIXED_STEP } from '../../src/app/optionLimits';
 import { runFrame } from '../../src/ecs/pipeline';
 import { MAZE_SIMULATION } from '../../src/maze/pipeline';
 import { columnAt, Direction, isOpen, rowAt, tileCentreX, tileCentreZ } from '../../src/maze/grid';

@@ -2,7 +2,8 @@
 // takes, and the exact message for each it refuses (the element fires these as `error` events).
 
 import { describe, expect, it } from 'vitest';
-import { GAME_ATTRIBUTES, GhostlightGameElement, defineGhostlightGame, parseGameAttributes } from '../../src/embed/element';
+import { GAME_ATTRIBUTES, parseGameAttributes } from '../../src/embed/options';
+import { GhostlightGameElement, defineGhostlightGame } from '../../src/embed/element';
 import { GhostlightInputError } from '../../src/core/errors';
 
 function refusal(attributes: Record<string, string | null>): string {

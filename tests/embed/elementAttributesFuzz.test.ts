@@ -8,7 +8,7 @@
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { GAME_ATTRIBUTES, LEVEL_ATTRIBUTE_FILE, parseGameAttributes, type GameAttributeName } from '../../src/embed/element';
+import { GAME_ATTRIBUTES, LEVEL_ATTRIBUTE_FILE, parseGameAttributes, type GameAttributeName } from '../../src/embed/options';
 import type { GhostlightMountOptions } from '../../src/embed/api';
 import { LevelError, parseLevel } from '../../src/maze/level';
 import { GhostlightInputError } from '../../src/core/errors';

@@ -6,7 +6,8 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { BUNDLED_LEVELS } from '../../src/maze/bundledLevels';
 import { BUNDLED_LEVEL_TEXTS } from '../../src/maze/bundledLevelTexts';
-import { checkMountOptions, mount, resolveLevels } from '../../src/embed/mount';
+import { checkMountOptions, resolveLevels } from '../../src/embed/options';
+import { mount } from '../../src/embed/mount';
 import { GhostlightInputError } from '../../src/core/errors';
 
 describe('BUNDLED_LEVEL_TEXTS', () => {

@@ -9,7 +9,7 @@
 import fc from 'fast-check';
 import { afterEach, describe, expect, it } from 'vitest';
 import { QUALITY_NAMES } from '../../src/settings/quality';
-import { MAX_LEVEL_URL_LENGTH, checkMountOptions, resolveLevels } from '../../src/embed/mount';
+import { MAX_LEVEL_URL_LENGTH, checkMountOptions, resolveLevels } from '../../src/embed/options';
 import type { GhostlightMountOptions } from '../../src/embed/api';
 import { GhostlightInputError } from '../../src/core/errors';
 
