@@ -5,6 +5,7 @@
 
 import { expect, test, type Page } from '@playwright/test';
 import { DEFAULT_SETTINGS, SETTINGS_STORAGE_KEY } from '../src/settings/playerSettings';
+import type { QualityName } from '../src/settings/quality';
 
 function warnings(page: Page): string[] {
   const seen: string[] = [];
@@ -18,6 +19,16 @@ async function openPage(page: Page): Promise<void> {
   await page.goto('/?deterministic&size=96x64&play');
   await page.waitForFunction(() => document.body.dataset.ghostlight !== undefined);
   expect(await page.evaluate(() => document.body.dataset.ghostlight)).toBe('ready');
+}
+
+/** A quality picked as the player picks it, in the pause menu's settings: what the game keeps in storage. */
+async function chooseQuality(page: Page, quality: QualityName): Promise<void> {
+  await page.evaluate(() => window.ghostlightGame!.press('Escape'));
+  await page.locator('.ghostlight-menu button[data-action="settings"]').click();
+  await page.locator('.ghostlight-menu select[data-setting="quality"]').selectOption(quality);
+  // Back to play, as the player would go.
+  await page.locator('.ghostlight-menu button[data-action="back"]').click();
+  await page.locator('.ghostlight-menu button[data-action="resume"]').click();
 }
 
 /** The game plays: a few frames run and the world's clock moves. */
@@ -45,7 +56,7 @@ for (const [what, stored, warning] of [
     expect(seen.filter((text) => text.startsWith('Settings:'))).toEqual([expect.stringContaining(warning)]);
     await expectPlays(page);
 
-    await page.evaluate(() => window.ghostlightGame!.setQuality('medium'));
+    await chooseQuality(page, 'medium');
     seen.length = 0;
     await page.reload();
     await page.waitForFunction(() => document.body.dataset.ghostlight === 'ready');
@@ -69,7 +80,7 @@ test('a browser that blocks storage still plays, with one warning that settings 
   await openPage(page);
   await expectPlays(page);
   // A change of settings still applies; it only cannot be kept.
-  await page.evaluate(() => window.ghostlightGame!.setQuality('low'));
+  await chooseQuality(page, 'low');
   expect(await page.evaluate(() => window.ghostlightGame!.settings.quality)).toBe('low');
   expect(seen.filter((text) => text.startsWith('Settings:'))).toEqual([expect.stringContaining('no storage available')]);
   expect(uncaught).toEqual([]);
@@ -83,8 +94,48 @@ test('a storage that refuses writes (quota) warns, and the game goes on with the
     };
   });
   await openPage(page);
-  await page.evaluate(() => window.ghostlightGame!.setQuality('low'));
+  await chooseQuality(page, 'low');
   expect(await page.evaluate(() => window.ghostlightGame!.settings.quality)).toBe('low');
   expect(seen.filter((text) => text.startsWith('Settings:'))).toEqual([expect.stringContaining('could not write')]);
   await expectPlays(page);
+});
+
+test('a page\'s quality (mount option, attribute, setQuality) is that game\'s alone: the player\'s saved one stays', async ({ page }) => {
+  await page.goto('/e2e/pages/embed.html');
+  await page.waitForFunction(() => document.body.dataset.embed === 'loaded');
+  const stored = { volume: 0.4, muted: false, quality: 'high' };
+  await page.evaluate(([key, value]) => localStorage.setItem(key, value), [SETTINGS_STORAGE_KEY, JSON.stringify(stored)] as const);
+  const savedAfter = async (): Promise<unknown> => page.evaluate((key) => JSON.parse(localStorage.getItem(key) ?? 'null'), SETTINGS_STORAGE_KEY);
+
+  // The element: its quality attribute at mount and changed live.
+  await page.evaluate(async () => {
+    window.GhostlightEmbed!.defineGhostlightGame();
+    const element = document.createElement('ghostlight-game');
+    element.setAttribute('quality', 'low');
+    element.setAttribute('deterministic', '');
+    element.setAttribute('size', '64x48');
+    document.getElementById('one')!.append(element);
+    await element.ready;
+    element.setAttribute('quality', 'medium');
+    await element.ready;
+  });
+  expect(await savedAfter()).toEqual(stored);
+
+  // mount() with the option, then setQuality; then the player changes the volume in the menu: the
+  // volume is kept, the saved quality is still the player's.
+  await page.evaluate(async () => {
+    const game = window.GhostlightEmbed!.mount(document.getElementById('two')!, { quality: 'low', deterministic: true, skipTitle: true, size: { width: 64, height: 48 } });
+    await game.ready;
+    game.setQuality('medium');
+    game.press('Escape');
+  });
+  const menu = page.locator('#two .ghostlight-menu');
+  await menu.locator('button[data-action="settings"]').click();
+  await expect(menu.locator('select[data-setting="quality"]')).toHaveValue('medium');
+  await menu.locator('input[data-setting="volume"]').fill('70');
+  expect(await savedAfter()).toEqual({ ...stored, volume: 0.7 });
+
+  // A quality the player picks is theirs, and kept.
+  await menu.locator('select[data-setting="quality"]').selectOption('low');
+  expect(await savedAfter()).toEqual({ ...stored, volume: 0.7, quality: 'low' });
 });

@@ -82,8 +82,10 @@ export interface GameHandle {
   pause(): void;
   resume(): void;
   restart(): void;
+  /** This game's quality preset from now on; the player's saved setting stays as it is. */
   setQuality(quality: QualityName): void;
   setMuted(muted: boolean): void;
+  /** The settings in force: the player's, with the page's quality where it set one. */
   readonly settings: Settings;
   /** Scripted input between frames, by KeyboardEvent.code (the test API; works with controls off). */
   press(code: string): void;
@@ -113,8 +115,12 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   const deterministic = options.deterministic ?? false;
   const startLevel = options.startLevel ?? 0;
   const storage = options.storage === undefined ? browserStorage() : options.storage;
-  const saved = loadSettings(storage, (message) => console.warn(message));
-  let settings: Settings = options.quality ? { ...saved, quality: options.quality } : saved;
+  // The player's settings, as kept in storage; a page's quality (the option, setQuality) is this
+  // game's alone and is never written there, until the player picks one in the menu.
+  let playerSettings = loadSettings(storage, (message) => console.warn(message));
+  let pageQuality: QualityName | null = options.quality ?? null;
+  const effectiveSettings = (): Settings => (pageQuality ? { ...playerSettings, quality: pageQuality } : playerSettings);
+  let settings: Settings = effectiveSettings();
   const controls = options.controls ?? true;
   let muted = options.muted ?? deterministic;
   const ui = createGameUi(container, uiActions(), settings);
@@ -193,7 +199,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
       restart: () => handle.restart(),
       openSettings: (returnTo: 'title' | 'paused') => show({ kind: 'settings', returnTo }),
       closeSettings: () => show(screen?.kind === 'settings' && screen.returnTo === 'title' ? titleScreen() : { kind: 'paused' }),
-      changeSettings: (next: Settings) => applySettings(next),
+      changeSettings: (next: Settings) => changedByPlayer(next),
     };
   }
 
@@ -216,9 +222,17 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     return { kind: 'title', levelCount: levels.length };
   }
 
+  /** A change in the settings menu: the player's, kept in storage. */
+  function changedByPlayer(next: Settings): void {
+    // A quality the player picks replaces the page's from now on; any other change keeps it.
+    if (next.quality !== settings.quality) pageQuality = null;
+    playerSettings = pageQuality ? { ...next, quality: playerSettings.quality } : next;
+    saveSettings(storage, playerSettings, (message) => console.warn(message));
+    applySettings(effectiveSettings());
+  }
+
   function applySettings(next: Settings): void {
     settings = next;
-    saveSettings(storage, settings, (message) => console.warn(message));
     sounds.setVolume(settings.volume);
     sounds.setMuted(settings.muted || muted);
     instance.setQuality(QUALITY_PRESETS[settings.quality]);
@@ -401,7 +415,8 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
       return captureFrame(instance.world);
     },
     setQuality(name) {
-      applySettings(checkSettings('setQuality', { ...settings, quality: name }));
+      pageQuality = checkSettings('setQuality', { ...settings, quality: name }).quality;
+      applySettings(effectiveSettings());
     },
     setMuted(value) {
       if (typeof value !== 'boolean') throw new GhostlightInputError(`setMuted: muted is ${JSON.stringify(value)}; expected true or false`);

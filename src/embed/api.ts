@@ -65,6 +65,7 @@ export interface GhostlightGame {
   pause(): void;
   resume(): void;
   restart(): void;
+  /** This game's quality preset from now on; the player's saved setting stays as it is. */
   setQuality(quality: QualityName): void;
   setMuted(muted: boolean): void;
   /**
