@@ -5,6 +5,7 @@
 import { attachKeyboard } from './keyboard';
 import { applyCanvasSize, watchContainerSize, type CanvasSizing } from './canvasSize';
 import { showErrorPanel, showNotice } from './errorPanel';
+import { claimContainer } from '../ui/containerClaim';
 import { startFrameLoop, worldLoopCallbacks } from './frameLoop';
 import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from '../settings/quality';
 import { runFrame } from '../ecs/pipeline';
@@ -146,8 +147,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   };
 
   // The error panel covers the container, which needs a positioned box for that; put back on destroy.
-  const originalPosition = container.style.position;
-  if (getComputedStyle(container).position === 'static') container.style.position = 'relative';
+  const releaseContainer = claimContainer(container);
   const canvas = document.createElement('canvas');
   canvas.className = 'ghostlight-canvas';
   canvas.tabIndex = 0;
@@ -172,6 +172,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     renderer = newRenderer();
   } catch (error) {
     canvas.remove();
+    releaseContainer();
     return fail(error);
   }
   /** Between webglcontextlost and webglcontextrestored: no GL call can do anything, so the world is drawn by none. */
@@ -204,6 +205,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   } catch (error) {
     destroyRenderer(renderer);
     canvas.remove();
+    releaseContainer();
     return fail(error);
   }
 
@@ -334,7 +336,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       renderer.gl.getExtension('WEBGL_lose_context')?.loseContext();
       canvas.remove();
       clearErrorPanel();
-      container.style.position = originalPosition;
+      releaseContainer();
     },
   };
   return instance;

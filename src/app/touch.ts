@@ -3,6 +3,7 @@
 
 import { pressAction, releaseAction, type Input } from '../ecs/input';
 import { GhostlightInputError } from '../core/errors';
+import { claimContainer } from '../ui/containerClaim';
 
 export type Direction = 'forward' | 'back' | 'left' | 'right';
 
@@ -155,11 +156,9 @@ export function attachTouchControls(
     );
   }
   const previousTouchAction = container.style.touchAction;
-  const previousPosition = container.style.position;
   container.style.touchAction = 'none';
   // The d-pad is absolutely positioned against the container.
-  const needsPositioning = typeof getComputedStyle === 'function' && getComputedStyle(container).position === 'static';
-  if (needsPositioning) container.style.position = 'relative';
+  const releaseContainer = claimContainer(container);
 
   const anchors = new Map<number, { x: number; y: number }>();
   const onPointerDown = (event: PointerEvent): void => {
@@ -227,6 +226,6 @@ export function attachTouchControls(
       touchpad = null;
     }
     container.style.touchAction = previousTouchAction;
-    if (needsPositioning) container.style.position = previousPosition;
+    releaseContainer();
   };
 }

@@ -11,6 +11,7 @@ import { GhostlightInputError } from '../core/errors';
 import type { GhostlightEventMap, GhostlightEventType, GhostlightGame, GhostlightMountOptions } from './api';
 import { checkMountOptions, resolveLevels } from './options';
 import { EVENT_TYPES } from '../app/events';
+import { claimContainer } from '../ui/containerClaim';
 
 
 type Listener = (detail: never) => void;
@@ -53,20 +54,12 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
   const listeners = new Map<GhostlightEventType, Set<Listener>>();
   let game: GameHandle | null = null;
   let destroyed = false;
-  // The game positions a static container while it runs (its canvas, HUD and panels cover it),
-  // and its parts put the position back as they stop, but not quite as found: the renderer's
-  // mount, stopped after the UI, puts back the UI's "relative", and an emptied style leaves
-  // style="" on a container that had no style attribute. Both are undone here, so that a
-  // container is left exactly as it was found (a position the page set meanwhile is left alone).
+  // The game positions a static container while it runs (its canvas, HUD and panels cover it).
+  // This handle claims it too, from now until destroy() or a failure, so that the container is
+  // put back exactly as it is found here (ui/containerClaim.ts) once every part has let it go.
   // (No HTMLElement at all outside a browser: mount() still returns, and `ready` says why.)
   const isElement = typeof HTMLElement !== 'undefined' && container instanceof HTMLElement;
-  const hadStyleAttribute = isElement && container.hasAttribute('style');
-  const positionBefore = isElement ? container.style.position : '';
-  const restoreContainerStyle = (): void => {
-    if (!isElement) return;
-    if (container.style.position === 'relative' && positionBefore !== 'relative') container.style.position = positionBefore;
-    if (!hadStyleAttribute && container.getAttribute('style') === '') container.removeAttribute('style');
-  };
+  const restoreContainerStyle = isElement ? claimContainer(container) : () => {};
 
   function emit<K extends GhostlightEventType>(type: K, detail: GhostlightEventMap[K]): void {
     for (const listener of [...(listeners.get(type) ?? [])]) {

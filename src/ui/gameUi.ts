@@ -17,6 +17,7 @@ import { GhostlightInputError } from '../core/errors';
 import { createHud, type HudValues } from './hud';
 import { createMenu, type GameUiActions, type Menu, type MenuScreen } from './menus';
 import { injectStyles } from './styles';
+import { claimContainer } from './containerClaim';
 
 export type { HudValues } from './hud';
 export type { GameUiActions, MenuScreen } from './menus';
@@ -62,9 +63,7 @@ export function createGameUi(container: HTMLElement, actions: GameUiActions, set
   let currentSettings = checkSettings('createGameUi', settings);
 
   // The overlay covers the container, which needs a positioned box for that; put back on destroy.
-  const setPosition = getComputedStyle(container).position === 'static';
-  const originalPosition = container.style.position;
-  if (setPosition) container.style.position = 'relative';
+  const releaseContainer = claimContainer(container);
   const releaseStyles = injectStyles(container);
 
   const root = document.createElement('div');
@@ -146,7 +145,7 @@ export function createGameUi(container: HTMLElement, actions: GameUiActions, set
       menu = null;
       root.remove();
       releaseStyles();
-      if (setPosition && container.style.position === 'relative') container.style.position = originalPosition;
+      releaseContainer();
     },
   };
   return ui;
