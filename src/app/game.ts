@@ -23,9 +23,8 @@ import { mountGhostlight, type GhostlightInstance, type GhostlightOptions } from
 import { QUALITY_PRESETS, type QualityName } from '../settings/quality';
 import { browserStorage, checkSettings, loadSettings, saveSettings, type Settings } from '../settings/playerSettings';
 import { attachTouchControls, type TouchpadMode } from './touch';
-import { drawSteppedWorld, startFrameLoop } from './frameLoop';
+import { drawSteppedWorld } from './frameLoop';
 import { showErrorPanel } from './errorPanel';
-import { DEFAULT_FIXED_STEP } from './optionLimits';
 import { GhostlightInputError } from '../core/errors';
 
 
@@ -150,6 +149,8 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
       quality: QUALITY_PRESETS[settings.quality],
       scene: mazeScene(first, firstGrid),
       setupWorld: (world, names) => attachMaze(world, names, first, progress0, firstGrid),
+      // The game's frame, run by the instance's one loop (and its step() in deterministic mode).
+      frame: { step: simulate, draw },
     });
   } catch (error) {
     ui.destroy();
@@ -163,7 +164,6 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   /** Seconds the level-complete banner has been up. */
   let bannerTime = 0;
   let drawnSize = '';
-  let stopLoop: (() => void) | null = null;
 
   const maze = () => mazeOf(instance.world)!;
   const show = (next: MenuScreen | null): void => {
@@ -324,11 +324,6 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     hud.pelletsLeft = current.pelletsLeft;
     ui.setHud(hud);
   }
-  /** A deterministic frame: one step, drawn. */
-  function frame(delta: number): void {
-    simulate(delta);
-    draw();
-  }
 
   const onKeyDown = (event: Event): void => {
     const key = event as KeyboardEvent;
@@ -348,12 +343,6 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   container.addEventListener('pointerdown', onPointerDown);
   document.addEventListener('visibilitychange', onVisibility);
 
-  const onFrameError = (error: unknown): void => {
-    stopLoop = null;
-    console.error(error);
-    showErrorPanel(container, error);
-    options.onError?.(asError(error));
-  };
 
   function scriptedAction(code: string, where: string): Action | null {
     const action = KEY_BINDINGS[code];
@@ -379,7 +368,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     step(frames = 1) {
       if (!deterministic) throw new Error('step: only in deterministic mode; the real-time loop runs the game otherwise');
       if (!(Number.isInteger(frames) && frames >= 0)) throw new GhostlightInputError(`step: frames is ${frames}; expected a whole number >= 0`);
-      for (let i = 0; i < frames; i++) frame(options.fixedStep ?? DEFAULT_FIXED_STEP);
+      instance.step(frames);
     },
     state() {
       return {
@@ -447,7 +436,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
     destroy() {
       if (destroyed) return;
       destroyed = true;
-      stopLoop?.();
+      instance.stop();
       if (controls) keyTarget.removeEventListener('keydown', onKeyDown);
       container.removeEventListener('pointerdown', onPointerDown);
       document.removeEventListener('visibilitychange', onVisibility);
@@ -459,6 +448,6 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   };
 
   show(options.skipTitle ? null : titleScreen());
-  if (!deterministic) stopLoop = startFrameLoop({ step: simulate, draw }, onFrameError, { step: options.fixedStep ?? DEFAULT_FIXED_STEP });
+  if (!deterministic) instance.start();
   return handle;
 }

@@ -6,7 +6,7 @@ import { attachKeyboard } from './keyboard';
 import { applyCanvasSize, watchContainerSize, type CanvasSizing } from './canvasSize';
 import { showErrorPanel, showNotice } from './errorPanel';
 import { claimContainer } from '../ui/containerClaim';
-import { startFrameLoop, worldLoopCallbacks } from './frameLoop';
+import { startFrameLoop, worldLoopCallbacks, type FrameLoopCallbacks } from './frameLoop';
 import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from '../settings/quality';
 import { runFrame } from '../ecs/pipeline';
 import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
@@ -46,6 +46,12 @@ export interface GhostlightOptions {
   keyboard?: boolean;
   /** Runs on each new world after its scene is spawned (game state, extra components); may refuse by throwing. */
   setupWorld?: WorldSetup;
+  /**
+   * What one frame does, in step() and in the real-time loop: its fixed steps, then its draw. By
+   * default the world's own (the engine's pipeline); a game passes its screens, HUD and sound.
+   * With its own frame, step() runs while the context is lost too: the frame decides what then.
+   */
+  frame?: FrameLoopCallbacks;
   /** Called when a frame fails in play mode (the loop stops and the panel says why). */
   onError?: (error: unknown) => void;
   /**
@@ -116,6 +122,9 @@ function checkOptions(options: GhostlightOptions): void {
   }
   for (const hook of ['onError', 'setupWorld', 'onContextLost', 'onContextRestored', 'onIsolated'] as const) {
     if (options[hook] !== undefined && typeof options[hook] !== 'function') fail(hook, 'is not a function');
+  }
+  if (options.frame !== undefined && !(typeof options.frame?.step === 'function' && typeof options.frame.draw === 'function')) {
+    fail('frame', 'is not { step(seconds), draw() }');
   }
   if (options.quality !== undefined) checkRenderQuality('mountGhostlight options', options.quality);
   const target = options.keyboardTarget;
@@ -275,11 +284,19 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     deterministic,
     step(frames = 1) {
       refuseIfDestroyed('step');
-      if (contextLost) throw new Error('step: the WebGL context is lost; frames go on once the browser restores it (webglcontextrestored)');
+      const frame = options.frame;
+      if (contextLost && !frame) throw new Error('step: the WebGL context is lost; frames go on once the browser restores it (webglcontextrestored)');
       if (!(Number.isInteger(frames) && frames >= 0)) {
         throw new GhostlightInputError(`step: frames is ${frames}; expected a whole number >= 0`);
       }
-      for (let i = 0; i < frames; i++) runFrame(world, fixedStep);
+      for (let i = 0; i < frames; i++) {
+        if (frame) {
+          frame.step(fixedStep);
+          frame.draw();
+        } else {
+          runFrame(world, fixedStep);
+        }
+      }
     },
     start() {
       refuseIfDestroyed('start');
@@ -289,7 +306,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
         resumeLoopOnRestore = true;
         return;
       }
-      if (!stopLoop) stopLoop = startFrameLoop(worldLoopCallbacks(() => world), onFrameError, { step: fixedStep });
+      if (!stopLoop) stopLoop = startFrameLoop(options.frame ?? worldLoopCallbacks(() => world), onFrameError, { step: fixedStep });
     },
     stop() {
       stopLoop?.();
