@@ -75,12 +75,13 @@ test('an embedder hears of an isolated entity once, as an entity-isolated event,
   const result = await page.evaluate(async () => {
     const level = ['player-speed: 8', 'ghost-speed: 1', '---', '###########', '#...P    G#', '###########'].join('\n');
     const events: { type: string; detail: unknown }[] = [];
-    const game = await window.GhostlightGameLayer!.mountGame(document.getElementById('one')!, {
+    const game = window.GhostlightGameLayer!.startGame(document.getElementById('one')!, () => ({
       deterministic: true, skipTitle: true, size: { width: 96, height: 64 }, storage: null,
       levels: [{ file: 'inline level', text: level }],
-      onEvent: (type, detail) => events.push({ type, detail }),
-    });
-    game.step(2);
+    }));
+    game.on('entity-isolated', (detail) => events.push({ type: 'entity-isolated', detail }));
+    await game.ready;
+    game.step(1);
     const world = game.instance.world;
     const pellet = world.queries.litDrawables().find((eid) => world.components.Name[eid]?.startsWith('pickup-'))!;
     world.components.Transformation.position[pellet]![1] = Number.NaN;

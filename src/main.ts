@@ -4,7 +4,7 @@
 // the console). Two names, so that nobody steps the game's world past its screens by mistake. In
 // deterministic mode the test instruments (src/testing/) are loaded too, as window.ghostlightInstruments.
 
-import { mountGame, type GameHandle } from './app/game';
+import { startGame, type GameHandle } from './app/handle';
 import { mountGhostlight, type GhostlightInstance } from './app/mount';
 import { optionsFromUrl, pageFlagsFromUrl } from './app/urlOptions';
 import { showErrorPanel } from './app/errorPanel';
@@ -46,12 +46,12 @@ async function main(app: HTMLElement): Promise<void> {
     return;
   }
   const { seed, deterministic, fixedStep, size } = options;
-  const game = await mountGame(app, { seed, deterministic, fixedStep, size, keyboardTarget: window, levels: flags.levels, startLevel: flags.startLevel, skipTitle: flags.skipTitle, mazeOrigin: flags.mazeOrigin, ...(flags.sound ? { muted: false } : {}), baseUrl: new URL(import.meta.env.BASE_URL, location.href).href });
+  const game = startGame(app, () => ({ seed, deterministic, fixedStep, size, keyboardTarget: window, levels: flags.levels, startLevel: flags.startLevel, skipTitle: flags.skipTitle, mazeOrigin: flags.mazeOrigin, ...(flags.sound ? { muted: false } : {}), baseUrl: new URL(import.meta.env.BASE_URL, location.href).href }));
+  // The game draws its first frame when ready, so the page is never blank; deterministic tests
+  // step the rest themselves. (Focus stays where the title screen put it: on its Start button.)
+  await game.ready;
   window.ghostlightGame = game;
   if (game.deterministic) await exposeInstruments(() => game.instance.world);
-  // Deterministic tests step frames themselves; draw the first one so the page is never blank.
-  // (Focus stays where the title screen put it: on its Start button.)
-  if (game.deterministic) game.step(1);
 }
 
 main(container).then(

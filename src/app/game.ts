@@ -70,7 +70,8 @@ export interface GameReadout extends MazeReadout {
   soundsPlayed: number;
 }
 
-export interface GameHandle {
+/** The game as built, behind the one handle (handle.ts), which forwards to it once it is ready. */
+export interface GameSession {
   readonly instance: GhostlightInstance;
   readonly levels: readonly Level[];
   readonly deterministic: boolean;
@@ -110,7 +111,7 @@ const EVENT_SOUNDS: Partial<Record<GameEventKind, SoundName>> = {
   levelComplete: 'levelComplete',
 };
 
-export async function mountGame(container: HTMLElement, options: GameOptions): Promise<GameHandle> {
+export async function buildGame(container: HTMLElement, options: GameOptions): Promise<GameSession> {
   const deterministic = options.deterministic ?? false;
   const startLevel = options.startLevel ?? 0;
   const storage = options.storage === undefined ? browserStorage() : options.storage;
@@ -129,11 +130,11 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   let instance: GhostlightInstance;
   let origin: MazeOrigin;
   try {
-    origin = checkMazeOrigin('mountGame: mazeOrigin', options.mazeOrigin);
+    origin = checkMazeOrigin('startGame: mazeOrigin', options.mazeOrigin);
     levels = await loadLevels(options.levels, options.baseUrl ?? location.href);
-    if (levels.length === 0) throw new GhostlightInputError('mountGame: no levels to play; expected at least one level file');
+    if (levels.length === 0) throw new GhostlightInputError('startGame: no levels to play; expected at least one level file');
     if (!(Number.isInteger(startLevel) && startLevel >= 0 && startLevel < levels.length)) {
-      throw new GhostlightInputError(`mountGame: startLevel is ${startLevel}; expected a whole number from 0 to ${levels.length - 1}`);
+      throw new GhostlightInputError(`startGame: startLevel is ${startLevel}; expected a whole number from 0 to ${levels.length - 1}`);
     }
     const first = levels[startLevel]!;
     const firstGrid = createMazeGrid(first, origin);
@@ -356,7 +357,7 @@ export async function mountGame(container: HTMLElement, options: GameOptions): P
   }
 
   let destroyed = false;
-  const handle: GameHandle = {
+  const handle: GameSession = {
     get instance() {
       return instance;
     },
