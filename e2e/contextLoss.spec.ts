@@ -55,8 +55,9 @@ async function playStretch(game: GamePage, turn: number): Promise<void> {
 test(`${LOSSES} lost and restored contexts in one game lose nothing`, async ({ browser }) => {
   // The longest test of the suite: its timeout leaves room for a machine shared with another suite.
   test.setTimeout(600_000);
-  const lossy = await openGame(await browser.newPage(), { play: true });
-  const steady = await openGame(await browser.newPage(), { play: true });
+  // A small canvas: every frame is still compared byte for byte, at a fraction of the drawing.
+  const lossy = await openGame(await browser.newPage(), { play: true, width: 160, height: 120 });
+  const steady = await openGame(await browser.newPage(), { play: true, width: 160, height: 120 });
   await watchContext(lossy.page);
   for (const game of [lossy, steady]) await openingRoute(game);
   const openingScore = (await lossy.state()).score;
