@@ -1,8 +1,7 @@
-// The embedding API's types: what a page that embeds Ghostlight passes in and gets back. The
-// implementation is mount.ts; the custom element (element.ts) is a thin layer over it.
+// The embedding API's types: what a page that embeds Ghostlight passes in (the options; their
+// checks are options.ts) and gets back (the game's handle and events, defined with the game in
+// app/). mount.ts checks the options; the custom element (element.ts) is a thin layer over it.
 
-import type { GhostlightEventMap, GhostlightEventType } from '../app/events';
-import type { GameReadout } from '../app/game';
 import type { QualityName } from '../settings/quality';
 
 export type { GhostlightEventMap, GhostlightEventType } from '../app/events';

@@ -129,10 +129,11 @@ export class GhostlightGameElement extends ElementBase {
   attributeChangedCallback(name: string, oldValue: string | null, newValue: string | null): void {
     if (oldValue === newValue) return;
     const game = this.#game;
-    const live = ATTRIBUTE_SPECS.find((option) => option.attribute === name)?.live as ((game: GhostlightGame, value: unknown) => void) | undefined;
+    const option = ATTRIBUTE_SPECS.find((candidate) => candidate.attribute === name);
+    const live = option?.live as ((game: GhostlightGame, value: unknown) => void) | undefined;
     if (game && this.#ready && !this.#stale && newValue !== null && live) {
       try {
-        live(game, ATTRIBUTE_SPECS.find((option) => option.attribute === name)!.parse(newValue));
+        live(game, option!.parse(newValue));
       } catch (error) {
         this.#fail(error);
       }

@@ -1,6 +1,6 @@
 // The library's public entry (dist/lib/ghostlight.js and its declarations). Only what an embedding
 // page needs is exported here, so that the engine's internals can change without breaking embedders.
-// src/index.ts remains the wider entry for building on the engine itself.
+
 export { mount } from './mount';
 export { defineGhostlightGame, GhostlightGameElement } from './element';
 export type * from './api';
