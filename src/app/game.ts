@@ -1,7 +1,7 @@
 // The game on a page: the levels in order, the title, pause, level-complete, game-over and win
 // screens, the HUD, the settings (kept in localStorage), sound, and every input device. The maze
-// itself plays inside the world (game/ and the Maze systems); this file decides which screen is
-// up, when the world runs, and what the page shows and plays about it.
+// itself plays inside the world (maze/); this file decides which screen is up, when the world
+// runs, and what the page shows and plays about it. Its handle is handle.ts.
 
 import { redraw, runFrame } from '../ecs/pipeline';
 import { MAZE_SIMULATION } from '../maze/pipeline';
