@@ -1,6 +1,7 @@
 // How an error message shows a value the caller passed: the one describer every check uses. It
-// never throws, never calls the value's own code (no toString, valueOf, toJSON or getter), and
-// never grows with the value, so a hostile or huge input still gets a short, exact message.
+// never throws, calls none of the value's methods (no toString, valueOf, toJSON or getter; only a
+// Proxy's traps can run, and what they throw is caught), and never grows with the value, so a
+// hostile or huge input still gets a short, exact message.
 
 /**
  * Most characters of a string's own text a message quotes: a 60,000-character line is named by

@@ -32,6 +32,8 @@ export interface OptionSpec<K extends OptionName = OptionName> {
   readonly format: (value: never) => string | null;
   /** What the property reads with the attribute absent or refused. */
   readonly unset: PropertyValue<K>;
+  /** The property reads the attribute's own text, judged or not (the level: mount tells its kinds apart). */
+  readonly readsText?: boolean;
   /** How a running game takes a new value without a new mount; absent: a change mounts anew. */
   readonly live?: (game: GhostlightGame, value: Options[K]) => void;
 }
@@ -180,6 +182,7 @@ export const OPTION_SPECS = [
     parse: parseLevelAttribute,
     format: (value: string | null) => value,
     unset: null,
+    readsText: true,
   }),
   spec({
     name: 'seed',
@@ -376,9 +379,8 @@ export function parseGameAttributes(attributes: Readonly<Record<string, string |
 
 /** One attribute's value as its property reads it: the unset value when it is absent or refused. */
 export function readProperty(element: Element, option: OptionSpec): unknown {
-  // The level property is the attribute's own text, judged or not: mount tells its kinds apart.
-  if (option.name === 'level') return element.getAttribute('level');
   const text = element.getAttribute(option.attribute!);
+  if (option.readsText) return text;
   if (text === null) return option.unset;
   try {
     return option.parse(text) ?? option.unset;
