@@ -4,13 +4,15 @@
 import { expect, test } from '@playwright/test';
 import { openGhostlight } from './support/ghostlightPage';
 import { FRAME_BLOCK_OFFSETS } from '../src/render/frameBlock';
+import { litVariant, litVariantIndex } from '../src/render/litVariant';
 
 test("the lit program exposes the seed's nine uniforms with their types", async ({ page }) => {
   const ghostlight = await openGhostlight(page);
-  const { renderer, uniforms } = await page.evaluate(() => {
+  await page.evaluate(() => window.ghostlight!.setQuality({ ...window.ghostlight!.quality, lighting: 'split' }));
+  const { renderer, uniforms } = await page.evaluate((seedIndex) => {
     const world = window.ghostlight!.world;
     const gl = world.renderer!.gl;
-    const program = world.renderer!.programs.lit.program;
+    const program = world.renderer!.litPrograms[seedIndex]!.program;
     const debug = gl.getExtension('WEBGL_debug_renderer_info');
     const names: Record<number, string> = { [gl.FLOAT_VEC3]: 'vec3', [gl.UNSIGNED_INT]: 'uint', [gl.FLOAT_MAT4]: 'mat4', [gl.FLOAT_MAT3]: 'mat3' };
     const active: Record<string, string> = {};
@@ -20,7 +22,7 @@ test("the lit program exposes the seed's nine uniforms with their types", async 
       active[info.name.replace('[0]', '')] = info.size > 1 ? `${type}[${info.size}]` : type;
     }
     return { renderer: debug ? String(gl.getParameter(debug.UNMASKED_RENDERER_WEBGL)) : 'unknown', uniforms: active };
-  });
+  }, litVariantIndex(litVariant('split', 'highp')));
   console.log(`WebGL2 renderer: ${renderer}`);
   expect(renderer).toContain('SwiftShader');
   expect(uniforms).toMatchObject({
@@ -39,7 +41,8 @@ test("the lit program exposes the seed's nine uniforms with their types", async 
 
 test("the starting quality's variant is built at start-up, one instanced program per light count, each reading all its inputs", async ({ page }) => {
   const ghostlight = await openGhostlight(page);
-  const { variants, frameOffsets, frameSize } = await page.evaluate(() => {
+  const fullPrograms = Array.from({ length: 9 }, (_, slots) => litVariantIndex(litVariant('fragment', 'highp', slots)));
+  const { variants, frameOffsets, frameSize } = await page.evaluate((variantIndices) => {
     const renderer = window.ghostlight!.world.renderer!;
     const gl = renderer.gl;
     const types: Record<number, string> = {
@@ -64,14 +67,12 @@ test("the starting quality's variant is built at start-up, one instanced program
       }
       return found;
     };
-    const programs = renderer.programs as unknown as Record<string, { program: WebGLProgram } | undefined>;
-    const variants: (Record<string, string> | null)[] = [];
-    for (let slots = 0; slots <= 8; slots++) {
-      const built = programs[`litPerFragment.${slots}`];
-      variants.push(built ? inputs(built.program) : null);
-    }
+    const variants = variantIndices.map((index) => {
+      const built = renderer.litPrograms[index];
+      return built ? inputs(built.program) : null;
+    });
     // The Frame block's layout as the driver laid it out, against the offsets the renderer writes at.
-    const program = programs['litPerFragment.8']!.program;
+    const program = renderer.litPrograms[variantIndices[8]!]!.program;
     const names = ['view_projection', 'camera_position', 'global_ambient'];
     const indices = gl.getUniformIndices(program, names)!;
     const offsets = gl.getActiveUniforms(program, indices, gl.UNIFORM_OFFSET) as number[];
@@ -81,7 +82,7 @@ test("the starting quality's variant is built at start-up, one instanced program
       frameOffsets: Object.fromEntries(names.map((name, i) => [name, offsets[i]])),
       frameSize: gl.getActiveUniformBlockParameter(program, frameIndex, gl.UNIFORM_BLOCK_DATA_SIZE) as number,
     };
-  });
+  }, fullPrograms);
   expect(frameOffsets).toEqual(FRAME_BLOCK_OFFSETS);
   expect(frameSize).toBeLessThanOrEqual(96);
   variants.forEach((active, slots) => {

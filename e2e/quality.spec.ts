@@ -19,6 +19,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { dot, safeLength, shade, subtract, toDisplayByte, type Vec3 } from '../src/lighting/model';
 import { MAX_LIGHT_COUNT } from '../src/lighting/limits';
+import { litVariant, litVariantIndex } from '../src/render/litVariant';
 import { PROBE_KIND } from '../src/testing/probeLabels';
 import { checkRenderQuality, QUALITY_NAMES, QUALITY_PRESETS, type RenderQualityOptions } from '../src/settings/quality';
 import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../src/testing/instruments';
@@ -107,10 +108,12 @@ test.describe('every preset on the room', () => {
       lightBudget: MAX_LIGHT_COUNT,
       canvas: { width: WIDTH, height: HEIGHT, cssWidth: WIDTH, cssHeight: HEIGHT },
     });
-    await page.evaluate(() => {
-      const { programs } = window.ghostlight!.world.renderer!;
-      (window as unknown as { programsAtStart: unknown[] }).programsAtStart = [programs.lit.program, programs['litPerFragment.8']!.program, programs.emissive.program];
-    });
+    // The starting (high) quality's full 8-light program, and the emitters'.
+    const fullEight = litVariantIndex(litVariant('fragment', 'highp', 8));
+    await page.evaluate((index) => {
+      const { programs, litPrograms } = window.ghostlight!.world.renderer!;
+      (window as unknown as { programsAtStart: unknown[] }).programsAtStart = [litPrograms[index]!.program, programs.emissive.program];
+    }, fullEight);
     // Back to a smaller buffer after a larger one too.
     for (const name of ['low', 'medium', 'high', 'low'] as const) {
       const preset = QUALITY_PRESETS[name];
@@ -146,11 +149,11 @@ test.describe('every preset on the room', () => {
       expect(await ghostlight.glErrors(), `${name}: gl.getError()`).toEqual([]);
     }
     // Switching replaced none of the programs built at start-up (medium, Gouraud, built its own when first set).
-    expect(await page.evaluate(() => {
-      const { programs } = window.ghostlight!.world.renderer!;
+    expect(await page.evaluate((index) => {
+      const { programs, litPrograms } = window.ghostlight!.world.renderer!;
       const before = (window as unknown as { programsAtStart: unknown[] }).programsAtStart;
-      return [programs.lit.program, programs['litPerFragment.8']!.program, programs.emissive.program].every((p, k) => p === before[k]);
-    })).toBe(true);
+      return [litPrograms[index]!.program, programs.emissive.program].every((p, k) => p === before[k]);
+    }, fullEight)).toBe(true);
     await ghostlight.expectClean();
   });
 

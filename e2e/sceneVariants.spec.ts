@@ -50,8 +50,8 @@ async function programsUsed(page: Page, frames: () => Promise<void>): Promise<st
   await frames();
   return page.evaluate(() => {
     const state = window as unknown as { used: Set<WebGLProgram | null> };
-    const programs = window.ghostlight!.world.renderer!.programs as unknown as Record<string, { program: WebGLProgram } | undefined>;
-    return Object.entries(programs).filter(([, linked]) => linked && state.used.has(linked.program)).map(([name]) => name).sort();
+    const { programs, litPrograms } = window.ghostlight!.world.renderer!;
+    return [...Object.values(programs), ...litPrograms].filter((linked) => linked && state.used.has(linked.program)).map((linked) => linked!.name).sort();
   });
 }
 

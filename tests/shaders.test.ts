@@ -8,7 +8,8 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { MAX_LIGHT_COUNT } from '../src/lighting/limits';
 import { INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW } from '../src/render/bindings';
-import { PROGRAM_SOURCES, describeShaderLog, type ComposedShader } from '../src/render/shaderSources';
+import { allLitVariants, FEATURE_ATTENUATION, FEATURE_SPECULAR, litVariant } from '../src/render/litVariant';
+import { EMISSIVE_SOURCE, PRESENT_SOURCE, describeShaderLog, litProgramSource, type ComposedShader } from '../src/render/shaderSources';
 import { SURFACE_PROBE_SOURCE } from '../src/testing/surfaceProbe';
 
 function findValidator(): string {
@@ -24,6 +25,8 @@ function findValidator(): string {
 }
 
 const validator = findValidator();
+/** The seed's own program: split, highp. */
+const SEED_PROGRAM = litProgramSource(litVariant('split', 'highp'));
 const workDirectory = mkdtempSync(join(tmpdir(), 'ghostlight-glsl-'));
 
 function writeStage(programName: string, shader: ComposedShader): string {
@@ -39,7 +42,7 @@ function runValidator(args: string[]): { ok: boolean; output: string } {
 
 describe('shader validation (glslangValidator, GLSL ES 3.00)', () => {
   // The test instruments' probe too: it is built from the renderer's parts, in the browser tests.
-  for (const program of [...Object.values(PROGRAM_SOURCES), SURFACE_PROBE_SOURCE]) {
+  for (const program of [...allLitVariants().map(litProgramSource), EMISSIVE_SOURCE, PRESENT_SOURCE, SURFACE_PROBE_SOURCE]) {
     it(`${program.name}: both stages compile and link`, () => {
       expect(program.vertex.source.startsWith('#version 300 es\n')).toBe(true);
       expect(program.fragment.source.startsWith('#version 300 es\n')).toBe(true);
@@ -59,8 +62,8 @@ describe('shader validation (glslangValidator, GLSL ES 3.00)', () => {
 
   it('the validator really rejects a broken stage (the check can fail)', () => {
     const broken: ComposedShader = {
-      ...PROGRAM_SOURCES.lit.fragment,
-      source: PROGRAM_SOURCES.lit.fragment.source.replace('light_weights(n, v,', 'light_weights(n, w,'),
+      ...SEED_PROGRAM.fragment,
+      source: SEED_PROGRAM.fragment.source.replace('light_weights(n, v,', 'light_weights(n, w,'),
     };
     const result = runValidator([writeStage('broken', broken)]);
     expect(result.ok).toBe(false);
@@ -96,8 +99,8 @@ function declaredUniforms(shader: ComposedShader): Map<string, string> {
 }
 
 describe("the lit program and the seed's table of nine uniforms", () => {
-  const vertexUniforms = declaredUniforms(PROGRAM_SOURCES.lit.vertex);
-  const fragmentUniforms = declaredUniforms(PROGRAM_SOURCES.lit.fragment);
+  const vertexUniforms = declaredUniforms(SEED_PROGRAM.vertex);
+  const fragmentUniforms = declaredUniforms(SEED_PROGRAM.fragment);
 
   for (const [name, type, stages] of SEED_UNIFORMS) {
     it(`${name}: ${type} in the ${stages} stage`, () => {
@@ -109,7 +112,7 @@ describe("the lit program and the seed's table of nine uniforms", () => {
   }
 
   it('MAX_LIGHT_COUNT is the static #define the loops run to', () => {
-    for (const shader of [PROGRAM_SOURCES.lit.vertex, PROGRAM_SOURCES.lit.fragment]) {
+    for (const shader of [SEED_PROGRAM.vertex, SEED_PROGRAM.fragment]) {
       expect(shader.source).toContain(`#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}\n`);
       expect(shader.source).toMatch(/for \(int i = 0; i < MAX_LIGHT_COUNT; \+\+i\) \{\s*(\/\/[^\n]*\s*)?if \(uint\(i\) >= light_count\) break;/);
     }
@@ -128,7 +131,7 @@ function slotsRead(source: string, array: 'light_position' | 'light_color'): num
   return [...new Set([...body.matchAll(new RegExp(`${array}\\[(\\d+)\\]`, 'g'))].map((match) => Number(match[1])))].sort((a, b) => a - b);
 }
 
-const seedUniforms = new Map([...declaredUniforms(PROGRAM_SOURCES.lit.vertex), ...declaredUniforms(PROGRAM_SOURCES.lit.fragment)]);
+const seedUniforms = new Map([...declaredUniforms(SEED_PROGRAM.vertex), ...declaredUniforms(SEED_PROGRAM.fragment)]);
 
 /**
  * What a preprocessed stage reads by name: plain uniforms ("uniform vec3"), uniform block members
@@ -182,7 +185,7 @@ describe('the per-vertex (Gouraud) lit programs, one per light count', () => {
 
   for (const slots of SLOT_COUNTS) {
     it(`litPerVertex.${slots}: the lit inputs in the vertex stage, and an unrolled sum over slots 0 to ${slots - 1}`, () => {
-      const program = PROGRAM_SOURCES[`litPerVertex.${slots}`]!;
+      const program = litProgramSource(litVariant('vertex', 'highp', slots));
       expect(Object.fromEntries(declaredInputs(program.vertex))).toEqual(slotVariantInputs(slots));
       // The fragment stage only writes the interpolated colour.
       expect(declaredInputs(program.fragment).size).toBe(0);
@@ -204,7 +207,7 @@ describe('the per-vertex (Gouraud) lit programs, one per light count', () => {
 describe('the fully per-fragment lit programs, one per light count', () => {
   for (const slots of SLOT_COUNTS) {
     it(`litPerFragment.${slots}: transforms in the vertex stage, and sums slots 0 to ${slots - 1} unrolled in the fragment stage`, () => {
-      const program = PROGRAM_SOURCES[`litPerFragment.${slots}`]!;
+      const program = litProgramSource(litVariant('fragment', 'highp', slots));
       const vertexInputs = declaredInputs(program.vertex);
       const fragmentInputs = declaredInputs(program.fragment);
       const expected = slotVariantInputs(slots);
@@ -230,15 +233,15 @@ describe('the fully per-fragment lit programs, one per light count', () => {
 });
 
 describe('the mediump variants', () => {
-  const names = ['lit', ...SLOT_COUNTS.flatMap((slots) => [`litPerVertex.${slots}`, `litPerFragment.${slots}`])];
   it('each runs its fragment stage at mediump and is otherwise its highp program', () => {
-    for (const name of names) {
-      const highp = PROGRAM_SOURCES[name as keyof typeof PROGRAM_SOURCES]!;
-      const mediumpName = name === 'lit' ? 'lit.mediump' : name.replace('.', '.mediump.');
-      const mediump = PROGRAM_SOURCES[mediumpName as keyof typeof PROGRAM_SOURCES]!;
-      expect(mediump, mediumpName).toBeDefined();
-      expect(mediump.vertex.source, mediumpName).toBe(highp.vertex.source);
-      expect(mediump.fragment.source, mediumpName).toBe(highp.fragment.source.replace('precision highp float;', 'precision mediump float;'));
+    const highpVariants = allLitVariants().filter((variant) => variant.precision === 'highp');
+    expect(highpVariants.length).toBe(1 + 2 * (MAX_LIGHT_COUNT + 1) * 4);
+    for (const variant of highpVariants) {
+      const highp = litProgramSource(variant);
+      const mediump = litProgramSource({ ...variant, precision: 'mediump' });
+      expect(mediump.name).toBe(highp.name === 'lit' ? 'lit.mediump' : highp.name.replace('.', '.mediump.'));
+      expect(mediump.vertex.source, mediump.name).toBe(highp.vertex.source);
+      expect(mediump.fragment.source, mediump.name).toBe(highp.fragment.source.replace('precision highp float;', 'precision mediump float;'));
       expect(mediump.fragment.source).toContain('precision mediump float;\nprecision highp int;');
     }
   });
@@ -246,12 +249,12 @@ describe('the mediump variants', () => {
   it('keep distances and attenuation highp, where 16-bit floats overflow past 65504', () => {
     const geometry = ['highp float largest_component(highp vec3 v)', 'highp float length_and_direction(highp vec3 v, out highp vec3 direction)',
       'highp float att_factor(highp vec3 attenuation, highp float d)', 'highp vec2 light_weights('];
-    const split = PROGRAM_SOURCES['lit.mediump'].fragment.source;
+    const split = litProgramSource(litVariant('split', 'mediump')).fragment.source;
     for (const declaration of ['in highp vec3 to_light[MAX_LIGHT_COUNT];', 'in highp vec3 to_camera;', 'in highp vec3 normal;',
       'uniform highp vec3 light_color[MAX_LIGHT_COUNT];', 'uniform highp vec3 light_attenuation[MAX_LIGHT_COUNT];', ...geometry]) {
       expect(split).toContain(declaration);
     }
-    const full = PROGRAM_SOURCES['litPerFragment.mediump.8']!.fragment.source;
+    const full = litProgramSource(litVariant('fragment', 'mediump', 8)).fragment.source;
     for (const declaration of ['in highp vec3 world_position;', 'highp vec4 light_position[LIGHT_ARRAY_SIZE];', 'highp vec3 camera_position;',
       'highp vec3 diffuse_sum', 'highp vec3 specular_sum', ...geometry]) {
       expect(full).toContain(declaration);
@@ -260,29 +263,28 @@ describe('the mediump variants', () => {
 });
 
 describe('the variants derived from a scene (no specular code, no attenuation maths)', () => {
-  for (const mode of ['litPerVertex', 'litPerFragment'] as const) {
+  for (const mode of ['vertex', 'fragment'] as const) {
     it(`${mode}: .diffuse drops the specular term, .unattenuated the attFactor, and each is otherwise the full program`, () => {
-      const stage = (name: string) => {
-        const program = PROGRAM_SOURCES[name as keyof typeof PROGRAM_SOURCES]!;
-        expect(program, name).toBeDefined();
-        return preprocessed(name, mode === 'litPerVertex' ? program.vertex : program.fragment);
+      const stage = (features: number) => {
+        const program = litProgramSource(litVariant(mode, 'highp', 4, features));
+        return preprocessed(program.name, mode === 'vertex' ? program.vertex : program.fragment);
       };
       // From light_weights on: the calls it makes and the sum (the helpers it may call are defined before it).
       const body = (source: string): string => source.slice(source.indexOf('highp vec2 light_weights('));
       const specularCall = /specular_term\(n, s,/;
       const attenuationCall = /att_factor\(attenuation, d\)/;
-      const full = body(stage(`${mode}.4`));
+      const full = body(stage(FEATURE_SPECULAR | FEATURE_ATTENUATION));
       expect(full).toMatch(specularCall);
       expect(full).toMatch(attenuationCall);
       expect(full).toMatch(/specular_sum \+=/);
-      const diffuse = body(stage(`${mode}.4.diffuse`));
+      const diffuse = body(stage(FEATURE_ATTENUATION));
       expect(diffuse).not.toMatch(specularCall);
       expect(diffuse).not.toMatch(/specular_sum \+=/);
       expect(diffuse).toMatch(attenuationCall);
-      const unattenuated = body(stage(`${mode}.4.unattenuated`));
+      const unattenuated = body(stage(FEATURE_SPECULAR));
       expect(unattenuated).toMatch(specularCall);
       expect(unattenuated).not.toMatch(attenuationCall);
-      const neither = body(stage(`${mode}.4.diffuse.unattenuated`));
+      const neither = body(stage(0));
       for (const absent of [specularCall, attenuationCall, /specular_sum \+=/]) expect(neither).not.toMatch(absent);
       // Every light still summed at a constant slot.
       for (const source of [diffuse, unattenuated, neither]) expect(slotsRead(source, 'light_color')).toEqual([0, 1, 2, 3]);

@@ -8,7 +8,7 @@ import { MAX_LIGHT_COUNT } from '../lighting/limits';
 import type { LightSelection } from './lightSelection';
 import { UNIFORM_BLOCK_BINDINGS } from './bindings';
 import { isUnattenuated } from './sceneFeatures';
-import { FEATURE_ATTENUATION } from './shaderSources';
+import { FEATURE_ATTENUATION } from './litVariant';
 
 /** Bytes of one light in the block: position, colour and attenuation, a vec4 each (std140). */
 const LIGHT_BYTES = 48;

@@ -6,9 +6,10 @@ import { createContext } from './context';
 import { setUpDepth, type DepthMode } from './depth';
 import { createFrameTarget, deleteFrameTarget, type FrameTarget } from './frameTarget';
 import { buildProgram, type LinkedProgram, type ProgramInterface, type UniformName } from './program';
+import { EMISSIVE_SOURCE, litProgramSource, PRESENT_SOURCE } from './shaderSources';
 import {
-  ALL_FEATURES, FEATURE_SETS, hasLightSlotVariants, litProgramName, PROGRAM_SOURCES, programSource, type LitProgramName, type ProgramName,
-} from './shaderSources';
+  ALL_FEATURES, FEATURE_SETS, hasLightSlotVariants, LIT_VARIANT_INDICES, litVariant, litVariantIndex, type LitVariant,
+} from './litVariant';
 import { deleteMesh, uploadGeometry, type GpuMesh } from './gpuMesh';
 import type { MeshLibrary } from './geometry';
 import { createSurfacePool, deleteSurfacePool, type SurfacePool } from './surfacePool';
@@ -18,25 +19,29 @@ import { createLightSets, deleteLightSets, type LightSets } from './lightSets';
 import type { RenderTarget } from './renderTarget';
 import type { FragmentPrecision, LightingMode } from './options';
 
-/**
- * The programs built so far. The seed's `lit` and `emissive` are built at start-up, with the starting
- * quality's lit variant; another variant when a quality first asks for it (useLitVariant), never in a
- * frame. A variant with light slots is built whole: every count from 0 to MAX_LIGHT_COUNT. `present`
- * copies a frame drawn with float depth into the canvas (frameTarget.ts).
- */
-export type RendererPrograms = { readonly emissive: LinkedProgram; readonly lit: LinkedProgram; readonly present: LinkedProgram } & Partial<Record<LitProgramName, LinkedProgram>>;
+/** The unlit programs, built at start-up. `present` copies a frame drawn with float depth into the canvas (frameTarget.ts). */
+export interface RendererPrograms {
+  readonly emissive: LinkedProgram;
+  readonly present: LinkedProgram;
+}
 
 export interface Renderer {
   readonly gl: WebGL2RenderingContext;
   readonly canvas: HTMLCanvasElement;
   readonly programs: RendererPrograms;
+  /**
+   * The lit programs built so far, by litVariantIndex. The starting quality's variant is built at
+   * start-up, another when a quality first asks for it (useLitVariant), never in a frame. A variant
+   * with light slots is built whole: every count from 0 to MAX_LIGHT_COUNT.
+   */
+  readonly litPrograms: readonly (LinkedProgram | undefined)[];
   /** Which lit variant the draw systems use (set through useLitVariant, which builds it first). */
   readonly lighting: LightingMode;
   readonly precision: FragmentPrecision;
   /**
-   * The lit programs of that variant by the terms a draw needs (shaderSources.ts, FEATURE_*) and
+   * The lit programs of that variant by the terms a draw needs (litVariant.ts, FEATURE_*) and
    * the number of lights it evaluates (0 to MAX_LIGHT_COUNT), looked up per draw without building
-   * a name. A feature set not built for this scene holds the full programs, which are right for
+   * a key. A feature set not built for this scene holds the full programs, which are right for
    * every draw; the seed's split is the same program everywhere.
    */
   readonly litByFeatures: readonly (readonly LinkedProgram[])[];
@@ -122,34 +127,29 @@ const LIT_UNIFORMS = [
 const SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Instances', 'Lights'] };
 const UNLIT_SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Instances'] };
 
-/** The uniforms and blocks a program must expose: all of them are set every frame or every draw. */
-export function requiredInterface(name: ProgramName): ProgramInterface {
-  if (name === 'emissive') return UNLIT_SLOT_INTERFACE;
-  // Its one sampler reads texture unit 0, the default.
-  if (name === 'present') return { uniforms: [], blocks: [] };
-  const slots = /\.(\d+)(?:\.diffuse)?(?:\.unattenuated)?$/.exec(name);
-  if (!slots) return { uniforms: LIT_UNIFORMS, blocks: [] };
-  return slots[1] === '0' ? UNLIT_SLOT_INTERFACE : SLOT_INTERFACE;
+/** The uniforms and blocks a lit program must expose: all of them are set every frame or every draw. */
+export function requiredInterface(variant: LitVariant): ProgramInterface {
+  if (!hasLightSlotVariants(variant.lighting)) return { uniforms: LIT_UNIFORMS, blocks: [] };
+  return variant.slots === 0 ? UNLIT_SLOT_INTERFACE : SLOT_INTERFACE;
 }
+
+// Its one sampler reads texture unit 0, the default.
+const PRESENT_INTERFACE: ProgramInterface = { uniforms: [], blocks: [] };
 
 export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptions): Renderer {
   const gl = createContext(canvas, options.antialias);
-  // The seed's program and the emitters now; the quality's own variant just below.
-  const built: LinkedProgram[] = [];
-  const build = (name: 'lit' | 'emissive' | 'present'): LinkedProgram => {
-    const program = buildProgram(gl, PROGRAM_SOURCES[name], requiredInterface(name));
-    built.push(program);
-    return program;
-  };
-  let programs: Renderer['programs'];
+  // The unlit programs now; the quality's lit variant just below.
+  const emissive = buildProgram(gl, EMISSIVE_SOURCE, UNLIT_SLOT_INTERFACE);
+  let programs: RendererPrograms;
   try {
-    programs = { lit: build('lit'), emissive: build('emissive'), present: build('present') };
+    programs = { emissive, present: buildProgram(gl, PRESENT_SOURCE, PRESENT_INTERFACE) };
   } catch (error) {
-    for (const program of built) gl.deleteProgram(program.program);
+    gl.deleteProgram(emissive.program);
     throw error;
   }
   const renderer: Renderer = {
-    gl, canvas, programs, lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], warmUpPending: true, lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0, maxTrianglePixels: 0, surfaces: createSurfacePool(),
+    gl, canvas, programs, litPrograms: new Array<LinkedProgram | undefined>(LIT_VARIANT_INDICES).fill(undefined),
+    lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], warmUpPending: true, lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0, maxTrianglePixels: 0, surfaces: createSurfacePool(),
     meshes: [], meshLibrary: null, target: null, frame: null, floatDepth: false, antialias: options.antialias,
     depth: setUpDepth(gl), checkErrors: options.checkErrors,
     instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
@@ -166,30 +166,30 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
   return renderer;
 }
 
-/** Builds the named programs this renderer lacks; all or nothing (a variant missing one light count could not draw every object). */
-function buildPrograms(renderer: Renderer, names: readonly LitProgramName[]): void {
-  const programs = renderer.programs as Partial<Record<LitProgramName, LinkedProgram>>;
-  const built: LinkedProgram[] = [];
+/** Builds the variants this renderer lacks; all or nothing (a variant missing one light count could not draw every object). */
+function buildPrograms(renderer: Renderer, variants: readonly LitVariant[]): void {
+  const programs = renderer.litPrograms as (LinkedProgram | undefined)[];
+  const built: number[] = [];
   try {
-    for (const name of names) {
-      if (programs[name]) continue;
-      const program = buildProgram(renderer.gl, programSource(name), requiredInterface(name));
-      built.push(program);
-      programs[name] = program;
+    for (const variant of variants) {
+      const index = litVariantIndex(variant);
+      if (programs[index]) continue;
+      programs[index] = buildProgram(renderer.gl, litProgramSource(variant), requiredInterface(variant));
+      built.push(index);
     }
   } catch (error) {
-    for (const program of built) {
-      renderer.gl.deleteProgram(program.program);
-      delete programs[program.name as LitProgramName];
+    for (const index of built) {
+      renderer.gl.deleteProgram(programs[index]!.program);
+      programs[index] = undefined;
     }
     throw error;
   }
 }
 
-/** The names of a lit variant's programs with a feature set: every light count, or the split's one. */
-function variantNames(lighting: LightingMode, precision: FragmentPrecision, features: number): LitProgramName[] {
-  if (!hasLightSlotVariants(lighting)) return [litProgramName(lighting, precision)];
-  return Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => litProgramName(lighting, precision, slots, features));
+/** A lit variant's programs with a feature set: one per light count, or the split's one. */
+function variantsOf(lighting: LightingMode, precision: FragmentPrecision, features: number): LitVariant[] {
+  if (!hasLightSlotVariants(lighting)) return [litVariant(lighting, precision)];
+  return Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => litVariant(lighting, precision, slots, features));
 }
 
 /**
@@ -200,11 +200,10 @@ function variantNames(lighting: LightingMode, precision: FragmentPrecision, feat
 function useVariant(renderer: Renderer, lighting: LightingMode, precision: FragmentPrecision, sceneFeatures: readonly number[]): void {
   const slotted = hasLightSlotVariants(lighting);
   const featureSets = slotted ? [ALL_FEATURES, ...sceneFeatures.filter((features) => features !== ALL_FEATURES)] : [ALL_FEATURES];
-  buildPrograms(renderer, featureSets.flatMap((features) => variantNames(lighting, precision, features)));
-  const programs = renderer.programs as Partial<Record<LitProgramName, LinkedProgram>>;
+  buildPrograms(renderer, featureSets.flatMap((features) => variantsOf(lighting, precision, features)));
   const table = (features: number): LinkedProgram[] => {
-    const names = variantNames(lighting, precision, featureSets.includes(features) ? features : ALL_FEATURES);
-    return Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => programs[names[Math.min(slots, names.length - 1)]!]!);
+    const variants = variantsOf(lighting, precision, featureSets.includes(features) ? features : ALL_FEATURES);
+    return Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => renderer.litPrograms[litVariantIndex(variants[Math.min(slots, variants.length - 1)]!)]!);
   };
   const litByFeatures = Array.from({ length: FEATURE_SETS }, (_, features) => table(features));
   Object.assign(renderer, { lighting, precision, litByFeatures, sceneFeatures: [...sceneFeatures], warmUpPending: true });
@@ -260,7 +259,7 @@ function deleteMeshes(renderer: Renderer): void {
 export function destroyRenderer(renderer: Renderer): void {
   const { gl } = renderer;
   deleteMeshes(renderer);
-  for (const program of new Set(Object.values(renderer.programs))) if (program) gl.deleteProgram(program.program);
+  for (const program of [...Object.values(renderer.programs), ...renderer.litPrograms]) if (program) gl.deleteProgram(program.program);
   deleteSurfacePool(gl, renderer.surfaces);
   deleteInstanceStream(gl, renderer.instances);
   deleteLightSets(gl, renderer.lightSets);

@@ -1,9 +1,9 @@
-// Which terms of the seed's formula a scene's draws need (shaderSources.ts, FEATURE_*): a material
+// Which terms of the seed's formula a scene's draws need (litVariant.ts, FEATURE_*): a material
 // of zero specular needs no specular code, and lights at attenuation (0, 0, 1) no attenuation
 // maths. When a scene loads, the feature sets it can use are built (useSceneFeatures); per draw,
 // its material and its lights say which it uses.
 
-import { ALL_FEATURES, FEATURE_ATTENUATION, FEATURE_SPECULAR } from './shaderSources';
+import { ALL_FEATURES, FEATURE_ATTENUATION, FEATURE_SPECULAR } from './litVariant';
 
 /** FEATURE_SPECULAR unless a material's specular is zero in every channel. */
 export function materialFeatures(specular: ArrayLike<number>): number {

@@ -5,6 +5,8 @@
 
 import { MAX_LIGHT_COUNT, SPECULAR_FADE_SLOPE } from '../lighting/limits';
 import { INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW } from './bindings';
+import type { FragmentPrecision } from './options';
+import { ALL_FEATURES, FEATURE_ATTENUATION, FEATURE_SPECULAR, hasLightSlotVariants, litVariantLabel, type LitVariant } from './litVariant';
 import frameChunk from '../shaders/frame.glsl?raw';
 import instanceChunk from '../shaders/instance.glsl?raw';
 import lightingChunk from '../shaders/lighting.glsl?raw';
@@ -35,68 +37,10 @@ export interface ComposedShader {
 }
 
 export interface ProgramSource {
-  /** A ProgramName for the renderer's own programs; the test instruments build one of theirs. */
+  /** Its label in messages (litVariantLabel for the lit ones); the test instruments build one of theirs. */
   name: string;
   vertex: ComposedShader;
   fragment: ComposedShader;
-}
-
-import type { FragmentPrecision, LightingMode } from './options';
-
-/**
- * The lit programs. 'lit' is the seed's (split, highp, looped to the uniform light_count). The Gouraud
- * and fully per-fragment variants come in one program per number of lights an object evaluates
- * ("litPerFragment.3": three), their sum unrolled with constant indices: on SwiftShader a loop with a
- * run-time end, and an array read through a run-time index, cost more. In a one-off side-by-side
- * run before the change (640x480, 1,000 objects, against three.js in the same run, 3 runs each;
- * the looped form no longer exists to benchmark), the loop to light_count through light_index gave
- * 1.07 to 1.19 times three.js's frame, the unrolled sum 0.83 to 0.90.
- */
-export type LitProgramName =
-  | `${'lit'}${'' | '.mediump'}`
-  | `${'litPerVertex' | 'litPerFragment'}${'' | '.mediump'}.${number}${'' | '.diffuse'}${'' | '.unattenuated'}`;
-
-/**
- * Which terms of the seed's formula a variant with light slots computes, as bits: the specular
- * term, and the attenuation. A scene without them gets variants without their code (built when the
- * scene loads, sceneFeatures.ts): "litPerFragment.3.diffuse" for materials of zero specular,
- * ".unattenuated" for lights at attenuation (0, 0, 1), where attFactor is 1. Dropping either is
- * exact there: the term is 0 · (a finite value), or the division by 1.
- */
-export const FEATURE_SPECULAR = 1;
-export const FEATURE_ATTENUATION = 2;
-export const ALL_FEATURES = FEATURE_SPECULAR | FEATURE_ATTENUATION;
-/** Feature sets are 0 to ALL_FEATURES. */
-export const FEATURE_SETS = ALL_FEATURES + 1;
-
-function featureSuffix(features: number): string {
-  return `${features & FEATURE_SPECULAR ? '' : '.diffuse'}${features & FEATURE_ATTENUATION ? '' : '.unattenuated'}`;
-}
-export type ProgramName = LitProgramName | 'emissive' | 'present';
-
-const LIT_BASE_NAMES: Readonly<Record<LightingMode, 'lit' | 'litPerVertex' | 'litPerFragment'>> = {
-  split: 'lit',
-  vertex: 'litPerVertex',
-  fragment: 'litPerFragment',
-};
-
-/** Whether the lighting mode's programs come one per light count (all but the seed's split). */
-export function hasLightSlotVariants(lighting: LightingMode): boolean {
-  return lighting !== 'split';
-}
-
-/**
- * The lit program for a lighting mode and precision; for the variants with light slots, the one that
- * evaluates `slots` lights (0 to MAX_LIGHT_COUNT). The seed's split takes any count (light_count).
- */
-export function litProgramName(lighting: LightingMode, precision: FragmentPrecision, slots: number = MAX_LIGHT_COUNT, features = ALL_FEATURES): LitProgramName {
-  const base = LIT_BASE_NAMES[lighting];
-  const withPrecision = precision === 'highp' ? base : (`${base}.mediump` as const);
-  if (!hasLightSlotVariants(lighting)) return withPrecision as LitProgramName;
-  if (!Number.isInteger(slots) || slots < 0 || slots > MAX_LIGHT_COUNT) {
-    throw new RangeError(`litProgramName: slots is ${slots}; expected a whole number from 0 to MAX_LIGHT_COUNT (${MAX_LIGHT_COUNT})`);
-  }
-  return `${withPrecision}.${slots}${featureSuffix(features)}` as LitProgramName;
 }
 
 const PRELUDE_FILE = '(prelude)';
@@ -147,57 +91,45 @@ const LIGHT_SUM = shaderPart('lightSum.glsl', lightSumChunk);
 /** The seed's vertex stage, which the test instruments' surface probe shares. */
 export const LIT_VERTEX = shaderPart('lit.vert.glsl', litVertex);
 
-function litVariants(precision: FragmentPrecision): Record<string, ProgramSource> {
-  const split = litProgramName('split', precision);
-  const variants: Record<string, ProgramSource> = {
-    [split]: {
-      name: split,
+/** A lit variant's two stages, composed when the renderer builds it. */
+export function litProgramSource(variant: LitVariant): ProgramSource {
+  const { lighting, precision, slots, features } = variant;
+  const name = litVariantLabel(variant);
+  if (!hasLightSlotVariants(lighting)) {
+    return {
+      name,
       vertex: composeShader('vertex', [LIT_VERTEX]),
       fragment: composeShader('fragment', [LIGHTING, shaderPart('lit.frag.glsl', litFragment)], precision),
-    },
-  };
-  for (let features = 0; features < FEATURE_SETS; features++) {
-    for (let slots = 0; slots <= MAX_LIGHT_COUNT; slots++) {
-      // Gouraud: the same sum, composed into the vertex stage instead.
-      const vertex = litProgramName('vertex', precision, slots, features);
-      variants[vertex] = {
-        name: vertex,
-        vertex: composeShader('vertex', [FRAME, INSTANCE, LIGHTING, LIGHT_SUM, shaderPart('litPerVertex.vert.glsl', litPerVertexVertex)], 'highp', slots, features),
-        fragment: composeShader('fragment', [shaderPart('litPerVertex.frag.glsl', litPerVertexFragment)], precision, slots, features),
-      };
-      const fragment = litProgramName('fragment', precision, slots, features);
-      variants[fragment] = {
-        name: fragment,
-        vertex: composeShader('vertex', [FRAME, INSTANCE, shaderPart('litPerFragment.vert.glsl', litPerFragmentVertex)], 'highp', slots, features),
-        fragment: composeShader('fragment', [FRAME, LIGHTING, LIGHT_SUM, shaderPart('litPerFragment.frag.glsl', litPerFragmentFragment)], precision, slots, features),
-      };
-    }
+    };
   }
-  return variants;
+  if (lighting === 'vertex') {
+    // Gouraud: the same sum as per fragment, composed into the vertex stage instead.
+    return {
+      name,
+      vertex: composeShader('vertex', [FRAME, INSTANCE, LIGHTING, LIGHT_SUM, shaderPart('litPerVertex.vert.glsl', litPerVertexVertex)], 'highp', slots, features),
+      fragment: composeShader('fragment', [shaderPart('litPerVertex.frag.glsl', litPerVertexFragment)], precision, slots, features),
+    };
+  }
+  return {
+    name,
+    vertex: composeShader('vertex', [FRAME, INSTANCE, shaderPart('litPerFragment.vert.glsl', litPerFragmentVertex)], 'highp', slots, features),
+    fragment: composeShader('fragment', [FRAME, LIGHTING, LIGHT_SUM, shaderPart('litPerFragment.frag.glsl', litPerFragmentFragment)], precision, slots, features),
+  };
 }
 
-/** Every program the renderer can build; the shader validation test walks this same list. */
-export const PROGRAM_SOURCES = {
-  ...litVariants('highp'),
-  ...litVariants('mediump'),
-  emissive: {
-    name: 'emissive',
-    vertex: composeShader('vertex', [FRAME, INSTANCE, shaderPart('emissive.vert.glsl', emissiveVertex)]),
-    fragment: composeShader('fragment', [shaderPart('emissive.frag.glsl', emissiveFragment)]),
-  },
-  present: {
-    name: 'present',
-    vertex: composeShader('vertex', [shaderPart('present.vert.glsl', presentVertex)]),
-    fragment: composeShader('fragment', [shaderPart('present.frag.glsl', presentFragment)]),
-  },
-} as Readonly<Record<ProgramName, ProgramSource>>;
+/** The emitters' program: their emission, unlit. */
+export const EMISSIVE_SOURCE: ProgramSource = {
+  name: 'emissive',
+  vertex: composeShader('vertex', [FRAME, INSTANCE, shaderPart('emissive.vert.glsl', emissiveVertex)]),
+  fragment: composeShader('fragment', [shaderPart('emissive.frag.glsl', emissiveFragment)]),
+};
 
-/** The source of a program by name; throws for a name PROGRAM_SOURCES does not have. */
-export function programSource(name: ProgramName): ProgramSource {
-  const source = PROGRAM_SOURCES[name];
-  if (!source) throw new RangeError(`programSource: no program "${name}"; the names are ${Object.keys(PROGRAM_SOURCES).join(', ')}`);
-  return source;
-}
+/** Copies a float-depth frame target to the canvas. */
+export const PRESENT_SOURCE: ProgramSource = {
+  name: 'present',
+  vertex: composeShader('vertex', [shaderPart('present.vert.glsl', presentVertex)]),
+  fragment: composeShader('fragment', [shaderPart('present.frag.glsl', presentFragment)]),
+};
 
 /**
  * Rewrites a compiler log's "0:12:" / "2:14:" locations as "src/shaders/lit.frag.glsl:14:", the

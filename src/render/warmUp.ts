@@ -10,6 +10,7 @@ import { FRAME_BLOCK_OFFSETS, sendFrameBlock } from './frameBlock';
 import type { GpuMesh } from './gpuMesh';
 import { bindInstanceRange, reserveInstances, uploadInstances } from './instanceStream';
 import type { LinkedProgram } from './program';
+import { hasLightSlotVariants } from './litVariant';
 import type { Renderer } from './renderer';
 
 const RECORD_WORDS = INSTANCE_RECORD_VEC4S * 4;
@@ -34,13 +35,11 @@ export function warmUpPrograms(renderer: Renderer, mesh: GpuMesh): void {
   gl.bindBuffer(gl.UNIFORM_BUFFER, lights);
   gl.bufferData(gl.UNIFORM_BUFFER, LIGHTS_BYTES, gl.STREAM_DRAW);
   gl.bindBufferRange(gl.UNIFORM_BUFFER, UNIFORM_BLOCK_BINDINGS.Lights, lights, 0, LIGHTS_BYTES);
-  const seen = new Set<LinkedProgram>();
-  for (const bySlots of renderer.litByFeatures) for (const program of bySlots) seen.add(program);
-  seen.add(renderer.programs.emissive);
+  const seen = new Set<LinkedProgram>([renderer.programs.emissive]);
+  // The seed's split reads plain uniforms, not these blocks, and draws per object from the first frame anyway.
+  if (hasLightSlotVariants(renderer.lighting)) for (const bySlots of renderer.litByFeatures) for (const program of bySlots) seen.add(program);
   gl.bindVertexArray(mesh.vertexArray);
   for (const program of seen) {
-    // The seed's split reads plain uniforms, not these blocks, and draws per object from the first frame anyway.
-    if (program === renderer.programs.lit) continue;
     gl.useProgram(program.program);
     gl.drawElements(gl.TRIANGLES, 3, gl.UNSIGNED_SHORT, 0);
   }

@@ -28,7 +28,7 @@ import { featureSets, isUnattenuated, materialFeatures } from '../../render/scen
 import { warmUpPrograms } from '../../render/warmUp';
 import type { LinkedProgram } from '../../render/program';
 import { litProgram, type Renderer } from '../../render/renderer';
-import { hasLightSlotVariants } from '../../render/shaderSources';
+import { hasLightSlotVariants } from '../../render/litVariant';
 import type { GhostlightWorld } from '../world';
 
 /** The shader feature sets the world's scene can use (render/sceneFeatures.ts), for useSceneFeatures. */
