@@ -1,4 +1,5 @@
 // Vite serves the game (npm start), builds it, and hosts the vitest unit tests.
+import { availableParallelism } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vitest/config';
 import { bundledLevelsPlugin } from './build/bundledLevelsPlugin.ts';
@@ -23,5 +24,10 @@ export default defineConfig({
   test: {
     include: ['tests/**/*.test.ts'],
     environment: 'node',
+    // Vitest's default on two cores is one worker; the test files are independent and CPU-bound.
+    maxWorkers: Math.max(2, availableParallelism() - 1),
+    // At least three times the slowest test's time on a quiet machine (a few seconds), so that the
+    // suite passes on a busy one; the soak and allocation tests set longer ones of their own.
+    testTimeout: 60_000,
   },
 });

@@ -41,8 +41,10 @@ test('a shader compile error names the .glsl file and line', async ({ page }) =>
   });
   await page.goto('/');
   const text = await panelText(page);
-  expect(text).toContain('lit program: the fragment stage did not compile');
-  expect(text).toMatch(/src\/shaders\/lit\.frag\.glsl:\d+: \[.*undeclared_vector/);
+  // The first lit program the page builds: the default quality's, per fragment, with one light slot.
+  expect(text).toMatch(/litPerFragment\.\d+ program: the fragment stage did not compile/);
+  // The call is inside the sum's macro: the message quotes the line that expands it.
+  expect(text).toMatch(/src\/shaders\/lightSum\.glsl:\d+: \[FOR_EACH_LIGHT\(ADD_LIGHT\)\] 'undeclared_vector' : undeclared identifier/);
 });
 
 test('a bad URL flag says which and what it expects', async ({ page }) => {
