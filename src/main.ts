@@ -4,13 +4,13 @@
 // the console). Two names, so that nobody steps the game's world past its screens by mistake. In
 // deterministic mode the test instruments (src/testing/) are loaded too, as window.ghostlightInstruments.
 
-import { startGame, type GameHandle } from './app/handle';
-import { mountGhostlight, type GhostlightInstance } from './app/mount';
-import { optionsFromUrl, pageFlagsFromUrl } from './app/urlOptions';
-import { showErrorPanel } from './app/errorPanel';
-import { BUNDLED_LEVELS } from './maze/bundledLevels';
-import type { GhostlightWorld } from './ecs/world';
-import type { Instruments } from './testing/instruments';
+import { startGame, type GameHandle } from './app/handle.js';
+import { mountGhostlight, type GhostlightInstance } from './app/mount.js';
+import { optionsFromUrl, pageFlagsFromUrl } from './app/urlOptions.js';
+import { showErrorPanel } from './app/errorPanel.js';
+import { BUNDLED_LEVELS } from './maze/bundledLevels.js';
+import type { GhostlightWorld } from './ecs/world.js';
+import type { Instruments } from './testing/instruments.js';
 
 declare global {
   interface Window {
@@ -22,7 +22,7 @@ declare global {
 
 /** Loaded on demand, so that a page played for real never downloads the tests' code. */
 async function exposeInstruments(currentWorld: () => GhostlightWorld): Promise<void> {
-  const { createInstruments } = await import('./testing/instruments');
+  const { createInstruments } = await import('./testing/instruments.js');
   window.ghostlightInstruments = createInstruments(currentWorld);
 }
 

@@ -4,7 +4,7 @@
 
 import { readFileSync } from 'node:fs';
 import { expect, type Page } from '@playwright/test';
-import type { GameReadout } from '../../src/app/game';
+import type { GhostlightState } from '../../src/app/gameApi';
 
 export interface OpenGameOptions {
   width?: number;
@@ -30,7 +30,7 @@ export interface GamePage {
   step(frames: number): Promise<void>;
   /** Presses and releases a key between frames (keydown and keyup on the page). */
   press(key: string): Promise<void>;
-  state(): Promise<GameReadout>;
+  state(): Promise<GhostlightState>;
   hud(field: 'score' | 'lives' | 'level' | 'pellets'): Promise<string>;
   /** The data-screen of the menu on screen, or null while playing. */
   menu(): Promise<string | null>;

@@ -2,8 +2,8 @@
 // back in the same task, before the browser composites it (after which WebGL may clear the
 // drawing buffer), then encoded by the browser's own PNG encoder.
 
-import { redraw } from '../ecs/pipeline';
-import type { GhostlightWorld } from '../ecs/world';
+import { redraw } from '../ecs/pipeline.js';
+import type { GhostlightWorld } from '../ecs/world.js';
 
 export async function captureFrame(world: GhostlightWorld): Promise<Uint8Array> {
   const renderer = world.renderer;

@@ -7,10 +7,10 @@
 // since a step is always the same short length, nothing moves further in one step than it does at
 // 60 frames a second (the grid movement and the ghost contact never see a long step to tunnel by).
 
-import { redraw, SIMULATION, runFrame } from '../ecs/pipeline';
-import type { GhostlightWorld } from '../ecs/world';
-import { GhostlightInputError } from '../core/errors';
-import { DEFAULT_FIXED_STEP } from './optionLimits';
+import { redraw, SIMULATION, runFrame } from '../ecs/pipeline.js';
+import type { GhostlightWorld } from '../ecs/world.js';
+import { GhostlightInputError } from '../core/errors.js';
+import { DEFAULT_FIXED_STEP } from './optionLimits.js';
 
 
 /**

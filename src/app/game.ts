@@ -3,30 +3,30 @@
 // itself plays inside the world (maze/); this file decides which screen is up, when the world
 // runs, and what the page shows and plays about it. Its handle is handle.ts.
 
-import { redraw, runFrame } from '../ecs/pipeline';
-import { MAZE_SIMULATION } from '../maze/pipeline';
-import { pressAction, releaseAction, type Action } from '../ecs/input';
-import type { GhostlightEventMap, GhostlightEventType } from './events';
-import { captureFrame } from './capture';
-import { KEY_BINDINGS } from './keyboard';
-import { attachMaze } from '../maze/attach';
-import type { Level } from '../maze/level';
-import { mazeOf, STARTING_LIVES, type GameEventKind, type GameProgress } from '../maze/state';
-import { readMaze, type MazeReadout } from '../maze/readout';
-import { mazeScene } from '../maze/scene';
-import { checkMazeOrigin, createMazeGrid, type MazeOrigin } from '../maze/grid';
-import { createSoundBoard, type SoundBoard, type SoundName } from '../audio/sounds';
-import { createGameUi, type HudValues, type MenuScreen } from '../ui/gameUi';
-import { createGamepadPoller, type GamepadPoller } from './gamepad';
-import { loadLevels, type LevelSource } from './levelLoader';
-import { mountGhostlight, type GhostlightInstance, type GhostlightOptions } from './mount';
-import { QUALITY_PRESETS, type QualityName } from '../settings/quality';
-import { browserStorage, checkSettings, loadSettings, saveSettings, type Settings } from '../settings/playerSettings';
-import { attachTouchControls, type TouchpadMode } from './touch';
-import { drawSteppedWorld } from './frameLoop';
-import { showErrorPanel } from './errorPanel';
-import { GhostlightInputError } from '../core/errors';
-
+import { redraw, runFrame } from '../ecs/pipeline.js';
+import { MAZE_SIMULATION } from '../maze/pipeline.js';
+import { pressAction, releaseAction, type Action } from '../ecs/input.js';
+import type { GhostlightEventMap, GhostlightEventType } from './events.js';
+import { captureFrame } from './capture.js';
+import { KEY_BINDINGS } from './keyboard.js';
+import { attachMaze } from '../maze/attach.js';
+import type { Level } from '../maze/level.js';
+import { mazeOf, STARTING_LIVES, type GameEventKind, type GameProgress } from '../maze/state.js';
+import { readMaze } from '../maze/readout.js';
+import { mazeScene } from '../maze/scene.js';
+import { checkMazeOrigin, createMazeGrid, type MazeOrigin } from '../maze/grid.js';
+import { createSoundBoard, type SoundBoard, type SoundName } from '../audio/sounds.js';
+import { createGameUi, type HudValues, type MenuScreen } from '../ui/gameUi.js';
+import type { GhostlightState } from './gameApi.js';
+import { createGamepadPoller, type GamepadPoller } from './gamepad.js';
+import { loadLevels, type LevelSource } from './levelLoader.js';
+import { mountGhostlight, type GhostlightInstance, type GhostlightOptions } from './mount.js';
+import { QUALITY_PRESETS, type QualityName } from '../settings/quality.js';
+import { browserStorage, checkSettings, loadSettings, saveSettings, type Settings } from '../settings/playerSettings.js';
+import { attachTouchControls, type TouchpadMode } from './touch.js';
+import { drawSteppedWorld } from './frameLoop.js';
+import { showErrorPanel } from './errorPanel.js';
+import { GhostlightInputError } from '../core/errors.js';
 
 /** How long the level-complete banner stays before the next level starts. */
 export const LEVEL_BANNER_SECONDS = 2.5;
@@ -61,15 +61,6 @@ export interface GameOptions extends Pick<GhostlightOptions, 'seed' | 'determini
   mazeOrigin?: MazeOrigin;
 }
 
-/** What a test or a curious player can read about the game: the maze's state (maze/readout.ts) and the screens'. */
-export interface GameReadout extends MazeReadout {
-  screen: MenuScreen['kind'] | 'playing';
-  /** 1-based. */
-  level: number;
-  levelCount: number;
-  soundsPlayed: number;
-}
-
 /** The game as built, behind the one handle (handle.ts), which forwards to it once it is ready. */
 export interface GameSession {
   readonly instance: GhostlightInstance;
@@ -77,7 +68,7 @@ export interface GameSession {
   readonly deterministic: boolean;
   /** Deterministic mode: runs `frames` fixed steps of the game (screens included). */
   step(frames?: number): void;
-  state(): GameReadout;
+  state(): GhostlightState;
   start(): void;
   pause(): void;
   resume(): void;
@@ -343,7 +334,6 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
   if (controls) keyTarget.addEventListener('keydown', onKeyDown);
   container.addEventListener('pointerdown', onPointerDown);
   document.addEventListener('visibilitychange', onVisibility);
-
 
   function scriptedAction(code: string, where: string): Action | null {
     const action = KEY_BINDINGS[code];

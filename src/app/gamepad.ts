@@ -1,7 +1,7 @@
 // Gamepads to actions. The Gamepad API has no events for buttons or sticks, so the pads are polled
 // once per frame and the difference from the last frame is written into the shared Input.
 
-import { pressAction, releaseAction, type Input } from '../ecs/input';
+import { pressAction, releaseAction, type Input } from '../ecs/input.js';
 
 export type GamepadDirection = 'forward' | 'back' | 'left' | 'right';
 

@@ -4,61 +4,16 @@
 // rejects `ready` or fires `error`, with the panel in the container saying why; the host page is
 // never thrown at from a callback and keeps working. Nothing here is shared between two games.
 
-import { describeThrown, describeValue } from '../core/describe';
-import { GhostlightInputError } from '../core/errors';
-import type { Level } from '../maze/level';
-import type { QualityName } from '../settings/quality';
-import type { Settings } from '../settings/playerSettings';
-import { claimContainer } from '../ui/containerClaim';
-import { showErrorPanel } from './errorPanel';
-import { EVENT_TYPES, type GhostlightEventMap, type GhostlightEventType } from './events';
-import { buildGame, type GameOptions, type GameReadout, type GameSession } from './game';
-import type { GhostlightInstance } from './mount';
-
-/** The state read-out of the deterministic test API. */
-export interface GhostlightState extends GameReadout {
-  /** World positions (x, z) of the player and the ghosts, in tiles from the maze's centre. */
-  playerPosition: { x: number; z: number };
-  ghostPositions: { x: number; z: number }[];
-  /** Every light of the scene by entity name, and whether it shines now. */
-  lights: { name: string; on: boolean }[];
-}
-
-export interface GhostlightGame {
-  /** Resolves when the levels are loaded and the game is drawn; rejects (and fires `error`) otherwise. */
-  readonly ready: Promise<GhostlightGame>;
-  /** Null until ready, and after destroy. */
-  readonly canvas: HTMLCanvasElement | null;
-  readonly destroyed: boolean;
-  pause(): void;
-  resume(): void;
-  restart(): void;
-  /** This game's quality preset from now on; the player's saved setting stays as it is. */
-  setQuality(quality: QualityName): void;
-  setMuted(muted: boolean): void;
-  /**
-   * Releases every GL object, listener, timer and animation frame; the container is left as it
-   * was. A game that failed to start leaves nothing in its container but its error panel (laid out
-   * inside the container even when that is not positioned), and destroy() takes that away too; a
-   * later mount into the same container that starts replaces a panel left there.
-   */
-  destroy(): void;
-  /** Adds a listener; returns the function that removes it. An unknown type or a listener that is not a function throws a GhostlightInputError. */
-  on<K extends GhostlightEventType>(type: K, listener: (detail: GhostlightEventMap[K]) => void): () => void;
-  off<K extends GhostlightEventType>(type: K, listener: (detail: GhostlightEventMap[K]) => void): void;
-
-  // The deterministic test API (deterministic: true).
-  /** Advances `frames` fixed steps (menus included) and draws each. */
-  step(frames?: number): void;
-  /** A key press between frames, by KeyboardEvent.code: "ArrowLeft", "KeyW", "Enter", "Escape", "KeyP", ... */
-  press(code: string): void;
-  /** Holds a key down until release(code). */
-  hold(code: string): void;
-  release(code: string): void;
-  /** The current frame as PNG bytes, read from the GL drawing buffer. */
-  capture(): Promise<Uint8Array>;
-  state(): GhostlightState;
-}
+import { describeThrown, describeValue } from '../core/describe.js';
+import { GhostlightInputError } from '../core/errors.js';
+import type { Level } from '../maze/level.js';
+import type { Settings } from '../settings/playerSettings.js';
+import { claimContainer } from '../ui/containerClaim.js';
+import { showErrorPanel } from './errorPanel.js';
+import { EVENT_TYPES, type GhostlightEventMap, type GhostlightEventType } from './events.js';
+import { buildGame, type GameOptions, type GameSession } from './game.js';
+import type { GhostlightGame } from './gameApi.js';
+import type { GhostlightInstance } from './mount.js';
 
 /**
  * The handle with what the site's own page and the tests reach besides: the renderer instance (and

@@ -1,7 +1,7 @@
 // Keyboard to actions: arrows or WASD move, E/Space rise, Q/Shift sink (free camera), C switches
 // between the follow and the free camera.
 
-import { pressAction, releaseAction, type Action, type Input } from '../ecs/input';
+import { pressAction, releaseAction, type Action, type Input } from '../ecs/input.js';
 
 export const KEY_BINDINGS: Readonly<Record<string, Action>> = {
   ArrowUp: 'forward', KeyW: 'forward',

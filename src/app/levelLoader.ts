@@ -1,8 +1,8 @@
 // Fetching and parsing the level files before play starts, so that a bad file is reported at once
 // (with its file, line and column) and moving on to the next level never waits on the network.
 
-import { GhostlightInputError } from '../core/errors';
-import { parseLevel, type Level } from '../maze/level';
+import { GhostlightInputError } from '../core/errors.js';
+import { parseLevel, type Level } from '../maze/level.js';
 
 /** A level file path as the page may ask for it: relative to the site's root, a .txt file. */
 const LEVEL_PATH = /^[A-Za-z0-9_\-]+(\/[A-Za-z0-9_\-]+)*\.txt$/;

@@ -2,23 +2,23 @@
 // tests share. Deterministic mode replaces the real clock with a fixed step that advances only on
 // request, and turns on GL error checks (the test pages add the instruments, src/testing/).
 
-import { attachKeyboard } from './keyboard';
-import { applyCanvasSize, watchContainerSize, type CanvasSizing } from './canvasSize';
-import { showErrorPanel, showNotice } from './errorPanel';
-import { claimContainer } from '../ui/containerClaim';
-import { startFrameLoop, worldLoopCallbacks, type FrameLoopCallbacks } from './frameLoop';
-import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from '../settings/quality';
-import { runFrame } from '../ecs/pipeline';
-import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world';
-import { warnIsolated, type IsolationReport } from '../ecs/isolationReport';
-import { describeValue } from '../core/describe';
-import { GhostlightInputError } from '../core/errors';
-import { DEFAULT_FIXED_STEP, DEFAULT_PIXEL_RATIO_CAP, EXPECTED, isCanvasSide, isFixedStep, isPixelRatioCap, isSeed, MAX_SEED } from './optionLimits';
-import { createRenderer, destroyRenderer, useLitVariant, useSceneFeatures, type Renderer } from '../render/renderer';
-import { sceneFeatureSets } from '../ecs/systems/render';
-import type { SceneDescription } from '../scene/description';
-import { roomScene } from '../scene/room';
-import { spawnScene } from '../scene/spawn';
+import { attachKeyboard } from './keyboard.js';
+import { applyCanvasSize, watchContainerSize, type CanvasSizing } from './canvasSize.js';
+import { showErrorPanel, showNotice } from './errorPanel.js';
+import { claimContainer } from '../ui/containerClaim.js';
+import { startFrameLoop, worldLoopCallbacks, type FrameLoopCallbacks } from './frameLoop.js';
+import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from '../settings/quality.js';
+import { runFrame } from '../ecs/pipeline.js';
+import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world.js';
+import { warnIsolated, type IsolationReport } from '../ecs/isolationReport.js';
+import { describeValue } from '../core/describe.js';
+import { GhostlightInputError } from '../core/errors.js';
+import { DEFAULT_FIXED_STEP, DEFAULT_PIXEL_RATIO_CAP, EXPECTED, isCanvasSide, isFixedStep, isPixelRatioCap, isSeed, MAX_SEED } from './optionLimits.js';
+import { createRenderer, destroyRenderer, useLitVariant, useSceneFeatures, type Renderer } from '../render/renderer.js';
+import { sceneFeatureSets } from '../ecs/systems/render.js';
+import type { SceneDescription } from '../scene/description.js';
+import { roomScene } from '../scene/room.js';
+import { spawnScene } from '../scene/spawn.js';
 
 export interface GhostlightOptions {
   /** What to show; the room by default. */

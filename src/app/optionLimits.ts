@@ -2,7 +2,7 @@
 // one place they are written. The renderer's mount (mount.ts), the embedding API's options and
 // attributes (embed/options.ts) and the page's URL flags (urlOptions.ts) all check against these.
 
-import { UINT32_MAX } from '../lighting/limits';
+import { UINT32_MAX } from '../lighting/limits.js';
 
 /** Seeds are what the seeded generator takes: whole numbers from 0 to MAX_SEED. */
 export const MAX_SEED = UINT32_MAX;

@@ -1,9 +1,9 @@
 // Touch to actions: swipes anywhere over the game ask for a turn, and an on-screen d-pad holds a
 // direction for as long as a thumb rests on it. Both write the same actions the keyboard does.
 
-import { pressAction, releaseAction, type Input } from '../ecs/input';
-import { GhostlightInputError } from '../core/errors';
-import { claimContainer } from '../ui/containerClaim';
+import { pressAction, releaseAction, type Input } from '../ecs/input.js';
+import { GhostlightInputError } from '../core/errors.js';
+import { claimContainer } from '../ui/containerClaim.js';
 
 export type Direction = 'forward' | 'back' | 'left' | 'right';
 

@@ -11,12 +11,12 @@
 //   &origin=1e7,-2e7      lay the maze with its centre at x = 1e7, z = -2e7 (docs/precision.md)
 // A flag that does not parse is an error naming the flag and the expected form.
 
-import { GhostlightInputError } from '../core/errors';
-import { EXPECTED, isCanvasSide, isFixedStep, isSeed, MAX_FIXED_STEP } from './optionLimits';
-import { MAX_COORDINATE } from '../lighting/limits';
-import type { MazeOrigin } from '../maze/grid';
-import { isLevelPath } from './levelLoader';
-import type { GhostlightOptions } from './mount';
+import { GhostlightInputError } from '../core/errors.js';
+import { EXPECTED, isCanvasSide, isFixedStep, isSeed, MAX_FIXED_STEP } from './optionLimits.js';
+import { MAX_COORDINATE } from '../lighting/limits.js';
+import type { MazeOrigin } from '../maze/grid.js';
+import { isLevelPath } from './levelLoader.js';
+import type { GhostlightOptions } from './mount.js';
 
 const KNOWN_FLAGS = ['deterministic', 'seed', 'step', 'size', 'scene', 'level', 'play', 'sound', 'origin'];
 

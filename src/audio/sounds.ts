@@ -4,10 +4,10 @@
 // AudioContext is made lazily: at unlock() (call it from a click or key handler) or at the first
 // sound. It is never made while muted, so a player who muted the game never gets one at all.
 
-import { GhostlightInputError } from '../core/errors';
-import { ATTACK_SECONDS, RELEASE_SECONDS, SOUND_RECIPES, type SoundName, type SoundNote } from './recipes';
+import { GhostlightInputError } from '../core/errors.js';
+import { ATTACK_SECONDS, RELEASE_SECONDS, SOUND_RECIPES, type SoundName, type SoundNote } from './recipes.js';
 
-export type { SoundName } from './recipes';
+export type { SoundName } from './recipes.js';
 
 // The parts of the Web Audio API used here, so tests can pass a small fake context.
 export interface AudioParamLike {

@@ -4,13 +4,13 @@
 
 import { addComponent, addEntity, entityExists, hasComponent } from 'bitecs';
 import { mat3, quat, vec3 } from 'gl-matrix';
-import { createPosition, createWorldMatrix } from './components';
-import { checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkPositive, checkPositiveVec3, checkScale, checkShininess, checkVec3 } from '../lighting/validate';
-import { describeEntity, describeValue } from '../core/describe';
-import { GhostlightInputError } from '../core/errors';
-import { MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES, MIN_NEAR } from '../lighting/limits';
-import type { Vec3 } from '../lighting/model';
-import type { GhostlightWorld } from './world';
+import { createPosition, createWorldMatrix } from './components.js';
+import { checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkPositive, checkPositiveVec3, checkScale, checkShininess, checkVec3 } from '../lighting/validate.js';
+import { describeEntity, describeValue } from '../core/describe.js';
+import { GhostlightInputError } from '../core/errors.js';
+import { MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES, MIN_NEAR } from '../lighting/limits.js';
+import type { Vec3 } from '../lighting/model.js';
+import type { GhostlightWorld } from './world.js';
 
 /**
  * "Light of entity 12 ("ghost-2")", once the entity is known to exist: bitecs would otherwise

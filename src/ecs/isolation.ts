@@ -6,10 +6,10 @@
 // value, through the world's onIsolated hook; the frame goes on with everything else.
 
 import { addComponent, hasComponent } from 'bitecs';
-import { describeEntity } from '../core/describe';
-import { GhostlightInputError } from '../core/errors';
-import type { IsolationReport } from './isolationReport';
-import type { GhostlightWorld } from './world';
+import { describeEntity } from '../core/describe.js';
+import { GhostlightInputError } from '../core/errors.js';
+import type { IsolationReport } from './isolationReport.js';
+import type { GhostlightWorld } from './world.js';
 
 /**
  * The check that explains a refused value: one of validate.ts's checks (where, field, value),

@@ -3,19 +3,19 @@
 // between the steps that write values and those that build GPU uploads from them: a step list that
 // leaves it out uploads what it is given unchecked.
 
-import { buildTransformationMatrixSystem } from './systems/buildTransformationMatrix';
-import { cameraSystem } from './systems/cameras';
-import { collisionSystem } from './systems/collision';
-import { gameControlSystem } from './systems/gameControl';
-import { ghostSystem } from './systems/ghostSystem';
-import { isolateBadValuesSystem } from './systems/isolateBadValues';
-import { movementSystem } from './systems/movement';
-import { renderSystem } from './systems/render';
-import { start3DDrawSystem } from './systems/start3DDraw';
-import { stop3DDrawSystem } from './systems/stop3DDraw';
-import { updateLightSetupSystem } from './systems/updateLightSetup';
-import { velocitySystem } from './systems/velocity';
-import type { GhostlightWorld } from './world';
+import { buildTransformationMatrixSystem } from './systems/buildTransformationMatrix.js';
+import { cameraSystem } from './systems/cameras.js';
+import { collisionSystem } from './systems/collision.js';
+import { gameControlSystem } from './systems/gameControl.js';
+import { ghostSystem } from './systems/ghostSystem.js';
+import { isolateBadValuesSystem } from './systems/isolateBadValues.js';
+import { movementSystem } from './systems/movement.js';
+import { renderSystem } from './systems/render.js';
+import { start3DDrawSystem } from './systems/start3DDraw.js';
+import { stop3DDrawSystem } from './systems/stop3DDraw.js';
+import { updateLightSetupSystem } from './systems/updateLightSetup.js';
+import { velocitySystem } from './systems/velocity.js';
+import type { GhostlightWorld } from './world.js';
 
 export interface PipelineStep {
   readonly name: string;

@@ -4,7 +4,7 @@
 // that is what takes it out of the frame, so no system needs to ask.
 
 import { commitRemovals, Not, registerQuery, type World } from 'bitecs';
-import type { Components } from './components';
+import type { Components } from './components.js';
 
 type QueryReader = () => readonly number[];
 

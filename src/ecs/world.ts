@@ -3,14 +3,14 @@
 
 import { createWorld, type World } from 'bitecs';
 import { mat4, vec3 } from 'gl-matrix';
-import { createLightSetup, type LightSetup } from '../lighting/lightSetup';
-import { createRandom, type RandomGenerator } from '../core/random';
-import type { Renderer } from '../render/renderer';
-import { createMeshLibrary, type MeshLibrary } from '../render/geometry';
-import { createComponents, createPosition, createWorldMatrix, type Components } from './components';
-import { createInput, type Input } from './input';
-import { createQueries, type Queries } from './queries';
-import { warnIsolated, type IsolationReport } from './isolationReport';
+import { createLightSetup, type LightSetup } from '../lighting/lightSetup.js';
+import { createRandom, type RandomGenerator } from '../core/random.js';
+import type { Renderer } from '../render/renderer.js';
+import { createMeshLibrary, type MeshLibrary } from '../render/geometry.js';
+import { createComponents, createPosition, createWorldMatrix, type Components } from './components.js';
+import { createInput, type Input } from './input.js';
+import { createQueries, type Queries } from './queries.js';
+import { warnIsolated, type IsolationReport } from './isolationReport.js';
 
 export interface Time {
   /** Seconds this frame advances the simulation by. */

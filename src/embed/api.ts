@@ -2,9 +2,9 @@
 // checks are options.ts) and gets back (the game's handle and events, defined with the game in
 // app/). mount.ts checks the options; the custom element (element.ts) is a thin layer over it.
 
-import type { QualityName } from '../settings/quality';
+import type { QualityName } from '../settings/quality.js';
 
-export type { GhostlightEventMap, GhostlightEventType } from '../app/events';
+export type { GhostlightEventMap, GhostlightEventType } from '../app/events.js';
 
 /**
  * The options of mount(). They are read once, as the object's own properties, and checked before
@@ -46,4 +46,4 @@ export interface GhostlightMountOptions {
   storage?: Storage | null;
 }
 
-export type { GhostlightGame, GhostlightState } from '../app/handle';
+export type { GhostlightGame, GhostlightState } from '../app/gameApi.js';

@@ -21,11 +21,11 @@
 // Error messages quote at most the start of a value (quoteText): a megabyte attribute is named by
 // its first characters and its length.
 
-import { GhostlightInputError } from '../core/errors';
-import { EVENT_TYPES } from '../app/events';
-import type { GhostlightEventMap, GhostlightEventType, GhostlightGame, GhostlightMountOptions, GhostlightState } from './api';
-import { mount } from './mount';
-import { ATTRIBUTE_SPECS, GAME_ATTRIBUTES, parseGameAttributes, readProperty, type GameElementProperties } from './options';
+import { GhostlightInputError } from '../core/errors.js';
+import { EVENT_TYPES } from '../app/events.js';
+import type { GhostlightEventMap, GhostlightEventType, GhostlightGame, GhostlightMountOptions, GhostlightState } from './api.js';
+import { mount } from './mount.js';
+import { ATTRIBUTE_SPECS, GAME_ATTRIBUTES, parseGameAttributes, readProperty, type GameElementProperties } from './options.js';
 
 export const DEFAULT_TAG_NAME = 'ghostlight-game';
 

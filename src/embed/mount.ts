@@ -2,9 +2,9 @@
 // handle's `ready`, so a bad one rejects it and fires `error` like any other failure to start;
 // the handle is the game's one (app/handle.ts), the same the site's page and the element give.
 
-import { startGame } from '../app/handle';
-import type { GhostlightGame, GhostlightMountOptions } from './api';
-import { checkMountOptions, resolveLevels } from './options';
+import { startGame } from '../app/handle.js';
+import type { GhostlightGame, GhostlightMountOptions } from './api.js';
+import { checkMountOptions, resolveLevels } from './options.js';
 
 export function mount(container: HTMLElement, options?: GhostlightMountOptions): GhostlightGame {
   return startGame(container, () => {

@@ -4,15 +4,15 @@
 // mount()'s checks (checkMountOptions), the element's attribute parsing (parseGameAttributes), its
 // observed attributes and its properties.
 
-import { describeThrown, describeValue, quoteText } from '../core/describe';
-import { GhostlightInputError } from '../core/errors';
-import type { LevelSource } from '../app/levelLoader';
-import { EXPECTED, isCanvasSide, isFixedStep, isPixelRatioCap, isSeed, MAX_CANVAS_SIDE, MAX_FIXED_STEP, MAX_PIXEL_RATIO_CAP, MAX_SEED, MIN_PIXEL_RATIO_CAP } from '../app/optionLimits';
-import { BUNDLED_LEVELS } from '../maze/bundledLevels';
-import { BUNDLED_LEVEL_TEXTS } from '../maze/bundledLevelTexts';
-import { parseLevel } from '../maze/level';
-import { QUALITY_NAMES, type QualityName } from '../settings/quality';
-import type { GhostlightGame, GhostlightMountOptions } from './api';
+import { describeThrown, describeValue, quoteText } from '../core/describe.js';
+import { GhostlightInputError } from '../core/errors.js';
+import type { LevelSource } from '../app/levelLoader.js';
+import { EXPECTED, isCanvasSide, isFixedStep, isPixelRatioCap, isSeed, MAX_CANVAS_SIDE, MAX_FIXED_STEP, MAX_PIXEL_RATIO_CAP, MAX_SEED, MIN_PIXEL_RATIO_CAP } from '../app/optionLimits.js';
+import { BUNDLED_LEVELS } from '../maze/bundledLevels.js';
+import { BUNDLED_LEVEL_TEXTS } from '../maze/bundledLevelTexts.js';
+import { parseLevel } from '../maze/level.js';
+import { QUALITY_NAMES, type QualityName } from '../settings/quality.js';
+import type { GhostlightGame, GhostlightMountOptions } from './api.js';
 
 type Options = Required<GhostlightMountOptions>;
 type OptionName = keyof Options;

@@ -18,8 +18,8 @@
 // so rounding twice changes nothing). pow and inversesqrt are rounded the same way, which real
 // GPUs only approximate to a few ulps: the emulation shows range failures, not ulp-level noise.
 
-import { SPECULAR_FADE_SLOPE } from './limits';
-import type { ShadingInput, Vec3 } from './model';
+import { SPECULAR_FADE_SLOPE } from './limits.js';
+import type { ShadingInput, Vec3 } from './model.js';
 
 export type Round = (x: number) => number;
 export type EmulatedForm = 'safe' | 'naive';

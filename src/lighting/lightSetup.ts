@@ -5,8 +5,8 @@
 // its capacity (SCENE_LIGHT_LIMIT, or a lower budget a scene sets), the ones that reach the camera
 // most strongly are kept, and the rest are counted in `dropped` so a scene can tell it is over budget.
 
-import { SCENE_LIGHT_LIMIT } from './limits';
-import { GhostlightInputError } from '../core/errors';
+import { SCENE_LIGHT_LIMIT } from './limits.js';
+import { GhostlightInputError } from '../core/errors.js';
 
 export interface LightSetup {
   /** The seed's light_count: how many slots below hold a light this frame. */

@@ -30,7 +30,7 @@
 // - Over-saturation is not clamped here: like the seed, the sum may exceed 1 and the framebuffer
 //   clamps it (see toDisplayByte).
 
-import { SPECULAR_FADE_SLOPE } from './limits';
+import { SPECULAR_FADE_SLOPE } from './limits.js';
 
 export type Vec3 = readonly [number, number, number];
 

@@ -1,10 +1,10 @@
 // Checks lighting values at the API boundary, before they can reach a component or the GPU.
 // Every error says which entity and field, what was wrong, and what would be right.
 
-import { FLOAT32_MAX, FLOAT32_MIN_NORMAL, MAX_COLOR, MAX_COORDINATE, MAX_SCALE, MIN_ATT_FACTOR, MIN_SCALE, UINT32_MAX } from './limits';
-import type { Vec3 } from './model';
-import { describeValue } from '../core/describe';
-import { GhostlightInputError } from '../core/errors';
+import { FLOAT32_MAX, FLOAT32_MIN_NORMAL, MAX_COLOR, MAX_COORDINATE, MAX_SCALE, MIN_ATT_FACTOR, MIN_SCALE, UINT32_MAX } from './limits.js';
+import type { Vec3 } from './model.js';
+import { describeValue } from '../core/describe.js';
+import { GhostlightInputError } from '../core/errors.js';
 
 function fail(where: string, field: string, value: unknown, message: string): never {
   throw new GhostlightInputError(`${where}: ${field} ${message}`, field, value);

@@ -4,16 +4,16 @@
 
 import { addComponent, Not } from 'bitecs';
 import { vec3 } from 'gl-matrix';
-import { createPosition } from '../ecs/components';
-import { cachedQuery } from '../ecs/queries';
-import type { GhostlightWorld } from '../ecs/world';
-import { createMazeComponents, type MazeComponents } from './components';
-import { PickupKind, ghostSpeed } from './systems/mazeRules';
-import { cellIndex, createMazeGrid, tileCentreX, tileCentreZ, type MazeGrid } from './grid';
-import { GhostMode, PERSONALITY_COUNT, scatterCorners } from './ghostPolicy';
-import type { Level } from './level';
-import { GHOST_RELEASE_INTERVAL, setMaze, type GameProgress, type Maze } from './state';
-import { ghostName, pickupName } from './scene';
+import { createPosition } from '../ecs/components.js';
+import { cachedQuery } from '../ecs/queries.js';
+import type { GhostlightWorld } from '../ecs/world.js';
+import { createMazeComponents, type MazeComponents } from './components.js';
+import { PickupKind, ghostSpeed } from './systems/mazeRules.js';
+import { cellIndex, createMazeGrid, tileCentreX, tileCentreZ, type MazeGrid } from './grid.js';
+import { GhostMode, PERSONALITY_COUNT, scatterCorners } from './ghostPolicy.js';
+import type { Level } from './level.js';
+import { GHOST_RELEASE_INTERVAL, setMaze, type GameProgress, type Maze } from './state.js';
+import { ghostName, pickupName } from './scene.js';
 
 function entityNamed(names: ReadonlyMap<string, number>, name: string, level: Level): number {
   const eid = names.get(name);

@@ -3,7 +3,7 @@
 // fetches the same files from public/levels/ instead (and a test holds the two to the same list).
 
 import levelFiles from 'virtual:ghostlight-levels';
-import { BUNDLED_LEVELS } from './bundledLevels';
+import { BUNDLED_LEVELS } from './bundledLevels.js';
 
 /** By the file name BUNDLED_LEVELS gives each level. */
 export const BUNDLED_LEVEL_TEXTS: Readonly<Record<string, string>> = Object.freeze(

@@ -2,7 +2,7 @@
 // maze is attached to it, so the engine's world knows nothing of mazes.
 
 import type { vec3 } from 'gl-matrix';
-import type { Components } from '../ecs/components';
+import type { Components } from '../ecs/components.js';
 
 export function createMazeComponents() {
   return {

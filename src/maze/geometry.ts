@@ -8,9 +8,9 @@
 // exact in float32 relative to the block and in the world, so the blocks rasterise exactly as one
 // mesh would.
 
-import type { Vec3 } from '../lighting/model';
-import type { GeometryDescription } from '../scene/description';
-import { isOpen, tileCentreX, tileCentreZ, TILE_SIZE, worldX, worldZ, type MazeGrid } from './grid';
+import type { Vec3 } from '../lighting/model.js';
+import type { GeometryDescription } from '../scene/description.js';
+import { isOpen, tileCentreX, tileCentreZ, TILE_SIZE, worldX, worldZ, type MazeGrid } from './grid.js';
 
 export const WALL_HEIGHT = 0.6;
 

@@ -7,12 +7,12 @@
 // level's schedule), frightened (after a power orb: it runs from the player, slower), eaten (its
 // eyes hurry back to its house, where it comes back to life).
 
-import type { RandomGenerator } from '../core/random';
+import type { RandomGenerator } from '../core/random.js';
 import {
   cellIndex, Direction, DIRECTIONS, distanceField, isOpen, isOpenToward, opposite, STEP_COLUMN, STEP_ROW,
   UNREACHABLE, type MazeGrid,
-} from './grid';
-import type { Cell } from './level';
+} from './grid.js';
+import type { Cell } from './level.js';
 
 export const GhostMode = { House: 0, Roaming: 1, Frightened: 2, Eaten: 3 } as const;
 export type GhostMode = (typeof GhostMode)[keyof typeof GhostMode];

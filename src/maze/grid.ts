@@ -3,10 +3,10 @@
 // pathfinding and the grid movement need, with scratch buffers made once per maze so a search in
 // the frame loop allocates nothing.
 
-import type { Cell, Level } from './level';
-import { MAX_COORDINATE } from '../lighting/limits';
-import { describeValue } from '../core/describe';
-import { GhostlightInputError } from '../core/errors';
+import type { Cell, Level } from './level.js';
+import { MAX_COORDINATE } from '../lighting/limits.js';
+import { describeValue } from '../core/describe.js';
+import { GhostlightInputError } from '../core/errors.js';
 
 /** None, then north (-z, up on screen), east (+x), south (+z), west (-x). */
 // A plain object, not an enum: const enums do not survive per-file transpiling (Vite, vitest).

@@ -7,7 +7,7 @@
 
 import {
   Direction, isOpenToward, opposite, STEP_COLUMN, STEP_ROW, tileCentreX, tileCentreZ, type MazeGrid,
-} from './grid';
+} from './grid.js';
 
 export interface MoverState {
   /** World position on the xz plane. */

@@ -1,9 +1,9 @@
 // A level: the maze grid parsed from a text file in public/levels/ (format: public/levels/README.md),
 // and the parser that refuses any file the game could not play, saying where and why.
 
-import { SCENE_LIGHT_LIMIT } from '../lighting/limits';
-import { GhostlightInputError } from '../core/errors';
-import { escapeCodePoint, quoteText, showCodePoint } from '../core/describe';
+import { SCENE_LIGHT_LIMIT } from '../lighting/limits.js';
+import { GhostlightInputError } from '../core/errors.js';
+import { escapeCodePoint, quoteText, showCodePoint } from '../core/describe.js';
 
 export type Tile = 'wall' | 'lamp' | 'pellet' | 'power' | 'empty' | 'player' | 'house';
 

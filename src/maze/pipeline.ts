@@ -2,12 +2,12 @@
 // them. Input first; the ghosts decide before anything moves; the rules and the look after the
 // movement and before IsolateBadValues, so what they write is checked before it is drawn.
 
-import { DRAW, SIMULATION, type PipelineStep } from '../ecs/pipeline';
-import { ghostBrainSystem } from './systems/ghostBrain';
-import { gridMovementSystem } from './systems/gridMovement';
-import { mazeControlSystem } from './systems/mazeControl';
-import { mazeLookSystem } from './systems/mazeLook';
-import { mazeRulesSystem } from './systems/mazeRules';
+import { DRAW, SIMULATION, type PipelineStep } from '../ecs/pipeline.js';
+import { ghostBrainSystem } from './systems/ghostBrain.js';
+import { gridMovementSystem } from './systems/gridMovement.js';
+import { mazeControlSystem } from './systems/mazeControl.js';
+import { mazeLookSystem } from './systems/mazeLook.js';
+import { mazeRulesSystem } from './systems/mazeRules.js';
 
 /** `steps` with `added` put in after the engine's step `after`. */
 function insertAfter(steps: readonly PipelineStep[], after: string, added: readonly PipelineStep[]): PipelineStep[] {

@@ -1,24 +1,9 @@
-// What the maze's state reads as for a test or a curious player: phase, score, lives, what is left,
-// where the player and the ghosts are, and which lights shine.
+// Reads the maze's state into its plain read-out (mazeReadout.ts): phase, score, lives, what is
+// left, where the player and the ghosts are, and which lights shine.
 
-import type { GhostlightWorld } from '../ecs/world';
-import type { Maze } from './state';
-
-export interface MazeReadout {
-  phase: string;
-  score: number;
-  lives: number;
-  pelletsLeft: number;
-  frightenedLeft: number;
-  /** The cell each heads for. */
-  player: { column: number; row: number };
-  ghosts: { column: number; row: number; mode: number }[];
-  /** Positions on the floor (x east, z south), in tiles from the maze's centre (mazeOrigin). */
-  playerPosition: { x: number; z: number };
-  ghostPositions: { x: number; z: number }[];
-  /** Every light of the scene by entity name, and whether it shines now. */
-  lights: { name: string; on: boolean }[];
-}
+import type { GhostlightWorld } from '../ecs/world.js';
+import type { MazeReadout } from './mazeReadout.js';
+import type { Maze } from './state.js';
 
 export function readMaze(world: GhostlightWorld, maze: Maze): MazeReadout {
   const { GridMover: m, GhostBrain: b, Name, Light } = maze.components;

@@ -3,13 +3,13 @@
 // third-person camera from behind and above. The maze rules are attached afterwards
 // (attachMaze.ts); this file only says what the level looks like.
 
-import type { Vec3 } from '../lighting/model';
-import type { EntityDescription, GeometryDescription, SceneDescription } from '../scene/description';
-import { PLAYER_LIGHT } from '../scene/room';
-import { sphereGeometry } from '../render/geometry';
-import { createMazeGrid, tileCentreX, tileCentreZ, worldX, worldZ, type MazeGrid } from './grid';
-import type { Level } from './level';
-import { mazeChunks } from './geometry';
+import type { Vec3 } from '../lighting/model.js';
+import type { EntityDescription, GeometryDescription, SceneDescription } from '../scene/description.js';
+import { PLAYER_LIGHT } from '../scene/room.js';
+import { sphereGeometry } from '../render/geometry.js';
+import { createMazeGrid, tileCentreX, tileCentreZ, worldX, worldZ, type MazeGrid } from './grid.js';
+import type { Level } from './level.js';
+import { mazeChunks } from './geometry.js';
 
 export const PLAYER_HEIGHT = 0.7;
 export const PLAYER_RADIUS = 0.25;

@@ -2,10 +2,10 @@
 // eat, the phase of play, the timers, and the events of the frame for the page (sounds, HUD).
 // The rules' numbers live here too, so the tests and the systems read the same ones.
 
-import type { GhostlightWorld } from '../ecs/world';
-import type { MazeComponents } from './components';
-import type { Cell, Level } from './level';
-import type { MazeGrid } from './grid';
+import type { GhostlightWorld } from '../ecs/world.js';
+import type { MazeComponents } from './components.js';
+import type { Cell, Level } from './level.js';
+import type { MazeGrid } from './grid.js';
 
 /** Points per thing eaten; each ghost eaten on one power orb is worth twice the one before. */
 export const PELLET_POINTS = 10;

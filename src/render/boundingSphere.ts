@@ -2,7 +2,7 @@
 // scaled like the entity (a rotation keeps a sphere). Culling and light selection both judge an
 // object by it, the render system and the instruments alike.
 
-import type { FrameInputs } from './frameInputs';
+import type { FrameInputs } from './frameInputs.js';
 
 /** Writes the centre into `centre` and returns the radius. */
 export function boundingSphere(frame: FrameInputs, eid: number, centre: Float64Array | number[]): number {

@@ -3,11 +3,11 @@
 // Shared by the render system and the surface probe, so both see identical inputs. Positions go up
 // relative to the camera, subtracted in float64 first (docs/precision.md): camera_position is 0.
 
-import type { FrameInputs } from './frameInputs';
-import type { LightSetup } from '../lighting/lightSetup';
-import { MAX_LIGHT_COUNT } from '../lighting/limits';
-import { ALL_LIGHTS, type LightSelection } from './lightSelection';
-import type { LinkedProgram } from './program';
+import type { FrameInputs } from './frameInputs.js';
+import type { LightSetup } from '../lighting/lightSetup.js';
+import { MAX_LIGHT_COUNT } from '../lighting/limits.js';
+import { ALL_LIGHTS, type LightSelection } from './lightSelection.js';
+import type { LinkedProgram } from './program.js';
 
 /**
  * What every lit program takes once per frame: the camera and the global ambient, and for the

@@ -2,8 +2,8 @@
 // ambient, in one uniform buffer uploaded once per frame and bound for every instanced program.
 // The frame is drawn relative to the camera, so its camera_position is the origin.
 
-import type { FrameInputs } from './frameInputs';
-import { UNIFORM_BLOCK_BINDINGS } from './bindings';
+import type { FrameInputs } from './frameInputs.js';
+import { UNIFORM_BLOCK_BINDINGS } from './bindings.js';
 
 /** std140 byte offsets of frame.glsl's members (e2e/program.spec.ts checks them against the driver's). */
 export const FRAME_BLOCK_OFFSETS = { view_projection: 0, camera_position: 64, global_ambient: 80 } as const;

@@ -4,7 +4,7 @@
 // it is, so nothing is copied per frame), and so can any other scene store.
 
 import type { mat3, mat4, quat, vec3 } from 'gl-matrix';
-import type { MeshLibrary } from './geometry';
+import type { MeshLibrary } from './geometry.js';
 
 export interface FrameView {
   /** The camera's rotation alone (the frame is drawn relative to the camera). */

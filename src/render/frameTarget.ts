@@ -5,7 +5,7 @@
 // When the renderer antialiases, the frame is drawn into multisampled buffers and resolved into the
 // texture first. Sized to the canvas's drawing buffer, and reallocated only when that changes.
 
-import type { LinkedProgram } from './program';
+import type { LinkedProgram } from './program.js';
 
 export interface FrameTarget {
   /** What the frame is drawn into: the texture's, or with samples the multisampled buffers'. */

@@ -1,8 +1,8 @@
 // Geometry on the CPU side (positions, normals, triangle indices) and the world's library of it.
 // The renderer uploads each geometry once; entities refer to it by its index (MeshRef.mesh).
 
-import { GhostlightInputError } from '../core/errors';
-import { sphereMeshError } from './sphereMeshError';
+import { GhostlightInputError } from '../core/errors.js';
+import { sphereMeshError } from './sphereMeshError.js';
 
 export interface Geometry {
   readonly name: string;

@@ -4,8 +4,8 @@
 // reading its own record (instance.glsl). A mesh starts with one copy and is replicated when a
 // batch first needs more, up to INSTANCES_PER_DRAW and what 16-bit indices reach.
 
-import { ATTRIBUTE_LOCATIONS, INSTANCES_PER_DRAW } from './bindings';
-import type { Geometry } from './geometry';
+import { ATTRIBUTE_LOCATIONS, INSTANCES_PER_DRAW } from './bindings.js';
+import type { Geometry } from './geometry.js';
 
 export interface GpuMesh {
   vertexArray: WebGLVertexArrayObject;

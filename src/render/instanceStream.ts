@@ -6,8 +6,8 @@
 // written, and only the span of those that changed goes to the GPU: a still scene under a still
 // camera uploads nothing (a camera that moves moves every record relative to it).
 
-import type { FrameInputs } from './frameInputs';
-import { INSTANCE_RECORD_BYTES, INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW, UNIFORM_BLOCK_BINDINGS } from './bindings';
+import type { FrameInputs } from './frameInputs.js';
+import { INSTANCE_RECORD_BYTES, INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW, UNIFORM_BLOCK_BINDINGS } from './bindings.js';
 
 const RECORD_WORDS = INSTANCE_RECORD_VEC4S * 4;
 // Where each value starts in a record, in 32-bit words (instance.glsl's instance_vector(k) is word 4k).

@@ -5,10 +5,10 @@
 // for a box only the faces that face the camera (addBoxWithFaceSets), the same pixels for half the
 // vertices. The render system and the surface probe both choose here, so the probe sees the frame's surface.
 
-import type { FrameInputs } from './frameInputs';
-import { boundingSphere } from './boundingSphere';
-import { targetHeight, type Renderer } from './renderer';
-import { tessellatedMesh } from './surfaceTessellation';
+import type { FrameInputs } from './frameInputs.js';
+import { boundingSphere } from './boundingSphere.js';
+import { targetHeight, type Renderer } from './renderer.js';
+import { tessellatedMesh } from './surfaceTessellation.js';
 
 const centre = new Float64Array(3);
 

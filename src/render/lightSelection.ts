@@ -7,8 +7,8 @@
 // its reach, where 1/attFactor times its brightest channel drops under the threshold: past that it
 // costs the object nothing on the GPU.
 
-import type { LightSetup } from '../lighting/lightSetup';
-import { MAX_LIGHT_COUNT, SCENE_LIGHT_LIMIT } from '../lighting/limits';
+import type { LightSetup } from '../lighting/lightSetup.js';
+import { MAX_LIGHT_COUNT, SCENE_LIGHT_LIMIT } from '../lighting/limits.js';
 
 export interface LightSelection {
   /** How many lights the object evaluates: the light count of the program it draws with. */

@@ -3,12 +3,12 @@
 // of at most eight, every object) share one set, and so can share a draw. The buffer is written and
 // uploaded once per frame.
 
-import type { LightSetup } from '../lighting/lightSetup';
-import { MAX_LIGHT_COUNT } from '../lighting/limits';
-import type { LightSelection } from './lightSelection';
-import { UNIFORM_BLOCK_BINDINGS } from './bindings';
-import { isUnattenuated } from './sceneFeatures';
-import { FEATURE_ATTENUATION } from './litVariant';
+import type { LightSetup } from '../lighting/lightSetup.js';
+import { MAX_LIGHT_COUNT } from '../lighting/limits.js';
+import type { LightSelection } from './lightSelection.js';
+import { UNIFORM_BLOCK_BINDINGS } from './bindings.js';
+import { isUnattenuated } from './sceneFeatures.js';
+import { FEATURE_ATTENUATION } from './litVariant.js';
 
 /** Bytes of one light in the block: position, colour and attenuation, a vec4 each (std140). */
 const LIGHT_BYTES = 48;

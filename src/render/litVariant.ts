@@ -2,8 +2,8 @@
 // mapped to a dense index: the renderer keeps its built programs in an array by that index, and a
 // program's name is only a label for messages, never parsed back.
 
-import { MAX_LIGHT_COUNT } from '../lighting/limits';
-import { FRAGMENT_PRECISIONS, LIGHTING_MODES, type FragmentPrecision, type LightingMode } from './options';
+import { MAX_LIGHT_COUNT } from '../lighting/limits.js';
+import { FRAGMENT_PRECISIONS, LIGHTING_MODES, type FragmentPrecision, type LightingMode } from './options.js';
 
 /**
  * Which terms of the seed's formula a variant with light slots computes, as bits: the specular

@@ -2,8 +2,8 @@
 // .glsl file and line. Also finds the program's uniform locations and insists on the ones the
 // renderer will set, so a misspelt name fails at start-up instead of drawing black.
 
-import { ATTRIBUTE_LOCATIONS, UNIFORM_BLOCK_BINDINGS, type UniformBlockName } from './bindings';
-import { describeShaderLog, type ComposedShader, type ProgramSource } from './shaderSources';
+import { ATTRIBUTE_LOCATIONS, UNIFORM_BLOCK_BINDINGS, type UniformBlockName } from './bindings.js';
+import { describeShaderLog, type ComposedShader, type ProgramSource } from './shaderSources.js';
 
 export class ShaderBuildError extends Error {
   override name = 'ShaderBuildError';

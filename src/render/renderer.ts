@@ -1,23 +1,23 @@
 // The renderer resource: the GL context, the programs built so far (never inside a frame), the uploaded meshes,
 // and where frames go (the canvas, or an off-screen target for the test instruments).
 
-import { MAX_LIGHT_COUNT } from '../lighting/limits';
-import { createContext } from './context';
-import { setUpDepth, type DepthMode } from './depth';
-import { createFrameTarget, deleteFrameTarget, type FrameTarget } from './frameTarget';
-import { buildProgram, type LinkedProgram, type ProgramInterface, type UniformName } from './program';
-import { EMISSIVE_SOURCE, litProgramSource, PRESENT_SOURCE } from './shaderSources';
+import { MAX_LIGHT_COUNT } from '../lighting/limits.js';
+import { createContext } from './context.js';
+import { setUpDepth, type DepthMode } from './depth.js';
+import { createFrameTarget, deleteFrameTarget, type FrameTarget } from './frameTarget.js';
+import { buildProgram, type LinkedProgram, type ProgramInterface, type UniformName } from './program.js';
+import { EMISSIVE_SOURCE, litProgramSource, PRESENT_SOURCE } from './shaderSources.js';
 import {
   ALL_FEATURES, FEATURE_SETS, hasLightSlotVariants, LIT_VARIANT_INDICES, litVariant, litVariantIndex, type LitVariant,
-} from './litVariant';
-import { deleteMesh, uploadGeometry, type GpuMesh } from './gpuMesh';
-import type { MeshLibrary } from './geometry';
-import { createSurfacePool, deleteSurfacePool, type SurfacePool } from './surfacePool';
-import { createFrameBlock, deleteFrameBlock, type FrameBlock } from './frameBlock';
-import { createInstanceStream, deleteInstanceStream, type InstanceStream } from './instanceStream';
-import { createLightSets, deleteLightSets, type LightSets } from './lightSets';
-import type { RenderTarget } from './renderTarget';
-import type { FragmentPrecision, LightingMode } from './options';
+} from './litVariant.js';
+import { deleteMesh, uploadGeometry, type GpuMesh } from './gpuMesh.js';
+import type { MeshLibrary } from './geometry.js';
+import { createSurfacePool, deleteSurfacePool, type SurfacePool } from './surfacePool.js';
+import { createFrameBlock, deleteFrameBlock, type FrameBlock } from './frameBlock.js';
+import { createInstanceStream, deleteInstanceStream, type InstanceStream } from './instanceStream.js';
+import { createLightSets, deleteLightSets, type LightSets } from './lightSets.js';
+import type { RenderTarget } from './renderTarget.js';
+import type { FragmentPrecision, LightingMode } from './options.js';
 
 /** The unlit programs, built at start-up. `present` copies a frame drawn with float depth into the canvas (frameTarget.ts). */
 export interface RendererPrograms {

@@ -3,7 +3,7 @@
 // maths. When a scene loads, the feature sets it can use are built (useSceneFeatures); per draw,
 // its material and its lights say which it uses.
 
-import { ALL_FEATURES, FEATURE_ATTENUATION, FEATURE_SPECULAR } from './litVariant';
+import { ALL_FEATURES, FEATURE_ATTENUATION, FEATURE_SPECULAR } from './litVariant.js';
 
 /** FEATURE_SPECULAR unless a material's specular is zero in every channel. */
 export function materialFeatures(specular: ArrayLike<number>): number {

@@ -3,10 +3,10 @@
 // Each part is preceded by `#line 1 <part number>`, so a compiler message "ERROR: 2:14: ..." is
 // mapped back to the file and line it came from (see describeShaderLog).
 
-import { MAX_LIGHT_COUNT, SPECULAR_FADE_SLOPE } from '../lighting/limits';
-import { INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW } from './bindings';
-import type { FragmentPrecision } from './options';
-import { ALL_FEATURES, FEATURE_ATTENUATION, FEATURE_SPECULAR, hasLightSlotVariants, litVariantLabel, type LitVariant } from './litVariant';
+import { MAX_LIGHT_COUNT, SPECULAR_FADE_SLOPE } from '../lighting/limits.js';
+import { INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW } from './bindings.js';
+import type { FragmentPrecision } from './options.js';
+import { ALL_FEATURES, FEATURE_ATTENUATION, FEATURE_SPECULAR, hasLightSlotVariants, litVariantLabel, type LitVariant } from './litVariant.js';
 import frameChunk from '../shaders/frame.glsl?raw';
 import instanceChunk from '../shaders/instance.glsl?raw';
 import lightingChunk from '../shaders/lighting.glsl?raw';

@@ -6,8 +6,8 @@
 // the object's frame, so float32 keeps them exact where they are near it.
 
 import type { mat4 } from 'gl-matrix';
-import { createFrustumPlanes, setFrustumPlanes } from './frustum';
-import type { FlatFace } from './geometry';
+import { createFrustumPlanes, setFrustumPlanes } from './frustum.js';
+import type { FlatFace } from './geometry.js';
 
 /** The largest number of vertices one tessellated object may have; past it, its rows are spaced wider (SurfaceMesh.coarsened). */
 export const MAX_SURFACE_VERTICES = 1 << 18;

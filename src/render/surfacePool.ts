@@ -1,9 +1,9 @@
 // The GPU side of surface tessellation (surfaceTessellation.ts): a pool of meshes rewritten each frame
 // they are used, one per object tessellated that frame, created as needed and kept for later frames.
 
-import { ATTRIBUTE_LOCATIONS } from './bindings';
-import type { GpuMesh } from './gpuMesh';
-import type { SurfaceMesh } from './surfaceMesh';
+import { ATTRIBUTE_LOCATIONS } from './bindings.js';
+import type { GpuMesh } from './gpuMesh.js';
+import type { SurfaceMesh } from './surfaceMesh.js';
 
 /** A pooled mesh rewritten each frame it is used, and the model matrix its vertices are relative to. */
 export interface SurfaceSlot {

@@ -5,12 +5,12 @@
 // object gets a pooled GPU mesh, rewritten each frame, and a model matrix moved to the mesh's
 // anchor; a surface small on screen keeps its library mesh and costs nothing extra.
 
-import type { FrameInputs } from './frameInputs';
-import { boundingSphere } from './boundingSphere';
-import type { GpuMesh } from './gpuMesh';
-import { buildSurfaceMesh, needsTessellation, setSurfaceView } from './surfaceMesh';
-import { createSlot, isSurfaceMesh, SURFACE_MESH_BASE, uploadSurface } from './surfacePool';
-import { targetHeight, targetWidth, type Renderer } from './renderer';
+import type { FrameInputs } from './frameInputs.js';
+import { boundingSphere } from './boundingSphere.js';
+import type { GpuMesh } from './gpuMesh.js';
+import { buildSurfaceMesh, needsTessellation, setSurfaceView } from './surfaceMesh.js';
+import { createSlot, isSurfaceMesh, SURFACE_MESH_BASE, uploadSurface } from './surfacePool.js';
+import { targetHeight, targetWidth, type Renderer } from './renderer.js';
 
 /** The GPU mesh of a drawn-mesh id: a library mesh, or a pool slot of this frame. */
 export function gpuMeshOf(renderer: Renderer, id: number): GpuMesh {

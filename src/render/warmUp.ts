@@ -5,13 +5,13 @@
 // the first frame after programs are built draws one triangle with each of them, every vertex put
 // behind the camera (clip w = -1) so nothing reaches a pixel, and the later frames find them ready.
 
-import { INSTANCE_RECORD_VEC4S, UNIFORM_BLOCK_BINDINGS } from './bindings';
-import { FRAME_BLOCK_OFFSETS, sendFrameBlock } from './frameBlock';
-import type { GpuMesh } from './gpuMesh';
-import { bindInstanceRange, reserveInstances, uploadInstances } from './instanceStream';
-import type { LinkedProgram } from './program';
-import { hasLightSlotVariants } from './litVariant';
-import type { Renderer } from './renderer';
+import { INSTANCE_RECORD_VEC4S, UNIFORM_BLOCK_BINDINGS } from './bindings.js';
+import { FRAME_BLOCK_OFFSETS, sendFrameBlock } from './frameBlock.js';
+import type { GpuMesh } from './gpuMesh.js';
+import { bindInstanceRange, reserveInstances, uploadInstances } from './instanceStream.js';
+import type { LinkedProgram } from './program.js';
+import { hasLightSlotVariants } from './litVariant.js';
+import type { Renderer } from './renderer.js';
 
 const RECORD_WORDS = INSTANCE_RECORD_VEC4S * 4;
 /** A Lights range for the largest program: 8 lights of 3 vec4s. */

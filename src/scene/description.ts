@@ -1,7 +1,7 @@
 // A scene as plain data (what an embedding page or a test hands over), so a whole scene can be
 // checked, sent to a page, or stored as JSON.
 
-import type { Vec3 } from '../lighting/model';
+import type { Vec3 } from '../lighting/model.js';
 
 export type BuiltInMesh = 'box' | 'sphere' | 'plane';
 

@@ -1,8 +1,8 @@
 // The first lit scene: a dark room with a floor, walls, boxes and spheres of several materials,
 // the player's orb carrying the seed's light, a corner lamp, and four ghosts whose lights flicker.
 
-import type { EntityDescription, SceneDescription } from './description';
-import type { Vec3 } from '../lighting/model';
+import type { EntityDescription, SceneDescription } from './description.js';
+import type { Vec3 } from '../lighting/model.js';
 
 /** The seed's player light. */
 export const PLAYER_LIGHT = { color: [0.6, 0.3, 1.2] as Vec3, attenuation: [0.1, 0.0, 1.0] as Vec3 };

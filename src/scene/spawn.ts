@@ -5,14 +5,14 @@ import { vec3 } from 'gl-matrix';
 import {
   createNamedEntity, setCamera, setCollider, setEmissive, setGhost, setLight, setMaterial, setMesh,
   setPlayer, setStaticCollider, setSteering, setTransformation, setVelocity,
-} from '../ecs/entities';
+} from '../ecs/entities.js';
 import { addComponent } from 'bitecs';
-import type { GhostlightWorld } from '../ecs/world';
-import { MAX_SCALE } from '../lighting/limits';
-import { checkColor, checkGpuNumber, checkPosition } from '../lighting/validate';
-import { GhostlightInputError } from '../core/errors';
-import { addBoxWithFaceSets, addGeometry, addSphereLevels, boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../render/geometry';
-import type { BuiltInMesh, CameraDescription, EntityDescription, SceneDescription } from './description';
+import type { GhostlightWorld } from '../ecs/world.js';
+import { MAX_SCALE } from '../lighting/limits.js';
+import { checkColor, checkGpuNumber, checkPosition } from '../lighting/validate.js';
+import { GhostlightInputError } from '../core/errors.js';
+import { addBoxWithFaceSets, addGeometry, addSphereLevels, boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../render/geometry.js';
+import type { BuiltInMesh, CameraDescription, EntityDescription, SceneDescription } from './description.js';
 
 /** Refuses any field a description level does not know: a typo must not be dropped silently. */
 function checkFields(where: string, value: unknown, allowed: readonly string[]): void {

@@ -3,9 +3,9 @@
 // by hand, or be unreadable because storage is blocked, and none of that may stop the game. Saving
 // and checking are strict, because a bad value there is a bug in this build.
 
-import { describeValue, quoteText } from '../core/describe';
-import { GhostlightInputError } from '../core/errors';
-import { DEFAULT_QUALITY, QUALITY_NAMES, type QualityName } from './quality';
+import { describeValue, quoteText } from '../core/describe.js';
+import { GhostlightInputError } from '../core/errors.js';
+import { DEFAULT_QUALITY, QUALITY_NAMES, type QualityName } from './quality.js';
 
 export interface Settings {
   /** Master volume, 0 (silent) to 1 (full). */

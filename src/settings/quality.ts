@@ -2,10 +2,10 @@
 // settings, each a set of them. A shader variant is compiled when its option is chosen (at start
 // or by setQuality, behind a menu), never inside a frame.
 
-import { MAX_LIGHT_COUNT } from '../lighting/limits';
-import { FRAGMENT_PRECISIONS, LIGHTING_MODES, MAX_LOD_PIXEL_ERROR, MAX_TRIANGLE_PIXELS, MIN_TRIANGLE_PIXELS, type FragmentPrecision, type LightingMode, type RenderOptions } from '../render/options';
-import { describeValue } from '../core/describe';
-import { GhostlightInputError } from '../core/errors';
+import { MAX_LIGHT_COUNT } from '../lighting/limits.js';
+import { FRAGMENT_PRECISIONS, LIGHTING_MODES, MAX_LOD_PIXEL_ERROR, MAX_TRIANGLE_PIXELS, MIN_TRIANGLE_PIXELS, type FragmentPrecision, type LightingMode, type RenderOptions } from '../render/options.js';
+import { describeValue } from '../core/describe.js';
+import { GhostlightInputError } from '../core/errors.js';
 
 /** How finely built-in spheres are tessellated (rings × segments), applied when a scene loads. */
 export type Tessellation = 'coarse' | 'standard' | 'fine';

@@ -3,23 +3,23 @@
 // float64 reference. Pixel arrays are plain number arrays (they cross into Playwright), bottom row
 // first as GL reads them.
 
-import { redraw } from '../ecs/pipeline';
-import type { GhostlightWorld } from '../ecs/world';
-import { SCENE_LIGHT_LIMIT } from '../lighting/limits';
-import type { ReferenceLight, ReferenceMaterial, Vec3 } from '../lighting/model';
-import { drainGlErrors } from '../render/context';
-import { depthFormatFor } from '../render/depth';
-import { uploadFrameUniforms, uploadObjectTransform, uploadSelectedLights } from '../render/drawUniforms';
-import { boundingSphere } from '../render/boundingSphere';
-import { createLightSelection, selectLights } from '../render/lightSelection';
-import { drawMesh } from '../render/gpuMesh';
-import { drawnMesh, libraryMesh } from '../render/levelOfDetail';
-import { beginSurfaces, drawnModel, gpuMeshOf } from '../render/surfaceTessellation';
-import { buildProgram, type LinkedProgram } from '../render/program';
-import { targetHeight, targetWidth, type Renderer } from '../render/renderer';
-import { createFloatTarget, deleteTarget, readFloatAttachment, type RenderTarget } from '../render/renderTarget';
-import { PROBE_BACKGROUND, PROBE_KIND } from './probeLabels';
-import { SURFACE_PROBE_INTERFACE, SURFACE_PROBE_SOURCE } from './surfaceProbe';
+import { redraw } from '../ecs/pipeline.js';
+import type { GhostlightWorld } from '../ecs/world.js';
+import { SCENE_LIGHT_LIMIT } from '../lighting/limits.js';
+import type { ReferenceLight, ReferenceMaterial, Vec3 } from '../lighting/model.js';
+import { drainGlErrors } from '../render/context.js';
+import { depthFormatFor } from '../render/depth.js';
+import { uploadFrameUniforms, uploadObjectTransform, uploadSelectedLights } from '../render/drawUniforms.js';
+import { boundingSphere } from '../render/boundingSphere.js';
+import { createLightSelection, selectLights } from '../render/lightSelection.js';
+import { drawMesh } from '../render/gpuMesh.js';
+import { drawnMesh, libraryMesh } from '../render/levelOfDetail.js';
+import { beginSurfaces, drawnModel, gpuMeshOf } from '../render/surfaceTessellation.js';
+import { buildProgram, type LinkedProgram } from '../render/program.js';
+import { targetHeight, targetWidth, type Renderer } from '../render/renderer.js';
+import { createFloatTarget, deleteTarget, readFloatAttachment, type RenderTarget } from '../render/renderTarget.js';
+import { PROBE_BACKGROUND, PROBE_KIND } from './probeLabels.js';
+import { SURFACE_PROBE_INTERFACE, SURFACE_PROBE_SOURCE } from './surfaceProbe.js';
 
 export { PROBE_BACKGROUND, PROBE_KIND };
 

@@ -2,8 +2,8 @@
 // a colour, the interpolated inputs the lit program shades (to_camera, the normal, one to_light) and
 // which entity drew the pixel. Only the test instruments build it.
 
-import type { ProgramInterface } from '../render/program';
-import { composeShader, LIT_VERTEX, type ProgramSource } from '../render/shaderSources';
+import type { ProgramInterface } from '../render/program.js';
+import { composeShader, LIT_VERTEX, type ProgramSource } from '../render/shaderSources.js';
 import surfaceProbeFragment from './surfaceProbe.frag.glsl?raw';
 
 export const SURFACE_PROBE_SOURCE: ProgramSource = {

@@ -12,16 +12,16 @@
 //   button[data-action=start|resume|restart|settings|back]
 //   [data-setting=volume|muted|quality]  the settings controls; [data-menu="score"] digits only
 
-import { checkSettings, type Settings } from '../settings/playerSettings';
-import { GhostlightInputError } from '../core/errors';
-import { createHud, type HudValues } from './hud';
-import { createMenu, type GameUiActions, type Menu, type MenuScreen } from './menus';
-import { injectStyles } from './styles';
-import { claimContainer } from './containerClaim';
+import { checkSettings, type Settings } from '../settings/playerSettings.js';
+import { GhostlightInputError } from '../core/errors.js';
+import { createHud, type HudValues } from './hud.js';
+import { createMenu, type GameUiActions, type Menu, type MenuScreen } from './menus.js';
+import { injectStyles } from './styles.js';
+import { claimContainer } from './containerClaim.js';
 
-export type { HudValues } from './hud';
-export type { GameUiActions, MenuScreen } from './menus';
-export { describeQuality } from './menus';
+export type { HudValues } from './hud.js';
+export type { GameUiActions, MenuScreen } from './menus.js';
+export { describeQuality } from './menus.js';
 
 export interface GameUi {
   /** Called every frame: touches the DOM only for values that changed. */

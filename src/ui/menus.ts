@@ -3,9 +3,9 @@
 // game answers with show()). Text is set with textContent only and listeners with
 // addEventListener only, so the page can run under a strict Content Security Policy.
 
-import type { Settings } from '../settings/playerSettings';
-import { QUALITY_NAMES, QUALITY_PRESETS, type QualityName } from '../settings/quality';
-import { formatCount } from './hud';
+import type { Settings } from '../settings/playerSettings.js';
+import { QUALITY_NAMES, QUALITY_PRESETS, type QualityName } from '../settings/quality.js';
+import { formatCount } from './hud.js';
 
 export type MenuScreen =
   | { kind: 'title'; levelCount: number }

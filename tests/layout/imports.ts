@@ -35,7 +35,9 @@ function resolveSpecifier(from: string, specifier: string): string | null {
   if (!specifier.startsWith('.')) return null;
   const bare = specifier.replace(/\?.*$/, '');
   const base = join(dirname(from), bare);
-  for (const candidate of [base, `${base}.ts`, join(base, 'index.ts')]) {
+  // './x.js' names x.ts, as TypeScript resolves it.
+  const candidates = bare.endsWith('.js') ? [`${base.slice(0, -'.js'.length)}.ts`] : [base, `${base}.ts`, join(base, 'index.ts')];
+  for (const candidate of candidates) {
     if (candidate.endsWith('.ts') && existsSync(join(SRC, candidate)) && statSync(join(SRC, candidate)).isFile()) return candidate;
   }
   if (/\.(glsl|txt|css)$/.test(bare)) return null;

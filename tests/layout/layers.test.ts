@@ -83,6 +83,11 @@ describe('the layout of src/', () => {
     expect([...library].filter((file) => folderOf(file) === 'testing')).toEqual([]);
   });
 
+  it("names every file it imports with '.js', so the shipped declarations resolve under moduleResolution nodenext", () => {
+    const unnamed = edges.filter(({ specifier }) => !specifier.endsWith('.js')).map(({ from, line, specifier }) => `src/${from}:${line}: '${specifier}'`);
+    expect(unnamed).toEqual([]);
+  });
+
   it('catches what it is there to catch: a cycle, an upward import, a folder with no layer', () => {
     const edge = (from: string, to: string): ImportEdge => ({ from, to, specifier: to, line: 1 });
     expect(importCycles([edge('a.ts', 'b.ts'), edge('b.ts', 'c.ts'), edge('c.ts', 'a.ts')])).toEqual([['a.ts', 'b.ts', 'c.ts']]);

@@ -2,9 +2,9 @@
 // (the inverse transpose of its upper 3×3) that keeps normals perpendicular under uneven scale.
 
 import { mat3, mat4 } from 'gl-matrix';
-import { GhostlightInputError } from '../../core/errors';
-import { isolate } from '../isolation';
-import type { GhostlightWorld } from '../world';
+import { GhostlightInputError } from '../../core/errors.js';
+import { isolate } from '../isolation.js';
+import type { GhostlightWorld } from '../world.js';
 
 export function buildTransformationMatrixSystem(world: GhostlightWorld): void {
   const { Transformation, TransformationMatrix } = world.components;

@@ -8,13 +8,13 @@
 // whose target was isolated holds still rather than follow it out of the world.
 
 import { mat4, vec3 } from 'gl-matrix';
-import { FLOAT32_MAX, MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES, MIN_NEAR } from '../../lighting/limits';
-import { checkPosition, isPositionSafe } from '../../lighting/validate';
-import { GhostlightInputError } from '../../core/errors';
-import { createPosition, createWorldMatrix } from '../components';
-import { axis } from '../input';
-import { isIsolated, isolate } from '../isolation';
-import type { GhostlightWorld } from '../world';
+import { FLOAT32_MAX, MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES, MIN_NEAR } from '../../lighting/limits.js';
+import { checkPosition, isPositionSafe } from '../../lighting/validate.js';
+import { GhostlightInputError } from '../../core/errors.js';
+import { createPosition, createWorldMatrix } from '../components.js';
+import { axis } from '../input.js';
+import { isIsolated, isolate } from '../isolation.js';
+import type { GhostlightWorld } from '../world.js';
 
 // float64 throughout: a view direction formed from float32 points snaps to their steps far from
 // the origin (docs/precision.md).

@@ -4,9 +4,9 @@
 // box. A sphere already overlapping a box is first pushed out of it.
 
 import { vec3 } from 'gl-matrix';
-import { createPosition } from '../components';
-import { MAX_COORDINATE } from '../../lighting/limits';
-import type { GhostlightWorld } from '../world';
+import { createPosition } from '../components.js';
+import { MAX_COORDINATE } from '../../lighting/limits.js';
+import type { GhostlightWorld } from '../world.js';
 
 // float64 like the positions they are formed from (components.ts, createPosition).
 const next = createPosition();

@@ -2,8 +2,8 @@
 // camera to look through). It moves nothing itself; physics does.
 
 import { vec3 } from 'gl-matrix';
-import { axis } from '../input';
-import type { GhostlightWorld } from '../world';
+import { axis } from '../input.js';
+import type { GhostlightWorld } from '../world.js';
 
 export function gameControlSystem(world: GhostlightWorld): void {
   const { input, cameras, components: c } = world;

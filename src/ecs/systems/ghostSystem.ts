@@ -2,7 +2,7 @@
 // their Lights. At random intervals it picks up to `budget` ghosts, from the world's seeded
 // generator, to shine until the next pick, so the same seed and time step give the same flicker.
 
-import type { GhostlightWorld } from '../world';
+import type { GhostlightWorld } from '../world.js';
 
 export function ghostSystem(world: GhostlightWorld): void {
   const flicker = world.ghostFlicker;

@@ -10,11 +10,11 @@
 // bodies is a sphere against a static box, and collision.ts keeps that from carrying one across).
 // Numbers only on the way through: the messages are built only for an entity that fails.
 
-import { checkAttenuation, checkColor, checkPosition, checkPositive, checkPositiveVec3, checkRotationQuaternion, checkScale, checkShininess, isAttenuationSafe, isColorSafe, isPositionSafe, isPositiveVec3Safe, isRotationSafe, isScaleSafe } from '../../lighting/validate';
-import { UINT32_MAX } from '../../lighting/limits';
-import { checkMeshIndex } from '../entities';
-import { isolate } from '../isolation';
-import type { GhostlightWorld } from '../world';
+import { checkAttenuation, checkColor, checkPosition, checkPositive, checkPositiveVec3, checkRotationQuaternion, checkScale, checkShininess, isAttenuationSafe, isColorSafe, isPositionSafe, isPositiveVec3Safe, isRotationSafe, isScaleSafe } from '../../lighting/validate.js';
+import { UINT32_MAX } from '../../lighting/limits.js';
+import { checkMeshIndex } from '../entities.js';
+import { isolate } from '../isolation.js';
+import type { GhostlightWorld } from '../world.js';
 
 export function isolateBadValuesSystem(world: GhostlightWorld): void {
   // Velocities first: a bad one has already made this frame's position bad too, and the report

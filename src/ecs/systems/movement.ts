@@ -1,7 +1,7 @@
 // Physics, step 3: positions follow velocities over the frame's time step.
 
 import { vec3 } from 'gl-matrix';
-import type { GhostlightWorld } from '../world';
+import type { GhostlightWorld } from '../world.js';
 
 export function movementSystem(world: GhostlightWorld): void {
   const { Transformation, Velocity } = world.components;

@@ -12,24 +12,24 @@
 // once per frame. The seed's split keeps the seed's way: one draw per object, its uniforms set per
 // draw (and its lights only when they differ from what the program holds).
 
-import { boundingSphere } from '../../render/boundingSphere';
-import { addToBatch, createDrawBatches, layOutBatches, placeInBatch, resetDrawBatches, type DrawBatches } from '../../render/drawBatches';
-import { createMaterialCache, uploadFrameUniforms, uploadObjectMaterial, uploadObjectTransform, uploadSelectedLights } from '../../render/drawUniforms';
-import { uploadFrameBlock } from '../../render/frameBlock';
-import { createFrustumPlanes, setFrustumPlanes, sphereOutsideFrustum } from '../../render/frustum';
-import { INSTANCES_PER_DRAW } from '../../render/bindings';
-import { drawMesh, drawMeshCopies, reserveCopies } from '../../render/gpuMesh';
-import { drawnMesh } from '../../render/levelOfDetail';
-import { beginSurfaces, drawnModel, gpuMeshOf } from '../../render/surfaceTessellation';
-import { bindInstanceRange, reserveInstances, uploadInstances, writeEmitterInstance, writeLitInstance } from '../../render/instanceStream';
-import { copySelection, createLightSelection, sameSelection, selectLights } from '../../render/lightSelection';
-import { bindLightSet, lightSetOf, resetLightSets, uploadLightSets } from '../../render/lightSets';
-import { featureSets, isUnattenuated, materialFeatures } from '../../render/sceneFeatures';
-import { warmUpPrograms } from '../../render/warmUp';
-import type { LinkedProgram } from '../../render/program';
-import { litProgram, type Renderer } from '../../render/renderer';
-import { hasLightSlotVariants } from '../../render/litVariant';
-import type { GhostlightWorld } from '../world';
+import { boundingSphere } from '../../render/boundingSphere.js';
+import { addToBatch, createDrawBatches, layOutBatches, placeInBatch, resetDrawBatches, type DrawBatches } from '../../render/drawBatches.js';
+import { createMaterialCache, uploadFrameUniforms, uploadObjectMaterial, uploadObjectTransform, uploadSelectedLights } from '../../render/drawUniforms.js';
+import { uploadFrameBlock } from '../../render/frameBlock.js';
+import { createFrustumPlanes, setFrustumPlanes, sphereOutsideFrustum } from '../../render/frustum.js';
+import { INSTANCES_PER_DRAW } from '../../render/bindings.js';
+import { drawMesh, drawMeshCopies, reserveCopies } from '../../render/gpuMesh.js';
+import { drawnMesh } from '../../render/levelOfDetail.js';
+import { beginSurfaces, drawnModel, gpuMeshOf } from '../../render/surfaceTessellation.js';
+import { bindInstanceRange, reserveInstances, uploadInstances, writeEmitterInstance, writeLitInstance } from '../../render/instanceStream.js';
+import { copySelection, createLightSelection, sameSelection, selectLights } from '../../render/lightSelection.js';
+import { bindLightSet, lightSetOf, resetLightSets, uploadLightSets } from '../../render/lightSets.js';
+import { featureSets, isUnattenuated, materialFeatures } from '../../render/sceneFeatures.js';
+import { warmUpPrograms } from '../../render/warmUp.js';
+import type { LinkedProgram } from '../../render/program.js';
+import { litProgram, type Renderer } from '../../render/renderer.js';
+import { hasLightSlotVariants } from '../../render/litVariant.js';
+import type { GhostlightWorld } from '../world.js';
 
 /** The shader feature sets the world's scene can use (render/sceneFeatures.ts), for useSceneFeatures. */
 export function sceneFeatureSets(world: GhostlightWorld): number[] {

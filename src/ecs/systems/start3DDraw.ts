@@ -4,10 +4,10 @@
 // uniforms (view/projection, camera_position, the LightSetup, global_ambient) go up to each lit
 // program with its first draw of the frame (render.ts), since a frame may draw with several.
 
-import { needsFloatDepth } from '../../render/depth';
-import { sizeFrameTarget } from '../../render/frameTarget';
-import { frameTargetOf, syncMeshes, targetHeight, targetWidth } from '../../render/renderer';
-import type { GhostlightWorld } from '../world';
+import { needsFloatDepth } from '../../render/depth.js';
+import { sizeFrameTarget } from '../../render/frameTarget.js';
+import { frameTargetOf, syncMeshes, targetHeight, targetWidth } from '../../render/renderer.js';
+import type { GhostlightWorld } from '../world.js';
 
 export function start3DDrawSystem(world: GhostlightWorld): void {
   const renderer = world.renderer;

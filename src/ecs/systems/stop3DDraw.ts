@@ -2,9 +2,9 @@
 // the canvas, and in checked mode make any GL error of the frame an exception instead of
 // a silently wrong picture.
 
-import { drainGlErrors } from '../../render/context';
-import { presentFrameTarget } from '../../render/frameTarget';
-import type { GhostlightWorld } from '../world';
+import { drainGlErrors } from '../../render/context.js';
+import { presentFrameTarget } from '../../render/frameTarget.js';
+import type { GhostlightWorld } from '../world.js';
 
 export class GlFrameError extends Error {
   override name = 'GlFrameError';

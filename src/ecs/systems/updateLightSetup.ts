@@ -4,8 +4,8 @@
 // meets was checked this frame by IsolateBadValues, which runs before it: one whose position,
 // colour or attenuation went bad is isolated, and the lights query leaves it out.
 
-import { clearLightSetup, offerLightBy, type LightOffer } from '../../lighting/lightSetup';
-import type { GhostlightWorld } from '../world';
+import { clearLightSetup, offerLightBy, type LightOffer } from '../../lighting/lightSetup.js';
+import type { GhostlightWorld } from '../world.js';
 
 export function updateLightSetupSystem(world: GhostlightWorld): void {
   const { Light, Transformation } = world.components;

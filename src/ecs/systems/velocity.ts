@@ -2,7 +2,7 @@
 // stops smoothly instead of jumping to full speed.
 
 import { vec3 } from 'gl-matrix';
-import type { GhostlightWorld } from '../world';
+import type { GhostlightWorld } from '../world.js';
 
 export function velocitySystem(world: GhostlightWorld): void {
   const { Steering, Velocity } = world.components;

@@ -3,14 +3,14 @@
 // (maze/ghostPolicy.ts). Decisions are made once per cell, when the ghost starts heading for it.
 
 import { addComponent } from 'bitecs';
-import { cellIndex, columnAt, distanceField, rowAt, type Direction } from '../grid';
+import { cellIndex, columnAt, distanceField, rowAt, type Direction } from '../grid.js';
 import {
   chooseDirection, ERRATIC_TURN_CHANCE, GhostMode, Personality, randomDirection, roamingTarget, stepToward, type PlayerView,
-} from '../ghostPolicy';
-import { isChasing, REVIVED_WAIT_SECONDS, mazeOf } from '../state';
-import { ghostSpeed } from './mazeRules';
-import type { Cell } from '../level';
-import type { GhostlightWorld } from '../../ecs/world';
+} from '../ghostPolicy.js';
+import { isChasing, REVIVED_WAIT_SECONDS, mazeOf } from '../state.js';
+import { ghostSpeed } from './mazeRules.js';
+import type { Cell } from '../level.js';
+import type { GhostlightWorld } from '../../ecs/world.js';
 
 const player: PlayerView = { column: 0, row: 0, direction: 0, distances: new Int32Array(0) };
 const ghostCell: Cell = { column: 0, row: 0 };

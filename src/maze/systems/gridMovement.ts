@@ -3,11 +3,11 @@
 // so a fast frame cannot skip a pellet.
 
 import { vec3 } from 'gl-matrix';
-import { cellIndex, worldX, worldZ, type Direction } from '../grid';
-import { advanceMoverBy, type MoverDistance, type MoverState } from '../gridSteps';
-import type { Maze } from '../state';
-import type { GhostlightWorld } from '../../ecs/world';
-import { mazeOf } from '../state';
+import { cellIndex, worldX, worldZ, type Direction } from '../grid.js';
+import { advanceMoverBy, type MoverDistance, type MoverState } from '../gridSteps.js';
+import type { Maze } from '../state.js';
+import type { GhostlightWorld } from '../../ecs/world.js';
+import { mazeOf } from '../state.js';
 
 // One scratch mover, filled from and written back to the components, so a frame allocates nothing.
 const mover: MoverState = { x: 0, z: 0, column: 0, row: 0, direction: 0, wanted: 0 };

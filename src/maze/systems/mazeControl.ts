@@ -2,10 +2,10 @@
 // (the last direction pressed wins and is kept until the maze lets the player take it). While
 // the free camera looks around, the keys fly the camera instead.
 
-import { Direction } from '../grid';
-import type { Action } from '../../ecs/input';
-import type { GhostlightWorld } from '../../ecs/world';
-import { mazeOf } from '../state';
+import { Direction } from '../grid.js';
+import type { Action } from '../../ecs/input.js';
+import type { GhostlightWorld } from '../../ecs/world.js';
+import { mazeOf } from '../state.js';
 
 const ACTION_DIRECTIONS: Partial<Record<Action, Direction>> = {
   forward: Direction.North,

@@ -3,10 +3,10 @@
 // it dies. Only components are written; the draw shows them like any other scene.
 
 import { vec3 } from 'gl-matrix';
-import { GhostMode } from '../ghostPolicy';
-import { DEATH_SECONDS, FRIGHTENED_WARNING_SECONDS, mazeOf } from '../state';
-import { GHOST_MATERIAL, GHOST_RADIUS, PLAYER_RADIUS } from '../scene';
-import type { GhostlightWorld } from '../../ecs/world';
+import { GhostMode } from '../ghostPolicy.js';
+import { DEATH_SECONDS, FRIGHTENED_WARNING_SECONDS, mazeOf } from '../state.js';
+import { GHOST_MATERIAL, GHOST_RADIUS, PLAYER_RADIUS } from '../scene.js';
+import type { GhostlightWorld } from '../../ecs/world.js';
 
 const FRIGHTENED_BODY = vec3.fromValues(0.12, 0.16, 0.75);
 const FRIGHTENED_LIGHT = vec3.fromValues(0.15, 0.25, 1);

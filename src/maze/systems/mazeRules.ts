@@ -6,12 +6,12 @@
 
 import { addComponent, hasComponent, removeComponent, removeEntity } from 'bitecs';
 import { vec3 } from 'gl-matrix';
-import { cellIndex, columnAt, opposite, rowAt, STEP_COLUMN, STEP_ROW, tileCentreX, tileCentreZ, worldX, worldZ, type Direction } from '../grid';
-import { GhostMode } from '../ghostPolicy';
+import { cellIndex, columnAt, opposite, rowAt, STEP_COLUMN, STEP_ROW, tileCentreX, tileCentreZ, worldX, worldZ, type Direction } from '../grid.js';
+import { GhostMode } from '../ghostPolicy.js';
 import {
   addEvent, CONTACT_DISTANCE, DEATH_SECONDS, EATEN_SPEED_FACTOR, FRIGHTENED_SPEED_FACTOR, FIRST_GHOST_POINTS, GHOST_RELEASE_INTERVAL, PELLET_POINTS, PICKUP_REACH,
-  POWER_POINTS, type Maze, mazeOf } from '../state';
-import type { GhostlightWorld } from '../../ecs/world';
+  POWER_POINTS, type Maze, mazeOf } from '../state.js';
+import type { GhostlightWorld } from '../../ecs/world.js';
 
 export const PickupKind = { Pellet: 0, Power: 1 } as const;
 
