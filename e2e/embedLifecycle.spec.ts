@@ -4,6 +4,7 @@
 // functions are wrapped before anything loads, to count what is taken and what is given back.
 
 import { expect, test } from '@playwright/test';
+import { countAnimationFrames } from './support/animationFrames';
 import { countGlObjects } from './support/glObjectCounts';
 
 interface Counts {
@@ -23,6 +24,7 @@ declare global {
 test.beforeEach(async ({ page }) => {
   // GL objects: created minus deleted, over every kind (e2e/support/glObjectCounts.ts).
   await countGlObjects(page);
+  await countAnimationFrames(page);
   await page.addInitScript(() => {
     // Listeners: keyed by target, type, function and capture, as the browser keys them.
     const live = new Map<EventTarget, Set<string>>();
@@ -62,23 +64,6 @@ test.beforeEach(async ({ page }) => {
       return context;
     } as typeof getContext;
 
-    // Animation frames asked for and not yet run or cancelled.
-    const pending = new Set<number>();
-    const request = window.requestAnimationFrame.bind(window);
-    const cancel = window.cancelAnimationFrame.bind(window);
-    window.requestAnimationFrame = (callback) => {
-      const id = request((time) => {
-        pending.delete(id);
-        callback(time);
-      });
-      pending.add(id);
-      return id;
-    };
-    window.cancelAnimationFrame = (id) => {
-      pending.delete(id);
-      cancel(id);
-    };
-
     // Resize observers observing something.
     let observers = 0;
     const observe = ResizeObserver.prototype.observe;
@@ -100,7 +85,8 @@ test.beforeEach(async ({ page }) => {
       contexts,
       listeners: [...live.values()].reduce((sum, set) => sum + set.size, 0),
       glObjects: Object.values(window.liveGlObjects!()).reduce((sum, count) => sum + count, 0),
-      animationFrames: pending.size,
+      // Animation frames asked for and not yet run or cancelled (support/animationFrames.ts).
+      animationFrames: window.animationFrames!.pending,
       observers,
     });
   });

@@ -146,9 +146,9 @@ test('a second mount into the container of a failed one (never destroyed) starts
   expect(result.panelsAfterTwo).toEqual([`Ghostlight cannot runLevelError: ${result.secondError}`]);
   expect(result.running).toEqual({ screen: 'playing', panels: 0, canvases: 1 });
   expect(result.refusals).toEqual([
-    'GhostlightInputError: on: event type "scroe" is not one a game fires; expected one of score, life-lost, level-complete, game-over, context-lost, context-restored, entity-isolated, error',
+    'GhostlightInputError: on: event type "scroe" is not one a game fires; expected one of score, life-lost, level-complete, game-over, context-lost, context-restored, entity-isolated, ready, visibility, error',
     'GhostlightInputError: on: listener is "log"; expected a function',
-    'GhostlightInputError: off: event type a symbol ("x") is not one a game fires; expected one of score, life-lost, level-complete, game-over, context-lost, context-restored, entity-isolated, error',
+    'GhostlightInputError: off: event type a symbol ("x") is not one a game fires; expected one of score, life-lost, level-complete, game-over, context-lost, context-restored, entity-isolated, ready, visibility, error',
   ]);
   expect(result.stillRunning).toBe('playing');
   expect(result.restored).toBe(true);

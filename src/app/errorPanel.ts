@@ -1,5 +1,6 @@
-// Shows why the game is not running, in place of the canvas: never a blank page. A notice is the
-// same for a pause the game comes back from by itself (a lost context), announced politely.
+// What stands in the canvas's place: why the game is not running (never a blank page), a notice
+// for a pause the game comes back from by itself (a lost context, announced politely), and the
+// poster of a game that is not built yet.
 
 function coveringPanel(className: string, role: 'alert' | 'status'): HTMLElement {
   const panel = document.createElement('div');
@@ -33,4 +34,25 @@ export function showNotice(container: HTMLElement, text: string): HTMLElement {
   container.querySelector('.ghostlight-notice')?.remove();
   container.append(panel);
   return panel;
+}
+
+/**
+ * The still title card of a lazily loaded game, until it is built: text and a gradient, drawn
+ * without WebGL. The caller removes it.
+ */
+export function showPoster(container: HTMLElement): HTMLElement {
+  const poster = coveringPanel('ghostlight-poster', 'status');
+  Object.assign(poster.style, {
+    alignItems: 'center', textAlign: 'center', gap: '0.4em',
+    background: 'radial-gradient(circle at 50% 60%, #3a2a5c 0%, #120d18 60%, #06030c 100%)',
+  });
+  const title = document.createElement('strong');
+  title.textContent = 'Ghostlight';
+  Object.assign(title.style, { fontSize: '1.8em', letterSpacing: '0.08em', color: '#e4dbff', textShadow: '0 0 0.6em rgba(170, 130, 255, 0.8)' });
+  const line = document.createElement('span');
+  line.textContent = 'A dark maze, lit by your own light. It loads when it comes into view.';
+  line.style.opacity = '0.8';
+  poster.append(title, line);
+  container.append(poster);
+  return poster;
 }

@@ -19,6 +19,13 @@ export interface GhostlightEventMap {
    * longer drawn, lit or simulated, and the game goes on. Once per entity; a console warning too.
    */
   'entity-isolated': { name: string; component: string; field: string; frame: number; message: string };
+  /** The levels are loaded and the first frame is drawn: `ready` resolves with this. */
+  ready: Record<string, never>;
+  /**
+   * The game came into view or left it: its element scrolled into or out of the viewport, or its
+   * tab shown or hidden. Unseen, it draws nothing and runs no loop, and a game being played pauses.
+   */
+  visibility: { visible: boolean };
   /** Mounting failed (bad options, a bad level) or a frame failed; the host page goes on. */
   error: { error: Error; message: string };
 }
@@ -30,7 +37,7 @@ export type GhostlightEventType = keyof GhostlightEventMap;
  * re-dispatch. `satisfies` plus the check below keep it complete as events are added to the API.
  */
 export const EVENT_TYPES = [
-  'score', 'life-lost', 'level-complete', 'game-over', 'context-lost', 'context-restored', 'entity-isolated', 'error',
+  'score', 'life-lost', 'level-complete', 'game-over', 'context-lost', 'context-restored', 'entity-isolated', 'ready', 'visibility', 'error',
 ] as const satisfies readonly GhostlightEventType[];
 type MissingEvents = Exclude<GhostlightEventType, (typeof EVENT_TYPES)[number]>;
 const everyEventListed: MissingEvents extends never ? true : never = true;

@@ -26,6 +26,7 @@ import { browserStorage, checkSettings, loadSettings, saveSettings, type Setting
 import { attachTouchControls, type TouchpadMode } from './touch.js';
 import { drawSteppedWorld } from './frameLoop.js';
 import { showErrorPanel } from './errorPanel.js';
+import { isSeen, watchVisibility } from './visibility.js';
 import { GhostlightInputError } from '../core/errors.js';
 
 /** How long the level-complete banner stays before the next level starts. */
@@ -87,6 +88,9 @@ export interface GameSession {
   destroy(): void;
 }
 
+/** How often a connected gamepad is polled behind a menu, where no loop runs: 10 times a second. */
+const MENU_GAMEPAD_POLL_MS = 100;
+
 /** Keys the game itself handles (menus), beside the movement bindings. */
 const MENU_KEYS = ['Enter', 'Escape', 'KeyP'];
 
@@ -114,6 +118,12 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
   let settings: Settings = effectiveSettings();
   const controls = options.controls ?? true;
   let muted = options.muted ?? deterministic;
+  // The loop's state (see updateLoop); here, before the instance, whose first resize asks for a redraw.
+  let destroyed = false;
+  let looping = false;
+  let seen = true;
+  let redrawRequest = 0;
+  let menuPoll: ReturnType<typeof setInterval> | null = null;
   const ui = createGameUi(container, uiActions(), settings);
   ui.show({ kind: 'loading', what: 'levels' });
 
@@ -136,6 +146,7 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
       onError: (error) => options.onError?.(asError(error)),
       onContextLost: () => onContextLost(),
       onContextRestored: () => onContextRestored(),
+      onResize: () => requestRedraw(),
       onIsolated: ({ name, entity, component, field, frame, message }) =>
         options.onEvent?.('entity-isolated', { name: name ?? `entity ${entity}`, component, field, frame, message }),
       quality: QUALITY_PRESETS[settings.quality],
@@ -164,7 +175,64 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
     drawnSize = ''; // the frame behind a new screen is drawn once more
     // Keys held when a menu opens would otherwise still be held when play resumes.
     for (const action of [...instance.world.input.held]) releaseAction(instance.world.input, action);
+    updateLoop();
+    requestRedraw();
   };
+
+  // Drawn only when seen (visibility.ts). The loop runs while the game plays, in view, in a shown
+  // tab. Behind a menu, with the context lost, offscreen or in a hidden tab it runs none, and a
+  // still screen is drawn once, when it changes.
+  const plays = (): boolean => screen === null || screen.kind === 'levelComplete';
+  const visibility = watchVisibility(container, (now) => {
+    const visible = isSeen(now);
+    if (visible === seen) return;
+    seen = visible;
+    // Play does not go on unseen. A deterministic game runs only by step(): a hidden tab pauses it,
+    // as any game, but being scrolled away does not.
+    if (!visible && screen === null && (!deterministic || !now.tabShown)) handle.pause();
+    options.onEvent?.('visibility', { visible });
+    updateLoop();
+    requestRedraw();
+  });
+  function updateLoop(): void {
+    if (deterministic || destroyed) return;
+    const run = plays() && seen;
+    if (run !== looping) {
+      looping = run;
+      if (run) instance.start();
+      else instance.stop();
+    }
+    updateMenuPolling();
+  }
+  function requestRedraw(): void {
+    if (deterministic || destroyed || looping || redrawRequest !== 0 || !seen) return;
+    redrawRequest = requestAnimationFrame(() => {
+      redrawRequest = 0;
+      if (destroyed || looping) return;
+      try {
+        draw();
+      } catch (error) {
+        console.error(error);
+        showErrorPanel(container, error);
+        options.onError?.(asError(error));
+      }
+    });
+  }
+  // The Gamepad API has no events for buttons: behind a menu, with no loop to poll it, a connected
+  // pad is polled a few times a second, so that Start and A still work there.
+  const gamepadConnected = (): boolean => typeof navigator.getGamepads === 'function' && navigator.getGamepads().some((pad) => pad !== null);
+  function updateMenuPolling(): void {
+    const wanted = controls && !deterministic && !destroyed && !looping && seen && gamepadConnected();
+    if (wanted && menuPoll === null) {
+      menuPoll = setInterval(() => {
+        devices.gamepad.poll();
+        if (!plays()) instance.world.input.pressed.clear();
+      }, MENU_GAMEPAD_POLL_MS);
+    } else if (!wanted && menuPoll !== null) {
+      clearInterval(menuPoll);
+      menuPoll = null;
+    }
+  }
 
   let devices = attachDevices();
   function attachDevices(): { gamepad: GamepadPoller; detach: () => void } {
@@ -327,13 +395,11 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
     }
   };
   const onPointerDown = (): void => sounds.unlock();
-  const onVisibility = (): void => {
-    if (document.hidden && screen === null) handle.pause();
-  };
   const keyTarget = options.keyboardTarget ?? window;
   if (controls) keyTarget.addEventListener('keydown', onKeyDown);
   container.addEventListener('pointerdown', onPointerDown);
-  document.addEventListener('visibilitychange', onVisibility);
+  window.addEventListener('gamepadconnected', updateMenuPolling);
+  window.addEventListener('gamepaddisconnected', updateMenuPolling);
 
   function scriptedAction(code: string, where: string): Action | null {
     const action = KEY_BINDINGS[code];
@@ -346,7 +412,6 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
     return null;
   }
 
-  let destroyed = false;
   const handle: GameSession = {
     get instance() {
       return instance;
@@ -430,7 +495,11 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
       instance.stop();
       if (controls) keyTarget.removeEventListener('keydown', onKeyDown);
       container.removeEventListener('pointerdown', onPointerDown);
-      document.removeEventListener('visibilitychange', onVisibility);
+      visibility.stop();
+      window.removeEventListener('gamepadconnected', updateMenuPolling);
+      window.removeEventListener('gamepaddisconnected', updateMenuPolling);
+      if (redrawRequest !== 0) cancelAnimationFrame(redrawRequest);
+      if (menuPoll !== null) clearInterval(menuPoll);
       devices.detach();
       sounds.destroy();
       ui.destroy();
@@ -439,6 +508,5 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
   };
 
   show(options.skipTitle ? null : titleScreen());
-  if (!deterministic) instance.start();
   return handle;
 }

@@ -9,10 +9,11 @@ import { GhostlightInputError } from '../core/errors.js';
 import type { Level } from '../maze/level.js';
 import type { Settings } from '../settings/playerSettings.js';
 import { claimContainer } from '../ui/containerClaim.js';
-import { showErrorPanel } from './errorPanel.js';
+import { showErrorPanel, showPoster } from './errorPanel.js';
 import { EVENT_TYPES, type GhostlightEventMap, type GhostlightEventType } from './events.js';
 import { buildGame, type GameOptions, type GameSession } from './game.js';
 import type { GhostlightGame } from './gameApi.js';
+import { whenNearViewport } from './visibility.js';
 import type { GhostlightInstance } from './mount.js';
 
 /**
@@ -70,7 +71,16 @@ function showFailure(container: HTMLElement, error: unknown): HTMLElement {
  * event loop (so listeners added right after this call hear everything) and gives the game's
  * options; what it throws rejects `ready` and fires `error`, like any other failure to start.
  */
-export function startGame(container: HTMLElement, prepare: () => Omit<GameOptions, 'onEvent' | 'onError'>): GameHandle {
+/** What a handle starts a game with: the game's options, and whether to wait until it nears the viewport. */
+export type StartOptions = Omit<GameOptions, 'onEvent' | 'onError'> & {
+  /** Build the game only once its container is within LAZY_MARGIN of the viewport, a poster shown until then. */
+  lazy?: boolean;
+};
+
+/** How near the viewport a lazy game's container comes before the game is built. */
+export const LAZY_MARGIN = '200px';
+
+export function startGame(container: HTMLElement, prepare: () => StartOptions): GameHandle {
   const listeners = new Map<GhostlightEventType, Set<Listener>>();
   let game: GameSession | null = null;
   let destroyed = false;
@@ -104,6 +114,7 @@ export function startGame(container: HTMLElement, prepare: () => Omit<GameOption
   };
 
   let panel: HTMLElement | null = null;
+  let stopWaiting = (): void => {};
   const handle: GameHandle = {
     ready: undefined as unknown as Promise<GhostlightGame>,
     get canvas() {
@@ -133,6 +144,7 @@ export function startGame(container: HTMLElement, prepare: () => Omit<GameOption
     destroy() {
       if (destroyed) return;
       destroyed = true;
+      stopWaiting();
       game?.destroy();
       game = null;
       panel?.remove();
@@ -163,7 +175,16 @@ export function startGame(container: HTMLElement, prepare: () => Omit<GameOption
     if (!isElement) {
       throw new GhostlightInputError(`mount: container is ${describeContainer(container)}; expected an HTML element to draw into`);
     }
-    const started = await buildGame(container, { ...prepare(), onEvent: emit, onError: (error) => fail(error) });
+    const { lazy, ...options } = prepare();
+    if (lazy) {
+      const poster = showPoster(container);
+      const wait = whenNearViewport(container, LAZY_MARGIN);
+      stopWaiting = wait.cancel;
+      await wait.reached;
+      poster.remove();
+      if (destroyed) throw new Error('mount: the game was destroyed before it was ready');
+    }
+    const started = await buildGame(container, { ...options, onEvent: emit, onError: (error) => fail(error) });
     if (destroyed) {
       started.destroy();
       throw new Error('mount: the game was destroyed before it was ready');
@@ -173,6 +194,7 @@ export function startGame(container: HTMLElement, prepare: () => Omit<GameOption
     container.querySelectorAll(':scope > .ghostlight-error').forEach((stale) => stale.remove());
     game = started;
     if (started.deterministic) started.step(1); // a first frame, so the canvas is never blank
+    emit('ready', {});
     return handle;
   };
   const ready = start().catch((error: unknown) => {

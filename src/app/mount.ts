@@ -62,6 +62,8 @@ export interface GhostlightOptions {
   onContextLost?: () => void;
   /** Called once every GL resource has been rebuilt in the restored context, before the next frame. */
   onContextRestored?: () => void;
+  /** Called when the drawing buffer changed size (which clears it): a caller that draws only on change draws again. */
+  onResize?: () => void;
   /**
    * Told of each entity isolated for a bad value at run time (ecs/isolation.ts), once, inside the
    * frame, after the console warning every world gives; in every world this instance builds.
@@ -120,7 +122,7 @@ function checkOptions(options: GhostlightOptions): void {
   for (const flag of ['deterministic', 'antialias', 'keyboard'] as const) {
     if (options[flag] !== undefined && typeof options[flag] !== 'boolean') fail(flag, `is ${JSON.stringify(options[flag])}; expected true or false`);
   }
-  for (const hook of ['onError', 'setupWorld', 'onContextLost', 'onContextRestored', 'onIsolated'] as const) {
+  for (const hook of ['onError', 'setupWorld', 'onContextLost', 'onContextRestored', 'onResize', 'onIsolated'] as const) {
     if (options[hook] !== undefined && typeof options[hook] !== 'function') fail(hook, 'is not a function');
   }
   if (options.frame !== undefined && !(typeof options.frame?.step === 'function' && typeof options.frame.draw === 'function')) {
@@ -219,8 +221,10 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   }
 
   const resize = (): void => {
+    const before = `${canvas.width}x${canvas.height}`;
     applyCanvasSize(canvas, container, sizing);
     world.view.aspect = canvas.width / canvas.height;
+    if (`${canvas.width}x${canvas.height}` !== before) options.onResize?.();
   };
   resize();
   const unwatchSize = sizing.fixed ? () => {} : watchContainerSize(container, resize);

@@ -42,6 +42,12 @@ export interface GhostlightMountOptions {
   size?: { width: number; height: number };
   /** Start playing at once instead of on the title screen; default false. */
   skipTitle?: boolean;
+  /**
+   * "lazy": the game is built only when its container comes within 200 px of the viewport, with a
+   * still title card (drawn without WebGL) shown until then: no context, no shader and no level
+   * fetched before. Default "eager", built at once.
+   */
+  loading?: 'eager' | 'lazy';
   /** Where settings are kept (an object with getItem and setItem); default localStorage, null for nowhere. */
   storage?: Storage | null;
 }

@@ -25,6 +25,7 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
       quality: checked.quality,
       skipTitle: checked.skipTitle,
       storage: checked.storage,
+      lazy: checked.loading === 'lazy',
     };
   });
 }

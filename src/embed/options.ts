@@ -167,6 +167,8 @@ function checkSize(size: unknown): { width: number; height: number } {
 
 const numberText = (value: number | null): string | null => (value === null ? null : String(value));
 
+const LOADING_EXPECTED = '"eager" (the default: built at once) or "lazy" (built when it nears the viewport)';
+
 /**
  * Every option, in the order errors are reported. Attribute keywords (`controls`, the flags,
  * `quality`) are matched ASCII case-insensitively, like HTML's own; numbers are matched exactly.
@@ -301,6 +303,21 @@ export const OPTION_SPECS = [
     parse: (text) => parseFlag('skip-title', text) || undefined,
     format: (value: boolean | null) => (value ? '' : null),
     unset: false,
+  }),
+  spec({
+    name: 'loading',
+    attribute: 'loading',
+    check: (value) => {
+      if (value !== 'eager' && value !== 'lazy') throw optionError('loading', value, LOADING_EXPECTED);
+      return value;
+    },
+    parse: (text) => {
+      const keyword = text.toLowerCase();
+      if (keyword !== 'eager' && keyword !== 'lazy') throw attributeError('loading', text, LOADING_EXPECTED);
+      return keyword;
+    },
+    format: (value: 'eager' | 'lazy' | null) => value,
+    unset: null,
   }),
   spec({
     name: 'storage',

@@ -69,7 +69,7 @@ describe('checkMountOptions', () => {
     [{ quality: 'ultra' }, 'mount options: quality is "ultra"; expected one of low, medium, high'],
     [{ controls: 'off' }, 'mount options: controls is "off"; expected true or false'],
     [{ deterministic: 1 }, 'mount options: deterministic is 1; expected true or false'],
-    [{ levels: ['a'] }, 'mount options: unknown option "levels"; expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, storage'],
+    [{ levels: ['a'] }, 'mount options: unknown option "levels"; expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, loading, storage'],
   ])('refuses %j', (options, message) => {
     expect(() => checkMountOptions(options)).toThrow(message);
   });
@@ -96,7 +96,7 @@ describe('mount() given no element (here in Node, where there is no DOM at all)'
   it('on() and off() refuse an event a game does not fire, or a listener that is not a function', async () => {
     const game = mount({} as HTMLElement);
     await game.ready.catch(() => {});
-    const types = 'expected one of score, life-lost, level-complete, game-over, context-lost, context-restored, entity-isolated, error';
+    const types = 'expected one of score, life-lost, level-complete, game-over, context-lost, context-restored, entity-isolated, ready, visibility, error';
     expect(() => game.on('scroe' as 'score', () => {})).toThrow(new GhostlightInputError(`on: event type "scroe" is not one a game fires; ${types}`));
     expect(() => game.off(42 as unknown as 'score', () => {})).toThrow(new GhostlightInputError(`off: event type 42 is not one a game fires; ${types}`));
     expect(() => game.on('score', undefined as unknown as () => void)).toThrow(new GhostlightInputError('on: listener is undefined; expected a function'));
