@@ -46,7 +46,7 @@ async function main(app: HTMLElement): Promise<void> {
     return;
   }
   const { seed, deterministic, fixedStep, size } = options;
-  const game = startGame(app, () => ({ seed, deterministic, fixedStep, size, keyboardTarget: window, levels: flags.levels, startLevel: flags.startLevel, skipTitle: flags.skipTitle, mazeOrigin: flags.mazeOrigin, ...(flags.sound ? { muted: false } : {}), baseUrl: new URL(import.meta.env.BASE_URL, location.href).href }));
+  const game = startGame(app, () => ({ modal: true, seed, deterministic, fixedStep, size, keyboardTarget: window, levels: flags.levels, startLevel: flags.startLevel, skipTitle: flags.skipTitle, mazeOrigin: flags.mazeOrigin, ...(flags.sound ? { muted: false } : {}), baseUrl: new URL(import.meta.env.BASE_URL, location.href).href }));
   // The game draws its first frame when ready, so the page is never blank; deterministic tests
   // step the rest themselves. (Focus stays where the title screen put it: on its Start button.)
   await game.ready;

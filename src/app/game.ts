@@ -51,6 +51,12 @@ export interface GameOptions extends Pick<GhostlightOptions, 'seed' | 'determini
   quality?: QualityName;
   /** Keyboard, touch and gamepad; default on. Off, only the API (press, hold, release) steers. */
   controls?: boolean;
+  /** The game is the page (the site's own): modal menus that take focus (ui/gameUi.ts). Default false. */
+  modal?: boolean;
+  /** Menus take focus when they open, even when the game does not have it; default false. */
+  autofocus?: boolean;
+  /** The game's accessible name, on its canvas; default DEFAULT_GAME_LABEL. */
+  label?: string;
   /** Told what happens in the game, as the embedding API's events. */
   onEvent?: <K extends GhostlightEventType>(type: K, detail: GhostlightEventMap[K]) => void;
   /** Told when a frame fails (the panel says so in the page too); a lost GL context is an event, not an error. */
@@ -88,6 +94,9 @@ export interface GameSession {
   destroy(): void;
 }
 
+/** The game's accessible name where the page gives none. */
+export const DEFAULT_GAME_LABEL = 'Ghostlight, a maze game: arrow keys or WASD move, Escape pauses';
+
 /** How often a connected gamepad is polled behind a menu, where no loop runs: 10 times a second. */
 const MENU_GAMEPAD_POLL_MS = 100;
 
@@ -124,7 +133,7 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
   let seen = true;
   let redrawRequest = 0;
   let menuPoll: ReturnType<typeof setInterval> | null = null;
-  const ui = createGameUi(container, uiActions(), settings);
+  const ui = createGameUi(container, uiActions(), settings, { modal: options.modal ?? false, autofocus: options.autofocus ?? false });
   ui.show({ kind: 'loading', what: 'levels' });
 
   let levels: Level[];
@@ -160,6 +169,10 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
     if (!container.querySelector('.ghostlight-error')) showErrorPanel(container, error);
     throw error;
   }
+  // A name for assistive technology, and keys passed to the game (role application) while it has focus.
+  instance.canvas.setAttribute('role', 'application');
+  instance.canvas.setAttribute('aria-roledescription', 'game');
+  instance.canvas.setAttribute('aria-label', options.label ?? DEFAULT_GAME_LABEL);
   const sounds: SoundBoard = createSoundBoard({ volume: settings.volume, muted: settings.muted || muted });
 
   let levelIndex = startLevel;

@@ -16,6 +16,9 @@ export const DEFAULT_FIXED_STEP = 1 / 60;
 /** A fixed drawing buffer is 1 to MAX_CANVAS_SIDE pixels wide and high. */
 export const MAX_CANVAS_SIDE = 8192;
 
+/** The longest accessible name a page may give a game. */
+export const MAX_LABEL_LENGTH = 200;
+
 export const isSeed = (value: unknown): value is number =>
   typeof value === 'number' && Number.isInteger(value) && value >= 0 && value <= MAX_SEED;
 export const isPixelRatioCap = (value: unknown): value is number =>
@@ -23,6 +26,7 @@ export const isPixelRatioCap = (value: unknown): value is number =>
 export const isFixedStep = (value: unknown): value is number => typeof value === 'number' && value > 0 && value <= MAX_FIXED_STEP;
 export const isCanvasSide = (value: unknown): value is number =>
   typeof value === 'number' && Number.isInteger(value) && value >= 1 && value <= MAX_CANVAS_SIDE;
+export const isLabel = (value: unknown): value is string => typeof value === 'string' && value.trim() !== '' && value.length <= MAX_LABEL_LENGTH;
 
 /** What each check expects, as the messages of every caller say it. */
 export const EXPECTED = {
@@ -31,4 +35,5 @@ export const EXPECTED = {
   fixedStep: `seconds in (0, ${MAX_FIXED_STEP}]`,
   canvasSide: `whole pixels from 1 to ${MAX_CANVAS_SIDE}`,
   canvasSize: `WIDTHxHEIGHT in pixels (1 to ${MAX_CANVAS_SIDE} each)`,
+  label: `the game's accessible name: text of 1 to ${MAX_LABEL_LENGTH} characters, not only spaces`,
 } as const;

@@ -86,6 +86,8 @@ function buildTouchpad(input: Input): { element: HTMLElement; detach: () => void
     button.className = 'ghostlight-touchpad-button';
     button.dataset.direction = spec.direction;
     button.setAttribute('aria-label', spec.label);
+    // For fingers: a keyboard player has the arrow keys, and Tab should not stop four times here.
+    button.tabIndex = -1;
     button.textContent = spec.symbol;
     Object.assign(button.style, {
       gridRow: String(spec.row),

@@ -43,6 +43,13 @@ export interface GhostlightMountOptions {
   /** Start playing at once instead of on the title screen; default false. */
   skipTitle?: boolean;
   /**
+   * Its menus take focus when they open, even when the player is elsewhere on the page; default
+   * false: nothing in the game takes focus by itself, and Tab goes through it and out.
+   */
+  autofocus?: boolean;
+  /** The game's accessible name (1 to 200 characters); default a short description of the game and its keys. */
+  label?: string;
+  /**
    * "lazy": the game is built only when its container comes within 200 px of the viewport, with a
    * still title card (drawn without WebGL) shown until then: no context, no shader and no level
    * fetched before. Default "eager", built at once.

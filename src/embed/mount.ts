@@ -26,6 +26,8 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
       skipTitle: checked.skipTitle,
       storage: checked.storage,
       lazy: checked.loading === 'lazy',
+      autofocus: checked.autofocus,
+      label: checked.label,
     };
   });
 }

@@ -7,7 +7,7 @@
 import { describeThrown, describeValue, quoteText } from '../core/describe.js';
 import { GhostlightInputError } from '../core/errors.js';
 import type { LevelSource } from '../app/levelLoader.js';
-import { EXPECTED, isCanvasSide, isFixedStep, isPixelRatioCap, isSeed, MAX_CANVAS_SIDE, MAX_FIXED_STEP, MAX_PIXEL_RATIO_CAP, MAX_SEED, MIN_PIXEL_RATIO_CAP } from '../app/optionLimits.js';
+import { EXPECTED, isCanvasSide, isFixedStep, isLabel, isPixelRatioCap, isSeed, MAX_CANVAS_SIDE, MAX_FIXED_STEP, MAX_PIXEL_RATIO_CAP, MAX_SEED, MIN_PIXEL_RATIO_CAP } from '../app/optionLimits.js';
 import { BUNDLED_LEVELS } from '../maze/bundledLevels.js';
 import { BUNDLED_LEVEL_TEXTS } from '../maze/bundledLevelTexts.js';
 import { parseLevel } from '../maze/level.js';
@@ -303,6 +303,28 @@ export const OPTION_SPECS = [
     parse: (text) => parseFlag('skip-title', text) || undefined,
     format: (value: boolean | null) => (value ? '' : null),
     unset: false,
+  }),
+  spec({
+    name: 'autofocus',
+    attribute: 'autofocus',
+    check: checkBoolean('autofocus'),
+    parse: (text) => parseFlag('autofocus', text) || undefined,
+    format: (value: boolean | null) => (value ? '' : null),
+    unset: false,
+  }),
+  spec({
+    name: 'label',
+    attribute: 'label',
+    check: (value) => {
+      if (!isLabel(value)) throw optionError('label', value, EXPECTED.label);
+      return value;
+    },
+    parse: (text) => {
+      if (!isLabel(text)) throw attributeError('label', text, EXPECTED.label);
+      return text;
+    },
+    format: (value: string | null) => value,
+    unset: null,
   }),
   spec({
     name: 'loading',

@@ -14,6 +14,7 @@
 
 import { checkSettings, type Settings } from '../settings/playerSettings.js';
 import { GhostlightInputError } from '../core/errors.js';
+import { createAnnouncer } from './announcer.js';
 import { createHud, type HudValues } from './hud.js';
 import { createMenu, type GameUiActions, type Menu, type MenuScreen } from './menus.js';
 import { injectStyles } from './styles.js';
@@ -51,7 +52,18 @@ function hidesHud(screen: MenuScreen | null): boolean {
   return screen !== null && (screen.kind === 'title' || screen.kind === 'loading');
 }
 
-export function createGameUi(container: HTMLElement, actions: GameUiActions, settings: Settings): GameUi {
+export interface GameUiOptions {
+  /**
+   * The game is the page (the site's own): its menus are modal, take focus when they open and
+   * keep Tab inside. Otherwise (an embed) a menu is an ordinary part of the host page: Tab goes
+   * through it and out, and it takes focus only where the game already has it.
+   */
+  modal?: boolean;
+  /** Menus take focus when they open even when the game does not have it (not modal). */
+  autofocus?: boolean;
+}
+
+export function createGameUi(container: HTMLElement, actions: GameUiActions, settings: Settings, options: GameUiOptions = {}): GameUi {
   if (!(container instanceof HTMLElement)) {
     throw new GhostlightInputError(`createGameUi: container is ${String(container)}; expected an HTML element to draw into`);
   }
@@ -70,7 +82,8 @@ export function createGameUi(container: HTMLElement, actions: GameUiActions, set
   root.className = 'ghostlight-ui';
   const hud = createHud();
   hud.element.hidden = true; // until the first setHud: no empty labels for a frame
-  root.append(hud.element);
+  const announcer = createAnnouncer();
+  root.append(hud.element, announcer.element);
   container.append(root);
 
   let hudSet = false;
@@ -101,6 +114,7 @@ export function createGameUi(container: HTMLElement, actions: GameUiActions, set
     setHud(values) {
       if (destroyed) return;
       hud.set(values);
+      announcer.update(values);
       if (!hudSet) {
         hudSet = true;
         updateHudVisibility();
@@ -126,9 +140,11 @@ export function createGameUi(container: HTMLElement, actions: GameUiActions, set
         focusBefore = null;
         return;
       }
-      menu = createMenu(next, actions, currentSettings);
+      const focusInGame = container.contains(container.ownerDocument.activeElement);
+      menu = createMenu(next, actions, currentSettings, options.modal === true);
       root.append(menu.element);
-      menu.focusFirst();
+      // Never from under a page the player is reading: only where the game has focus, or asked to.
+      if (options.modal || options.autofocus || focusInGame) menu.focusFirst();
     },
     get screen() {
       return screen;

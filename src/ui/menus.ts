@@ -233,12 +233,13 @@ function screenLabel(screen: MenuScreen): string {
   }
 }
 
-export function createMenu(screen: MenuScreen, actions: GameUiActions, initialSettings: Settings): Menu {
+/** `modal`: the game is the page, so the menu is a modal dialog that keeps Tab inside (gameUi.ts). */
+export function createMenu(screen: MenuScreen, actions: GameUiActions, initialSettings: Settings, modal = false): Menu {
   const element = el('div', 'ghostlight-menu');
   element.tabIndex = -1;
   element.setAttribute('data-screen', screen.kind);
   element.setAttribute('role', 'dialog');
-  element.setAttribute('aria-modal', 'true');
+  if (modal) element.setAttribute('aria-modal', 'true');
   element.setAttribute('aria-label', screenLabel(screen));
   const panel = el('div', 'ghostlight-menu-panel');
   element.append(panel);
@@ -283,9 +284,13 @@ export function createMenu(screen: MenuScreen, actions: GameUiActions, initialSe
 
   const onKeyDown = (event: KeyboardEvent): void => {
     if (!MENU_KEYS.has(event.key) && !MENU_KEYS.has(event.code)) return;
+    if (event.key === 'Tab') {
+      // In an embed Tab goes on through the host page (no keyboard trap, WCAG 2.1.2).
+      if (!modal) return;
+    }
     event.stopPropagation();
     if (event.key !== 'Tab') return;
-    // Tab and Shift-Tab go round the menu's own controls and never leave it.
+    // Modal: Tab and Shift-Tab go round the menu's own controls and never leave it.
     event.preventDefault();
     const nodes = focusables();
     if (nodes.length === 0) return;
