@@ -86,3 +86,27 @@ test('with autofocus the title menu takes focus, as the page asked', async ({ pa
   await openHostPage(page, { autofocus: true });
   expect(await focused(page)).toBe('button:Start');
 });
+
+test('under prefers-reduced-motion the ghost lights fade instead of flashing, unless the page says reduce-flashing="false"', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await page.goto('/e2e/pages/embed.html');
+  await page.waitForFunction(() => document.body.dataset.embed === 'loaded');
+  const reduced = await page.evaluate(async () => {
+    const mountOne = async (options: Record<string, unknown>): Promise<boolean> => {
+      const game = window.GhostlightEmbed!.mount(document.getElementById('one')!, { deterministic: true, size: { width: 80, height: 60 }, storage: null, ...options });
+      await game.ready;
+      // The handle is the game's one (app/handle.ts): its engine instance holds the world.
+      const flag = (game as unknown as { instance: { world: { ghostFlicker: { reduced: boolean } } } }).instance.world.ghostFlicker.reduced;
+      game.destroy();
+      return flag;
+    };
+    return { byDefault: await mountOne({}), refused: await mountOne({ reduceFlashing: false }) };
+  });
+  expect(reduced).toEqual({ byDefault: true, refused: false });
+  await page.emulateMedia({ reducedMotion: 'no-preference' });
+  expect(await page.evaluate(async () => {
+    const game = window.GhostlightEmbed!.mount(document.getElementById('one')!, { deterministic: true, size: { width: 80, height: 60 }, storage: null });
+    await game.ready;
+    return (game as unknown as { instance: { world: { ghostFlicker: { reduced: boolean } } } }).instance.world.ghostFlicker.reduced;
+  })).toBe(false);
+});

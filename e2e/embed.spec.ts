@@ -88,7 +88,7 @@ test('bad options are refused with a clear error and an error event; the host pa
     'GhostlightInputError: mount options: seed is "abc"; expected a whole number from 0 to 4294967295',
     'GhostlightInputError: mount options: quality is "ultra"; expected one of low, medium, high',
     'GhostlightInputError: mount options: muted is "yes"; expected true or false',
-    'GhostlightInputError: mount options: unknown option "colour"; expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, autofocus, label, loading, storage',
+    'GhostlightInputError: mount options: unknown option "colour"; expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, reduceFlashing, autofocus, label, loading, storage',
     expect.stringMatching(/^LevelError: inline level:\d+:\d+: /),
   ]);
   for (const c of cases) {

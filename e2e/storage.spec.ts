@@ -103,6 +103,7 @@ test('a storage that refuses writes (quota) warns, and the game goes on with the
 test('a page\'s quality (mount option, attribute, setQuality) is that game\'s alone: the player\'s saved one stays', async ({ page }) => {
   await page.goto('/e2e/pages/embed.html');
   await page.waitForFunction(() => document.body.dataset.embed === 'loaded');
+  // An older build's settings, from before reduceFlashing: kept, and saved again with it.
   const stored = { volume: 0.4, muted: false, quality: 'high' };
   await page.evaluate(([key, value]) => localStorage.setItem(key, value), [SETTINGS_STORAGE_KEY, JSON.stringify(stored)] as const);
   const savedAfter = async (): Promise<unknown> => page.evaluate((key) => JSON.parse(localStorage.getItem(key) ?? 'null'), SETTINGS_STORAGE_KEY);
@@ -128,14 +129,22 @@ test('a page\'s quality (mount option, attribute, setQuality) is that game\'s al
     await game.ready;
     game.setQuality('medium');
     game.press('Escape');
+    (window as unknown as { storageGame: typeof game }).storageGame = game;
   });
   const menu = page.locator('#two .ghostlight-menu');
   await menu.locator('button[data-action="settings"]').click();
   await expect(menu.locator('select[data-setting="quality"]')).toHaveValue('medium');
   await menu.locator('input[data-setting="volume"]').fill('70');
-  expect(await savedAfter()).toEqual({ ...stored, volume: 0.7 });
+  expect(await savedAfter()).toEqual({ ...stored, reduceFlashing: false, volume: 0.7 });
 
   // A quality the player picks is theirs, and kept.
   await menu.locator('select[data-setting="quality"]').selectOption('low');
-  expect(await savedAfter()).toEqual({ ...stored, volume: 0.7, quality: 'low' });
+  expect(await savedAfter()).toEqual({ ...stored, reduceFlashing: false, volume: 0.7, quality: 'low' });
+
+  // Reduce flashing, ticked: saved, and the running game's ghost lights fade from now on.
+  const reduced = () => page.evaluate(() => (window as unknown as { storageGame: { instance: { world: { ghostFlicker: { reduced: boolean } } } } }).storageGame.instance.world.ghostFlicker.reduced);
+  expect(await reduced()).toBe(false);
+  await menu.locator('input[data-setting="reduceFlashing"]').check();
+  expect(await savedAfter()).toEqual({ ...stored, reduceFlashing: true, volume: 0.7, quality: 'low' });
+  expect(await reduced()).toBe(true);
 });

@@ -57,6 +57,8 @@ export interface GameOptions extends Pick<GhostlightOptions, 'seed' | 'determini
   autofocus?: boolean;
   /** The game's accessible name, on its canvas; default DEFAULT_GAME_LABEL. */
   label?: string;
+  /** Ghost lights fade instead of flashing, for this game, instead of the player's setting (which follows the browser's preference). */
+  reduceFlashing?: boolean;
   /** Told what happens in the game, as the embedding API's events. */
   onEvent?: <K extends GhostlightEventType>(type: K, detail: GhostlightEventMap[K]) => void;
   /** Told when a frame fails (the panel says so in the page too); a lost GL context is an event, not an error. */
@@ -119,11 +121,17 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
   const deterministic = options.deterministic ?? false;
   const startLevel = options.startLevel ?? 0;
   const storage = options.storage === undefined ? browserStorage() : options.storage;
-  // The player's settings, as kept in storage; a page's quality (the option, setQuality) is this
-  // game's alone and is never written there, until the player picks one in the menu.
+  // The player's settings, as kept in storage; a page's quality (the option, setQuality) and its
+  // reduceFlashing are this game's alone and never written there, until the player picks one in
+  // the menu.
   let playerSettings = loadSettings(storage, (message) => console.warn(message));
   let pageQuality: QualityName | null = options.quality ?? null;
-  const effectiveSettings = (): Settings => (pageQuality ? { ...playerSettings, quality: pageQuality } : playerSettings);
+  let pageReduceFlashing: boolean | null = options.reduceFlashing ?? null;
+  const effectiveSettings = (): Settings => ({
+    ...playerSettings,
+    ...(pageQuality ? { quality: pageQuality } : {}),
+    ...(pageReduceFlashing !== null ? { reduceFlashing: pageReduceFlashing } : {}),
+  });
   let settings: Settings = effectiveSettings();
   const controls = options.controls ?? true;
   let muted = options.muted ?? deterministic;
@@ -152,6 +160,7 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
     const { seed, fixedStep, size, maxPixelRatio, keyboardTarget } = options;
     instance = mountGhostlight(container, {
       seed, deterministic, fixedStep, size, maxPixelRatio, keyboardTarget, keyboard: controls,
+      reduceFlashing: settings.reduceFlashing,
       onError: (error) => options.onError?.(asError(error)),
       onContextLost: () => onContextLost(),
       onContextRestored: () => onContextRestored(),
@@ -297,9 +306,15 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
 
   /** A change in the settings menu: the player's, kept in storage. */
   function changedByPlayer(next: Settings): void {
-    // A quality the player picks replaces the page's from now on; any other change keeps it.
+    // What the player picks replaces the page's from now on; the page's other choices stay, and
+    // are not saved as the player's.
     if (next.quality !== settings.quality) pageQuality = null;
-    playerSettings = pageQuality ? { ...next, quality: playerSettings.quality } : next;
+    if (next.reduceFlashing !== settings.reduceFlashing) pageReduceFlashing = null;
+    playerSettings = {
+      ...next,
+      ...(pageQuality ? { quality: playerSettings.quality } : {}),
+      ...(pageReduceFlashing !== null ? { reduceFlashing: playerSettings.reduceFlashing } : {}),
+    };
     saveSettings(storage, playerSettings, (message) => console.warn(message));
     applySettings(effectiveSettings());
   }
@@ -309,6 +324,7 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
     sounds.setVolume(settings.volume);
     sounds.setMuted(settings.muted || muted);
     instance.setQuality(QUALITY_PRESETS[settings.quality]);
+    instance.setReduceFlashing(settings.reduceFlashing);
     ui.setSettings(settings);
     drawnSize = '';
   }

@@ -9,6 +9,7 @@ import { claimContainer } from '../ui/containerClaim.js';
 import { startFrameLoop, worldLoopCallbacks, type FrameLoopCallbacks } from './frameLoop.js';
 import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from '../settings/quality.js';
 import { runFrame } from '../ecs/pipeline.js';
+import { setReducedFlashing } from '../ecs/systems/ghostSystem.js';
 import { createGhostlightWorld, type GhostlightWorld } from '../ecs/world.js';
 import { warnIsolated, type IsolationReport } from '../ecs/isolationReport.js';
 import { describeValue } from '../core/describe.js';
@@ -40,6 +41,8 @@ export interface GhostlightOptions {
   quality?: RenderQualityOptions;
   /** Multisampling; default on for play, off in deterministic mode (one sample per pixel). */
   antialias?: boolean;
+  /** Ghost lights fade instead of switching, under three changes a second (ecs/systems/ghostSystem.ts); default false. */
+  reduceFlashing?: boolean;
   /** Where keys are listened for; default the canvas itself (focus it to play). */
   keyboardTarget?: EventTarget;
   /** Listen for keys at all; default true (off when the page drives the game by its API). */
@@ -89,6 +92,8 @@ export interface GhostlightInstance {
    * one running. `setup` defaults to the mount option `setupWorld`.
    */
   loadScene(scene: SceneDescription, setup?: WorldSetup): void;
+  /** Ghost lights fade instead of switching, in this world and the next (ecs/systems/ghostSystem.ts). */
+  setReduceFlashing(reduce: boolean): void;
   /** The render quality in force (a frozen copy). */
   readonly quality: Readonly<RenderQuality>;
   /**
@@ -119,7 +124,7 @@ function checkOptions(options: GhostlightOptions): void {
   if (options.maxPixelRatio !== undefined && !isPixelRatioCap(options.maxPixelRatio)) {
     fail('maxPixelRatio', `is ${describeValue(options.maxPixelRatio)}; expected ${EXPECTED.pixelRatioCap}`);
   }
-  for (const flag of ['deterministic', 'antialias', 'keyboard'] as const) {
+  for (const flag of ['deterministic', 'antialias', 'keyboard', 'reduceFlashing'] as const) {
     if (options[flag] !== undefined && typeof options[flag] !== 'boolean') fail(flag, `is ${JSON.stringify(options[flag])}; expected true or false`);
   }
   for (const hook of ['onError', 'setupWorld', 'onContextLost', 'onContextRestored', 'onResize', 'onIsolated'] as const) {
@@ -151,6 +156,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   const seed = options.seed ?? (deterministic ? 1 : Math.floor(Math.random() * MAX_SEED));
   const fixedStep = options.fixedStep ?? DEFAULT_FIXED_STEP;
   let quality = checkRenderQuality('mountGhostlight options', options.quality ?? QUALITY_PRESETS.high);
+  let reduceFlashing = options.reduceFlashing === true;
   const sizing: CanvasSizing = {
     ...(options.size ? { fixed: options.size } : {}),
     maxPixelRatio: options.maxPixelRatio ?? DEFAULT_PIXEL_RATIO_CAP,
@@ -201,6 +207,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     // Tessellation is geometry, built as the scene spawns: a new quality's takes effect with the next scene.
     next.sphereDetail = TESSELLATIONS[quality.tessellation];
     const names = spawnScene(next, scene);
+    next.ghostFlicker.reduced = reduceFlashing;
     setup?.(next, names);
     // While the context is lost the programs are built when it returns (onContextRestored).
     if (contextLost) return next;
@@ -329,6 +336,12 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     },
     get quality() {
       return quality;
+    },
+    setReduceFlashing(reduce) {
+      refuseIfDestroyed('setReduceFlashing');
+      if (typeof reduce !== 'boolean') throw new GhostlightInputError(`setReduceFlashing: reduce is ${describeValue(reduce)}; expected true or false`);
+      reduceFlashing = reduce;
+      setReducedFlashing(world, reduce);
     },
     setQuality(next) {
       refuseIfDestroyed('setQuality');

@@ -49,6 +49,14 @@ export interface GhostFlicker {
   maxInterval: number;
   /** Seconds until the next redistribution. */
   countdown: number;
+  /**
+   * Reduced flashing (reduceFlashing below): each light fades in and out over FADE seconds
+   * instead of switching, and picks come at least REDUCED_MIN_INTERVAL apart.
+   */
+  reduced: boolean;
+  /** Reduced: each ghost light's level now, 0 to 1, and whether the last pick lit it, by entity. */
+  readonly level: number[];
+  readonly lit: boolean[];
 }
 
 export interface CameraRig {
@@ -114,7 +122,7 @@ export function createGhostlightWorld(options: WorldOptions): GhostlightWorld {
     },
     globalAmbient: vec3.fromValues(0.05, 0.05, 0.06),
     clearColor: vec3.fromValues(0, 0, 0),
-    ghostFlicker: { budget: 2, minInterval: 0.08, maxInterval: 0.45, countdown: 0 },
+    ghostFlicker: { budget: 2, minInterval: 0.08, maxInterval: 0.45, countdown: 0, reduced: false, level: [], lit: [] },
     cameras: { active: -1, follow: -1, free: -1 },
     meshes: createMeshLibrary(),
     sphereDetail: { rings: 16, segments: 24 },

@@ -43,6 +43,12 @@ export interface GhostlightMountOptions {
   /** Start playing at once instead of on the title screen; default false. */
   skipTitle?: boolean;
   /**
+   * Ghost lights fade in and out instead of switching, and the end-of-fright warning pulses slowly
+   * instead of flashing: under three light changes a second (WCAG 2.3.1). Default: on where the
+   * browser prefers reduced motion (prefers-reduced-motion: reduce), off otherwise.
+   */
+  reduceFlashing?: boolean;
+  /**
    * Its menus take focus when they open, even when the player is elsewhere on the page; default
    * false: nothing in the game takes focus by itself, and Tab goes through it and out.
    */

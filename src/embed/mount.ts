@@ -28,6 +28,7 @@ export function mount(container: HTMLElement, options?: GhostlightMountOptions):
       lazy: checked.loading === 'lazy',
       autofocus: checked.autofocus,
       label: checked.label,
+      reduceFlashing: checked.reduceFlashing,
     };
   });
 }

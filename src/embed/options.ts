@@ -305,6 +305,15 @@ export const OPTION_SPECS = [
     unset: false,
   }),
   spec({
+    name: 'reduceFlashing',
+    attribute: 'reduce-flashing',
+    check: checkBoolean('reduceFlashing'),
+    // Present (or "true"): on; "false": off, even where the browser prefers reduced motion; absent: the browser's preference.
+    parse: (text) => parseFlag('reduce-flashing', text),
+    format: (value: boolean | null) => (value === null ? null : value ? '' : 'false'),
+    unset: false,
+  }),
+  spec({
     name: 'autofocus',
     attribute: 'autofocus',
     check: checkBoolean('autofocus'),

@@ -1,4 +1,5 @@
-// The player's settings (volume, mute, quality preset), kept in localStorage between visits.
+// The player's settings (volume, mute, quality preset, reduced flashing), kept in localStorage
+// between visits.
 // Loading is forgiving: whatever is stored may have been written by an older or newer build, edited
 // by hand, or be unreadable because storage is blocked, and none of that may stop the game. Saving
 // and checking are strict, because a bad value there is a bug in this build.
@@ -12,17 +13,26 @@ export interface Settings {
   volume: number;
   muted: boolean;
   quality: QualityName;
+  /** Ghost lights fade instead of flashing (ecs/systems/ghostSystem.ts). */
+  reduceFlashing: boolean;
 }
 
+/** The defaults; reduceFlashing follows the browser's preference where nothing is stored (defaults()). */
 export const DEFAULT_SETTINGS: Readonly<Settings> = Object.freeze({
   volume: 0.6,
   muted: false,
   quality: DEFAULT_QUALITY,
+  reduceFlashing: false,
 });
+
+/** Whether the browser asks for reduced motion (prefers-reduced-motion: reduce). */
+export function prefersReducedMotion(): boolean {
+  return typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+}
 
 export const SETTINGS_STORAGE_KEY = 'ghostlight.settings';
 
-const SETTINGS_FIELDS: readonly (keyof Settings)[] = ['volume', 'muted', 'quality'];
+const SETTINGS_FIELDS: readonly (keyof Settings)[] = ['volume', 'muted', 'quality', 'reduceFlashing'];
 
 /** A field absent from stored settings is named as missing, not as undefined. */
 function describeField(value: unknown): string {
@@ -40,7 +50,7 @@ function fail(where: string, field: string, message: string): never {
 export function checkSettings(where: string, value: unknown): Settings {
   if (typeof value !== 'object' || value === null || Array.isArray(value)) {
     throw new GhostlightInputError(
-      `${where}: settings are ${describeValue(value)}; expected an object { volume, muted, quality }`,
+      `${where}: settings are ${describeValue(value)}; expected an object { volume, muted, quality, reduceFlashing }`,
     );
   }
   const record = value as Record<string, unknown>;
@@ -49,7 +59,7 @@ export function checkSettings(where: string, value: unknown): Settings {
       fail(where, quoteText(field), `is not a setting; expected only ${SETTINGS_FIELDS.join(', ')}`);
     }
   }
-  const { volume, muted, quality } = record;
+  const { volume, muted, quality, reduceFlashing } = record;
   if (typeof volume !== 'number' || !Number.isFinite(volume) || volume < 0 || volume > 1) {
     fail(where, 'volume', `is ${describeField(volume)}; expected a number from 0 to 1`);
   }
@@ -59,11 +69,20 @@ export function checkSettings(where: string, value: unknown): Settings {
   if (typeof quality !== 'string' || !(QUALITY_NAMES as readonly string[]).includes(quality)) {
     fail(where, 'quality', `is ${describeField(quality)}; expected one of ${QUALITY_NAMES.map((name) => `"${name}"`).join(', ')}`);
   }
-  return { volume, muted, quality: quality as QualityName };
+  if (typeof reduceFlashing !== 'boolean') {
+    fail(where, 'reduceFlashing', `is ${describeField(reduceFlashing)}; expected true or false`);
+  }
+  return { volume, muted, quality: quality as QualityName, reduceFlashing };
 }
 
 function defaults(): Settings {
-  return { ...DEFAULT_SETTINGS };
+  return { ...DEFAULT_SETTINGS, reduceFlashing: prefersReducedMotion() };
+}
+
+/** Settings an older build stored have no reduceFlashing: they keep their values, and take the default for it. */
+function withNewerFields(parsed: unknown): unknown {
+  if (typeof parsed !== 'object' || parsed === null || Array.isArray(parsed) || 'reduceFlashing' in parsed) return parsed;
+  return { ...parsed, reduceFlashing: defaults().reduceFlashing };
 }
 
 function errorMessage(error: unknown): string {
@@ -100,7 +119,7 @@ export function loadSettings(storage: Pick<Storage, 'getItem'> | null, warn: (me
     return defaults();
   }
   try {
-    return checkSettings(`stored "${SETTINGS_STORAGE_KEY}"`, parsed);
+    return checkSettings(`stored "${SETTINGS_STORAGE_KEY}"`, withNewerFields(parsed));
   } catch (error) {
     warn(`Settings: ${errorMessage(error)}; ignoring the stored settings and using the defaults`);
     return defaults();

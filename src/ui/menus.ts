@@ -90,6 +90,7 @@ interface SettingsControls {
   volume: HTMLInputElement;
   volumeValue: HTMLElement;
   muted: HTMLInputElement;
+  reduceFlashing: HTMLInputElement;
   quality: HTMLSelectElement;
   qualityNote: HTMLElement;
 }
@@ -116,6 +117,10 @@ function buildSettings(body: HTMLElement): SettingsControls {
   muted.type = 'checkbox';
   muted.setAttribute('data-setting', 'muted');
 
+  const reduceFlashing = el('input');
+  reduceFlashing.type = 'checkbox';
+  reduceFlashing.setAttribute('data-setting', 'reduceFlashing');
+
   const quality = el('select');
   quality.setAttribute('data-setting', 'quality');
   for (const name of QUALITY_NAMES) {
@@ -131,11 +136,12 @@ function buildSettings(body: HTMLElement): SettingsControls {
   list.append(
     settingRow('Volume', volume, volumeValue),
     settingRow('Mute', muted),
+    settingRow('Reduce flashing', reduceFlashing),
     settingRow('Quality', quality),
     qualityNote,
   );
   body.append(list);
-  return { volume, volumeValue, muted, quality, qualityNote };
+  return { volume, volumeValue, muted, reduceFlashing, quality, qualityNote };
 }
 
 function showSettings(controls: SettingsControls, settings: Settings): void {
@@ -145,6 +151,7 @@ function showSettings(controls: SettingsControls, settings: Settings): void {
   controls.volume.setAttribute('aria-valuetext', `${percent}%`);
   controls.volumeValue.textContent = `${percent}%`;
   if (controls.muted.checked !== settings.muted) controls.muted.checked = settings.muted;
+  if (controls.reduceFlashing.checked !== settings.reduceFlashing) controls.reduceFlashing.checked = settings.reduceFlashing;
   if (controls.quality.value !== settings.quality) controls.quality.value = settings.quality;
   controls.qualityNote.textContent = `${qualityTitle(settings.quality)}: ${describeQuality(settings.quality)}.`;
 }
@@ -245,13 +252,13 @@ export function createMenu(screen: MenuScreen, actions: GameUiActions, initialSe
   element.append(panel);
   const controls = buildScreen(panel, screen);
 
-  let settings: Settings = { volume: initialSettings.volume, muted: initialSettings.muted, quality: initialSettings.quality };
+  let settings: Settings = { ...initialSettings };
   if (controls) showSettings(controls, settings);
 
   const change = (next: Settings): void => {
     settings = next;
     if (controls) showSettings(controls, settings);
-    actions.changeSettings({ volume: next.volume, muted: next.muted, quality: next.quality });
+    actions.changeSettings({ ...next });
   };
   const onVolume = (): void => {
     if (!controls) return;
@@ -260,6 +267,9 @@ export function createMenu(screen: MenuScreen, actions: GameUiActions, initialSe
   };
   const onMuted = (): void => {
     if (controls && controls.muted.checked !== settings.muted) change({ ...settings, muted: controls.muted.checked });
+  };
+  const onReduceFlashing = (): void => {
+    if (controls && controls.reduceFlashing.checked !== settings.reduceFlashing) change({ ...settings, reduceFlashing: controls.reduceFlashing.checked });
   };
   const onQuality = (): void => {
     if (!controls) return;
@@ -313,6 +323,7 @@ export function createMenu(screen: MenuScreen, actions: GameUiActions, initialSe
   controls?.volume.addEventListener('input', onVolume);
   controls?.volume.addEventListener('change', onVolume);
   controls?.muted.addEventListener('change', onMuted);
+  controls?.reduceFlashing.addEventListener('change', onReduceFlashing);
   controls?.quality.addEventListener('change', onQuality);
 
   return {
@@ -324,7 +335,7 @@ export function createMenu(screen: MenuScreen, actions: GameUiActions, initialSe
       first.focus({ preventScroll: true });
     },
     setSettings(next) {
-      settings = { volume: next.volume, muted: next.muted, quality: next.quality };
+      settings = { ...next };
       if (controls) showSettings(controls, settings);
     },
     destroy() {
@@ -334,6 +345,7 @@ export function createMenu(screen: MenuScreen, actions: GameUiActions, initialSe
       controls?.volume.removeEventListener('input', onVolume);
       controls?.volume.removeEventListener('change', onVolume);
       controls?.muted.removeEventListener('change', onMuted);
+      controls?.reduceFlashing.removeEventListener('change', onReduceFlashing);
       controls?.quality.removeEventListener('change', onQuality);
       element.remove();
     },

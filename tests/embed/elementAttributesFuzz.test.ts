@@ -47,6 +47,7 @@ const MEANS: Readonly<Record<GameAttributeName, (value: string) => GhostlightMou
     return match && width >= 1 && width <= 8192 && height >= 1 && height <= 8192 ? { size: { width, height } } : undefined;
   },
   'skip-title': (value) => (['', 'skip-title', 'true'].includes(asciiLower(value)) ? { skipTitle: true } : asciiLower(value) === 'false' ? {} : undefined),
+  'reduce-flashing': (value) => (['', 'reduce-flashing', 'true'].includes(asciiLower(value)) ? { reduceFlashing: true } : asciiLower(value) === 'false' ? { reduceFlashing: false } : undefined),
   autofocus: (value) => (['', 'autofocus', 'true'].includes(asciiLower(value)) ? { autofocus: true } : asciiLower(value) === 'false' ? {} : undefined),
   label: (value) => (value.trim() !== '' && value.length <= 200 ? { label: value } : undefined),
   loading: (value) => (['eager', 'lazy'].includes(asciiLower(value)) ? { loading: asciiLower(value) as 'lazy' } : undefined),
@@ -54,7 +55,7 @@ const MEANS: Readonly<Record<GameAttributeName, (value: string) => GhostlightMou
 
 /** Strings of every kind, with each attribute's own words and numbers mixed in so that both outcomes are reached. */
 function anyAttributeValue(): fc.Arbitrary<string> {
-  const words = ['', ' ', 'autofocus', 'eager', 'LAZY', 'Lazy', 'true', 'TRUE', 'false', 'False', 'on', 'off', 'OFF', 'muted', 'deterministic', 'skip-title', 'controls', 'low', 'Medium', 'HIGH', 'level1', 'level3', 'level0', 'levels/a.txt', '480x320', '1x1', '8192x8192', '8193x1', '0x0', '1/60', '2/3', '0/0', '1/0', '999999999999999999999/1'];
+  const words = ['', ' ', 'reduce-flashing', 'autofocus', 'eager', 'LAZY', 'Lazy', 'true', 'TRUE', 'false', 'False', 'on', 'off', 'OFF', 'muted', 'deterministic', 'skip-title', 'controls', 'low', 'Medium', 'HIGH', 'level1', 'level3', 'level0', 'levels/a.txt', '480x320', '1x1', '8192x8192', '8193x1', '0x0', '1/60', '2/3', '0/0', '1/0', '999999999999999999999/1'];
   const numbers = ['1e999', '-1e999', 'NaN', 'Infinity', '-0', '0', '+1', '0x10', '0b1', '0o7', '1_000', '1,5', ' 2', '2 ', '2\n', '.5', '5.', '.', 'e5', '1e-400', '2e0', '4294967295', '4294967296', '00000000000000000000042', '١٢', '１２', '²', '½', '٫5'];
   return fc.oneof(
     { weight: 3, arbitrary: fc.constantFrom(...words, ...numbers) },

@@ -69,7 +69,7 @@ describe('checkMountOptions', () => {
     [{ quality: 'ultra' }, 'mount options: quality is "ultra"; expected one of low, medium, high'],
     [{ controls: 'off' }, 'mount options: controls is "off"; expected true or false'],
     [{ deterministic: 1 }, 'mount options: deterministic is 1; expected true or false'],
-    [{ levels: ['a'] }, 'mount options: unknown option "levels"; expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, autofocus, label, loading, storage'],
+    [{ levels: ['a'] }, 'mount options: unknown option "levels"; expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, reduceFlashing, autofocus, label, loading, storage'],
   ])('refuses %j', (options, message) => {
     expect(() => checkMountOptions(options)).toThrow(message);
   });

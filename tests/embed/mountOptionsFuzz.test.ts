@@ -13,7 +13,7 @@ import { MAX_LEVEL_URL_LENGTH, checkMountOptions, resolveLevels } from '../../sr
 import type { GhostlightMountOptions } from '../../src/embed/api';
 import { GhostlightInputError } from '../../src/core/errors';
 
-const OPTION_NAMES = ['level', 'seed', 'quality', 'muted', 'controls', 'maxPixelRatio', 'deterministic', 'fixedStep', 'size', 'skipTitle', 'autofocus', 'label', 'loading', 'storage'] as const;
+const OPTION_NAMES = ['level', 'seed', 'quality', 'muted', 'controls', 'maxPixelRatio', 'deterministic', 'fixedStep', 'size', 'skipTitle', 'reduceFlashing', 'autofocus', 'label', 'loading', 'storage'] as const;
 /** Longest message a refusal may have: a few lines, whatever was passed. */
 const MAX_MESSAGE_LENGTH = 300;
 
@@ -30,6 +30,7 @@ const TAKES: Readonly<Record<(typeof OPTION_NAMES)[number], (value: unknown) => 
   controls: isBoolean,
   deterministic: isBoolean,
   skipTitle: isBoolean,
+  reduceFlashing: isBoolean,
   autofocus: isBoolean,
   label: (value) => typeof value === 'string' && value.trim() !== '' && value.length <= 200,
   loading: (value) => value === 'eager' || value === 'lazy',
@@ -73,7 +74,7 @@ function outcomeOf(options: unknown): Outcome {
     if (!(error instanceof GhostlightInputError)) throw error;
     const { message } = error;
     expect(message.length, message.slice(0, 200)).toBeLessThanOrEqual(MAX_MESSAGE_LENGTH);
-    expect(message).toMatch(/^mount options: (is |unknown option |reading |(level|seed|quality|muted|controls|maxPixelRatio|deterministic|fixedStep|size|skipTitle|autofocus|label|loading|storage)[ .])/);
+    expect(message).toMatch(/^mount options: (is |unknown option |reading |(level|seed|quality|muted|controls|maxPixelRatio|deterministic|fixedStep|size|skipTitle|reduceFlashing|autofocus|label|loading|storage)[ .])/);
     expect(message).toContain('expected');
     return { refused: message };
   }
@@ -110,6 +111,7 @@ const goodOptions = fc.record(
     fixedStep: fc.double({ min: Number.MIN_VALUE, max: 1, noNaN: true }),
     size: fc.record({ width: fc.integer({ min: 1, max: 8192 }), height: fc.integer({ min: 1, max: 8192 }) }),
     skipTitle: fc.boolean(),
+    reduceFlashing: fc.boolean(),
     autofocus: fc.boolean(),
     label: fc.string({ minLength: 1, maxLength: 200 }).filter((text) => text.trim() !== ''),
     loading: fc.constantFrom('eager', 'lazy'),
@@ -200,9 +202,9 @@ describe('checkMountOptions on anything', { timeout: 60_000 }, () => {
     [{ storage: { getItem: () => null } }, 'mount options: storage is an object; expected a Storage such as localStorage (getItem and setItem), or null for nowhere'],
     [{ level: 42 }, "mount options: level is 42; expected a bundled level's name (level1, level2, level3), a URL of a level file, or a level's text"],
     [{ quality: 'x'.repeat(1_000_000) }, `mount options: quality is "${'x'.repeat(40)}…" (1000000 characters); expected one of low, medium, high`],
-    [{ ['y'.repeat(100_000)]: 1 }, `mount options: unknown option "${'y'.repeat(40)}…" (100000 characters); expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, autofocus, label, loading, storage`],
-    [JSON.parse('{"__proto__": {"seed": 1}}'), 'mount options: unknown option "__proto__"; expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, autofocus, label, loading, storage'],
-    [{ constructor: Object }, 'mount options: unknown option "constructor"; expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, autofocus, label, loading, storage'],
+    [{ ['y'.repeat(100_000)]: 1 }, `mount options: unknown option "${'y'.repeat(40)}…" (100000 characters); expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, reduceFlashing, autofocus, label, loading, storage`],
+    [JSON.parse('{"__proto__": {"seed": 1}}'), 'mount options: unknown option "__proto__"; expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, reduceFlashing, autofocus, label, loading, storage'],
+    [{ constructor: Object }, 'mount options: unknown option "constructor"; expected one of level, seed, quality, muted, controls, maxPixelRatio, deterministic, fixedStep, size, skipTitle, reduceFlashing, autofocus, label, loading, storage'],
     [10n, "mount options: is 10n (a BigInt); expected an object such as { level: 'level1' }"],
     [Symbol('options'), 'mount options: is a symbol ("options"); expected an object such as { level: \'level1\' }'],
     [() => ({}), "mount options: is a function; expected an object such as { level: 'level1' }"],

@@ -30,11 +30,11 @@ function collectWarnings(): { warn: (message: string) => void; warnings: string[
   return { warn: (message) => warnings.push(message), warnings };
 }
 
-const VALID: Settings = { volume: 0.25, muted: true, quality: 'high' };
+const VALID: Settings = { volume: 0.25, muted: true, quality: 'high', reduceFlashing: true };
 
 describe('DEFAULT_SETTINGS', () => {
-  it('is volume 0.6, not muted, the default quality', () => {
-    expect(DEFAULT_SETTINGS).toEqual({ volume: 0.6, muted: false, quality: DEFAULT_QUALITY });
+  it('is volume 0.6, not muted, the default quality, flashing as the seed does', () => {
+    expect(DEFAULT_SETTINGS).toEqual({ volume: 0.6, muted: false, quality: DEFAULT_QUALITY, reduceFlashing: false });
     expect(SETTINGS_STORAGE_KEY).toBe('ghostlight.settings');
   });
 
@@ -66,6 +66,7 @@ describe('checkSettings', () => {
     ['muted', 0, /muted is 0; expected true or false/],
     ['quality', 'ultra', /quality is "ultra"; expected one of "low", "medium", "high"/],
     ['quality', 2, /quality is 2; expected one of/],
+    ['reduceFlashing', 'on', /reduceFlashing is "on"; expected true or false/],
   ])('refuses %s = %s', (field, value, message) => {
     const call = () => checkSettings('where', { ...VALID, [field]: value });
     expect(call).toThrow(GhostlightInputError);
@@ -73,7 +74,7 @@ describe('checkSettings', () => {
     expect(call).toThrow(/^where: /);
   });
 
-  it.each(['volume', 'muted', 'quality'] as const)('refuses settings without %s', (field) => {
+  it.each(['volume', 'muted', 'quality', 'reduceFlashing'] as const)('refuses settings without %s', (field) => {
     const incomplete: Record<string, unknown> = { ...VALID };
     delete incomplete[field];
     expect(() => checkSettings('where', incomplete)).toThrow(new RegExp(`where: ${field} is missing`));
@@ -81,13 +82,13 @@ describe('checkSettings', () => {
 
   it('refuses unknown fields, naming them and the known ones', () => {
     expect(() => checkSettings('where', { ...VALID, volum: 0.5 })).toThrow(
-      /where: "volum" is not a setting; expected only volume, muted, quality/,
+      /where: "volum" is not a setting; expected only volume, muted, quality, reduceFlashing/,
     );
   });
 
   it.each([null, undefined, 42, 'settings', [0.5, false, 'low']])('refuses %j as a whole', (value) => {
     expect(() => checkSettings('where', value)).toThrow(GhostlightInputError);
-    expect(() => checkSettings('where', value)).toThrow(/expected an object \{ volume, muted, quality \}/);
+    expect(() => checkSettings('where', value)).toThrow(/expected an object \{ volume, muted, quality, reduceFlashing \}/);
   });
 });
 
@@ -97,6 +98,27 @@ describe('loadSettings', () => {
     const { warn, warnings } = collectWarnings();
     expect(loadSettings(storage, warn)).toEqual(VALID);
     expect(warnings).toEqual([]);
+  });
+
+  it("keeps an older build's settings, which have no reduceFlashing, taking the default for it", () => {
+    const older = { volume: 0.3, muted: true, quality: 'low' };
+    const { warn, warnings } = collectWarnings();
+    expect(loadSettings(fakeStorage({ [SETTINGS_STORAGE_KEY]: JSON.stringify(older) }), warn)).toEqual({ ...older, reduceFlashing: false });
+    expect(warnings).toEqual([]);
+  });
+
+  it('takes reduceFlashing from the browser where nothing is stored: on under prefers-reduced-motion', () => {
+    const original = globalThis.matchMedia;
+    globalThis.matchMedia = ((query: string) => ({ matches: query === '(prefers-reduced-motion: reduce)' })) as unknown as typeof matchMedia;
+    try {
+      const { warn } = collectWarnings();
+      expect(loadSettings(fakeStorage(), warn).reduceFlashing).toBe(true);
+      expect(loadSettings(fakeStorage({ [SETTINGS_STORAGE_KEY]: JSON.stringify({ volume: 0.3, muted: true, quality: 'low' }) }), warn).reduceFlashing).toBe(true);
+      // A stored choice is the player's, whatever the browser says.
+      expect(loadSettings(fakeStorage({ [SETTINGS_STORAGE_KEY]: JSON.stringify({ ...VALID, reduceFlashing: false }) }), warn).reduceFlashing).toBe(false);
+    } finally {
+      globalThis.matchMedia = original;
+    }
   });
 
   it('gives the defaults silently when nothing is stored', () => {
@@ -132,7 +154,10 @@ describe('loadSettings', () => {
 
   it('never throws on whatever is stored: valid settings silently, anything else the defaults with one short warning', () => {
     const settingsLike = fc.record(
-      { volume: fc.oneof(fc.double(), fc.string()), muted: fc.oneof(fc.boolean(), fc.string()), quality: fc.oneof(fc.constantFrom(...QUALITY_NAMES), fc.string({ maxLength: 5000 })) },
+      {
+        volume: fc.oneof(fc.double(), fc.string()), muted: fc.oneof(fc.boolean(), fc.string()),
+        quality: fc.oneof(fc.constantFrom(...QUALITY_NAMES), fc.string({ maxLength: 5000 })), reduceFlashing: fc.oneof(fc.boolean(), fc.string()),
+      },
       { requiredKeys: [] },
     );
     const stored = fc.oneof(
@@ -147,7 +172,10 @@ describe('loadSettings', () => {
         const loaded = loadSettings(fakeStorage({ [SETTINGS_STORAGE_KEY]: text }), warn);
         let valid: Settings | null = null;
         try {
-          valid = checkSettings('test', JSON.parse(text));
+          // An object without reduceFlashing is an older build's: it takes the default (false here, with no browser preference).
+          const parsed: unknown = JSON.parse(text);
+          const older = typeof parsed === 'object' && parsed !== null && !Array.isArray(parsed) && !('reduceFlashing' in parsed);
+          valid = checkSettings('test', older ? { ...parsed, reduceFlashing: false } : parsed);
         } catch {
           valid = null;
         }

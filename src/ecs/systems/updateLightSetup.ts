@@ -12,12 +12,15 @@ export function updateLightSetupSystem(world: GhostlightWorld): void {
   const setup = world.lightSetup;
   const camera = world.view.cameraPosition;
   const lights = world.queries.lights();
+  const { reduced, level } = world.ghostFlicker;
   clearLightSetup(setup);
   for (let i = 0; i < lights.length; i++) {
     const eid = lights[i]!;
     if (!Light.enabled[eid]) continue;
     const position = Transformation.position[eid]!;
-    const color = Light.color[eid]!;
+    // A ghost light fading in or out (reduced flashing) shines at its level; any other at its colour.
+    const dimmed = reduced ? level[eid] : undefined;
+    const color = dimmed === undefined || dimmed === 1 ? Light.color[eid]! : scaleInto(scaledColor, Light.color[eid]!, dimmed);
     const attenuation = Light.attenuation[eid]!;
     const dx = position[0]! - camera[0]!;
     const dy = position[1]! - camera[1]!;
@@ -33,3 +36,11 @@ export function updateLightSetupSystem(world: GhostlightWorld): void {
 }
 
 const offer: LightOffer = { influence: 0 };
+const scaledColor = new Float64Array(3);
+
+function scaleInto(out: Float64Array, color: ArrayLike<number>, factor: number): Float64Array {
+  out[0] = color[0]! * factor;
+  out[1] = color[1]! * factor;
+  out[2] = color[2]! * factor;
+  return out;
+}
