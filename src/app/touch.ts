@@ -56,6 +56,10 @@ const PAD_BUTTONS: readonly { direction: Direction; label: string; symbol: strin
 
 /** Apple's and Google's guidance put a comfortable thumb target at 44 to 48 CSS px; a bit more. */
 const PAD_BUTTON_SIZE_PX = 56;
+const PAD_GAP_PX = 4;
+/** The pad's side where the container has room: three buttons and two gaps. */
+const PAD_SIDE_PX = 3 * PAD_BUTTON_SIZE_PX + 2 * PAD_GAP_PX;
+const PAD_MARGIN_PX = 16;
 
 function isTouchLike(event: PointerEvent): boolean {
   return event.pointerType === 'touch' || event.pointerType === 'pen';
@@ -66,14 +70,24 @@ function buildTouchpad(input: Input): { element: HTMLElement; detach: () => void
   pad.className = 'ghostlight-touchpad';
   pad.setAttribute('role', 'group');
   pad.setAttribute('aria-label', 'Direction pad');
+  // Its full size where the container has room; in a smaller one it shrinks to fit inside, with a
+  // smaller margin, so it never covers what lies outside the game (the pad is its own size
+  // container, so the arrows shrink with it).
+  const margin = `min(${PAD_MARGIN_PX}px, 5%)`;
+  const side = `min(${PAD_SIDE_PX}px, calc(100% - 2 * ${margin}))`;
   Object.assign(pad.style, {
     position: 'absolute',
-    right: '16px',
-    bottom: '16px',
+    right: margin,
+    bottom: margin,
+    height: side,
+    maxWidth: `calc(100% - 2 * ${margin})`,
+    aspectRatio: '1',
+    containerType: 'size',
+    boxSizing: 'border-box',
     display: 'grid',
-    gridTemplateColumns: `repeat(3, ${PAD_BUTTON_SIZE_PX}px)`,
-    gridTemplateRows: `repeat(3, ${PAD_BUTTON_SIZE_PX}px)`,
-    gap: '4px',
+    gridTemplateColumns: 'repeat(3, 1fr)',
+    gridTemplateRows: 'repeat(3, 1fr)',
+    gap: `min(${PAD_GAP_PX}px, 2cqmin)`,
     touchAction: 'none',
     userSelect: 'none',
     zIndex: '4', // under the menus (5) and the error panel (10): a menu covers the pad
@@ -92,9 +106,11 @@ function buildTouchpad(input: Input): { element: HTMLElement; detach: () => void
     Object.assign(button.style, {
       gridRow: String(spec.row),
       gridColumn: String(spec.column),
-      width: `${PAD_BUTTON_SIZE_PX}px`,
-      height: `${PAD_BUTTON_SIZE_PX}px`,
-      fontSize: '24px',
+      width: '100%',
+      height: '100%',
+      minWidth: '0',
+      minHeight: '0',
+      fontSize: 'min(24px, 13cqmin)',
       color: 'rgba(255, 255, 255, 0.85)',
       background: 'rgba(255, 255, 255, 0.15)',
       border: '1px solid rgba(255, 255, 255, 0.35)',
