@@ -79,6 +79,11 @@ describe('the npm package, installed into a fresh project', { timeout: 240_000 }
     const unexpected = paths.filter((path) => !['package.json', 'README.md', 'dist/lib/ghostlight.js', 'dist/lib/ghostlight.js.map'].includes(path)
       && !(path.startsWith('dist/lib/types/') && path.endsWith('.d.ts')));
     expect(unexpected).toEqual([]);
+    // Only the API's types: none of the engine's world, lighting or scene internals, which its
+    // declarations never import (the type checks below fail if one that is imported is missing).
+    const declarations = paths.filter((path) => path.startsWith('dist/lib/types/'));
+    expect(declarations.filter((path) => /^dist\/lib\/types\/(ecs|lighting|scene|testing)\//.test(path))).toEqual([]);
+    expect(declarations.length).toBeLessThan(30);
     const installed = readdirSync(join(project, 'node_modules/ghostlight')).sort();
     expect(installed).toEqual(['README.md', 'dist', 'package.json']);
   });
