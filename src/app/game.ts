@@ -125,13 +125,11 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
   // reduceFlashing are this game's alone and never written there, until the player picks one in
   // the menu.
   let playerSettings = loadSettings(storage, (message) => console.warn(message));
-  let pageQuality: QualityName | null = options.quality ?? null;
-  let pageReduceFlashing: boolean | null = options.reduceFlashing ?? null;
-  const effectiveSettings = (): Settings => ({
-    ...playerSettings,
-    ...(pageQuality ? { quality: pageQuality } : {}),
-    ...(pageReduceFlashing !== null ? { reduceFlashing: pageReduceFlashing } : {}),
-  });
+  const pageChoices: Partial<Settings> = {
+    ...(options.quality !== undefined ? { quality: options.quality } : {}),
+    ...(options.reduceFlashing !== undefined ? { reduceFlashing: options.reduceFlashing } : {}),
+  };
+  const effectiveSettings = (): Settings => ({ ...playerSettings, ...pageChoices });
   let settings: Settings = effectiveSettings();
   const controls = options.controls ?? true;
   let muted = options.muted ?? deterministic;
@@ -139,7 +137,6 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
   let destroyed = false;
   let looping = false;
   let seen = true;
-  let redrawRequest = 0;
   let menuPoll: ReturnType<typeof setInterval> | null = null;
   const ui = createGameUi(container, uiActions(), settings, { modal: options.modal ?? false, autofocus: options.autofocus ?? false });
   ui.show({ kind: 'loading', what: 'levels' });
@@ -226,19 +223,11 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
     }
     updateMenuPolling();
   }
+  /** A still screen drawn once by the instance (it does nothing while the loop runs, which draws anyway). */
   function requestRedraw(): void {
-    if (deterministic || destroyed || looping || redrawRequest !== 0 || !seen) return;
-    redrawRequest = requestAnimationFrame(() => {
-      redrawRequest = 0;
-      if (destroyed || looping) return;
-      try {
-        draw();
-      } catch (error) {
-        console.error(error);
-        showErrorPanel(container, error);
-        options.onError?.(asError(error));
-      }
-    });
+    // Not yet built during mountGhostlight's first resize: the first screen's show() asks again.
+    const built = instance as GhostlightInstance | undefined;
+    if (!destroyed && seen) built?.requestDraw();
   }
   // The Gamepad API has no events for buttons: behind a menu, with no loop to poll it, a connected
   // pad is polled a few times a second, so that Start and A still work there.
@@ -308,13 +297,12 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
   function changedByPlayer(next: Settings): void {
     // What the player picks replaces the page's from now on; the page's other choices stay, and
     // are not saved as the player's.
-    if (next.quality !== settings.quality) pageQuality = null;
-    if (next.reduceFlashing !== settings.reduceFlashing) pageReduceFlashing = null;
-    playerSettings = {
-      ...next,
-      ...(pageQuality ? { quality: playerSettings.quality } : {}),
-      ...(pageReduceFlashing !== null ? { reduceFlashing: playerSettings.reduceFlashing } : {}),
-    };
+    const kept: Partial<Settings> = {};
+    for (const field of Object.keys(pageChoices) as (keyof Settings)[]) {
+      if (next[field] !== settings[field]) delete pageChoices[field];
+      else Object.assign(kept, { [field]: playerSettings[field] });
+    }
+    playerSettings = { ...next, ...kept };
     saveSettings(storage, playerSettings, (message) => console.warn(message));
     applySettings(effectiveSettings());
   }
@@ -489,7 +477,7 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
       return captureFrame(instance.world);
     },
     setQuality(name) {
-      pageQuality = checkSettings('setQuality', { ...settings, quality: name }).quality;
+      pageChoices.quality = checkSettings('setQuality', { ...settings, quality: name }).quality;
       applySettings(effectiveSettings());
     },
     setMuted(value) {
@@ -527,7 +515,6 @@ export async function buildGame(container: HTMLElement, options: GameOptions): P
       visibility.stop();
       window.removeEventListener('gamepadconnected', updateMenuPolling);
       window.removeEventListener('gamepaddisconnected', updateMenuPolling);
-      if (redrawRequest !== 0) cancelAnimationFrame(redrawRequest);
       if (menuPoll !== null) clearInterval(menuPoll);
       devices.detach();
       sounds.destroy();

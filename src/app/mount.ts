@@ -88,6 +88,12 @@ export interface GhostlightInstance {
   start(): void;
   stop(): void;
   /**
+   * Draws the frame once, in the next animation frame, where no loop runs to draw it (a still
+   * screen that changed). Nothing in deterministic mode (step() draws), while the loop runs, while
+   * the context is lost, or after destroy; a draw that fails is reported as a frame that fails.
+   */
+  requestDraw(): void;
+  /**
    * Replaces the scene; a scene that fails its checks (or its setup) throws and leaves the current
    * one running. `setup` defaults to the mount option `setupWorld`.
    */
@@ -240,6 +246,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   let detachInput = listenToKeys(world);
 
   let stopLoop: (() => void) | null = null;
+  let drawRequest = 0;
   const onFrameError = (error: unknown): void => {
     stopLoop = null;
     console.error(error);
@@ -319,6 +326,18 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       }
       if (!stopLoop) stopLoop = startFrameLoop(options.frame ?? worldLoopCallbacks(() => world), onFrameError, { step: fixedStep });
     },
+    requestDraw() {
+      if (destroyed || deterministic || stopLoop || drawRequest !== 0) return;
+      drawRequest = requestAnimationFrame(() => {
+        drawRequest = 0;
+        if (destroyed || stopLoop || contextLost) return;
+        try {
+          (options.frame ?? worldLoopCallbacks(() => world)).draw();
+        } catch (error) {
+          onFrameError(error);
+        }
+      });
+    },
     stop() {
       stopLoop?.();
       stopLoop = null;
@@ -360,6 +379,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       if (destroyed) return;
       destroyed = true;
       instance.stop();
+      if (drawRequest !== 0) cancelAnimationFrame(drawRequest);
       detachInput();
       unwatchSize();
       canvas.removeEventListener('webglcontextlost', onContextLost);
