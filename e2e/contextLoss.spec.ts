@@ -11,14 +11,13 @@ const LOSSES = 20;
 /** Frames of play between two losses: enough to move a few tiles. */
 const PLAY_FRAMES = 30;
 
-/** Counts the canvas's context events on the page, and keeps the extension that forces them. */
+/** Counts the page's shared context's events, and keeps the extension that forces them. */
 async function watchContext(page: Page): Promise<void> {
   await page.evaluate(() => {
-    const canvas = window.ghostlightGame!.instance.canvas;
+    const gl = window.ghostlightGame!.instance.world.renderer!.gl;
     const counts = { lost: 0, restored: 0 };
-    canvas.addEventListener('webglcontextlost', () => counts.lost++);
-    canvas.addEventListener('webglcontextrestored', () => counts.restored++);
-    const gl = canvas.getContext('webgl2')!;
+    gl.canvas.addEventListener('webglcontextlost', () => counts.lost++);
+    gl.canvas.addEventListener('webglcontextrestored', () => counts.restored++);
     Object.assign(window, { contextCounts: counts, loseContext: gl.getExtension('WEBGL_lose_context')! });
   });
 }
@@ -114,10 +113,10 @@ test('the bare engine shows a notice while its context is lost, and draws again 
   const read = () => page.evaluate(() => window.ghostlightInstruments!.readFrame());
   const before = await read();
   await page.evaluate(() => {
-    const canvas = window.ghostlight!.canvas;
+    const gl = window.ghostlight!.world.renderer!.gl;
     Object.assign(window, { restored: false });
-    canvas.addEventListener('webglcontextrestored', () => Object.assign(window, { restored: true }));
-    const ext = canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+    gl.canvas.addEventListener('webglcontextrestored', () => Object.assign(window, { restored: true }));
+    const ext = gl.getExtension('WEBGL_lose_context')!;
     Object.assign(window, { loseContext: ext });
     ext.loseContext();
   });
@@ -158,9 +157,10 @@ test('the real-time loop stands still while the context is lost and runs again w
   };
   expect(await advances()).toBe(true);
   await page.evaluate(() => {
-    const ext = window.ghostlight!.canvas.getContext('webgl2')!.getExtension('WEBGL_lose_context')!;
+    const gl = window.ghostlight!.world.renderer!.gl;
+    const ext = gl.getExtension('WEBGL_lose_context')!;
     Object.assign(window, { loseContext: ext, restored: false });
-    window.ghostlight!.canvas.addEventListener('webglcontextrestored', () => Object.assign(window, { restored: true }));
+    gl.canvas.addEventListener('webglcontextrestored', () => Object.assign(window, { restored: true }));
     ext.loseContext();
   });
   await expect(page.locator('.ghostlight-notice')).toBeVisible();

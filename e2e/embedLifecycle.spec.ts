@@ -52,17 +52,20 @@ test.beforeEach(async ({ page }) => {
 
     // WebGL contexts: live from creation until lost (destroy loses its context on purpose).
     let contexts = 0;
-    const getContext = HTMLCanvasElement.prototype.getContext;
     const seen = new WeakSet<object>();
-    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-      const context = (getContext as (...args: unknown[]) => RenderingContext | null).call(this, type, ...rest);
-      if (type === 'webgl2' && context && !seen.has(context)) {
-        seen.add(context);
-        contexts++;
-        add.call(this, 'webglcontextlost', () => contexts--);
-      }
-      return context;
-    } as typeof getContext;
+    // The games' context is an OffscreenCanvas's, where the browser has them.
+    for (const prototype of [HTMLCanvasElement.prototype, OffscreenCanvas.prototype] as { getContext: (...args: unknown[]) => unknown }[]) {
+      const getContext = prototype.getContext;
+      prototype.getContext = function (this: EventTarget, type: unknown, ...rest: unknown[]) {
+        const context = getContext.call(this, type, ...rest);
+        if (type === 'webgl2' && context && !seen.has(context)) {
+          seen.add(context);
+          contexts++;
+          add.call(this, 'webglcontextlost', () => contexts--);
+        }
+        return context;
+      };
+    }
 
     // Resize observers observing something.
     let observers = 0;

@@ -22,10 +22,12 @@ test('a browser without WebGL2 is told so', async ({ page }) => {
 
 test('a WebGL2 context the browser will not create is explained', async ({ page }) => {
   await page.addInitScript(() => {
-    const original = HTMLCanvasElement.prototype.getContext;
-    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-      return type === 'webgl2' ? null : (original as (...args: unknown[]) => unknown).call(this, type, ...rest);
-    } as typeof original;
+    for (const prototype of [HTMLCanvasElement.prototype, OffscreenCanvas.prototype] as { getContext: (...args: unknown[]) => unknown }[]) {
+      const original = prototype.getContext;
+      prototype.getContext = function (this: unknown, type: unknown, ...rest: unknown[]) {
+        return type === 'webgl2' ? null : original.call(this, type, ...rest);
+      };
+    }
   });
   await page.goto('/');
   expect(await panelText(page)).toContain('would not create a context');

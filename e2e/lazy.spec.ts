@@ -15,11 +15,14 @@ test.beforeEach(async ({ page }) => {
   await page.addInitScript(() => {
     const counts = { contexts: 0, programs: 0 };
     window.glCounts = counts;
-    const getContext = HTMLCanvasElement.prototype.getContext;
-    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
-      if (type === 'webgl2') counts.contexts++;
-      return (getContext as (...args: unknown[]) => RenderingContext | null).call(this, type, ...rest);
-    } as typeof getContext;
+    // The games' context is an OffscreenCanvas's, where the browser has them.
+    for (const prototype of [HTMLCanvasElement.prototype, OffscreenCanvas.prototype] as { getContext: (...args: unknown[]) => unknown }[]) {
+      const getContext = prototype.getContext;
+      prototype.getContext = function (this: unknown, type: unknown, ...rest: unknown[]) {
+        if (type === 'webgl2') counts.contexts++;
+        return getContext.call(this, type, ...rest);
+      };
+    }
     const createProgram = WebGL2RenderingContext.prototype.createProgram;
     WebGL2RenderingContext.prototype.createProgram = function (this: WebGL2RenderingContext) {
       counts.programs++;
@@ -72,7 +75,8 @@ test('ten lazy elements below the fold: no context and no program until scrolled
   await page.evaluate(() => document.getElementById('lazy-5')!.remove());
   await page.locator('#lazy-6').scrollIntoViewIfNeeded();
   await expect.poll(() => page.evaluate(() => window.readyGames)).toEqual(['lazy-0', 'lazy-6']);
-  expect(await page.evaluate(() => window.glCounts!.contexts)).toBe(2);
+  // The second game draws through the first one's context.
+  expect(await page.evaluate(() => window.glCounts!.contexts)).toBe(1);
 });
 
 test('mount(container, { loading: "lazy" }) waits the same way, and destroy() before it is built settles ready', async ({ page }) => {

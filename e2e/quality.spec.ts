@@ -46,7 +46,8 @@ async function pageState(page: Page) {
       lighting: g.world.renderer!.lighting,
       lightBudget: g.world.renderer!.lightBudget,
       canvas: { width: g.canvas.width, height: g.canvas.height, cssWidth: g.canvas.clientWidth, cssHeight: g.canvas.clientHeight },
-      drawingBuffer: { width: g.world.renderer!.gl.drawingBufferWidth, height: g.world.renderer!.gl.drawingBufferHeight },
+      // The page's shared drawing buffer only grows: it must hold the frame, in its corner.
+      sharedBufferHoldsFrame: g.world.renderer!.gl.drawingBufferWidth >= g.canvas.width && g.world.renderer!.gl.drawingBufferHeight >= g.canvas.height,
     };
   });
 }
@@ -128,7 +129,7 @@ test.describe('every preset on the room', () => {
         lightBudget: preset.lightBudget,
         // The CSS size stays put: the browser upscales the smaller buffer.
         canvas: { width, height, cssWidth: WIDTH, cssHeight: HEIGHT },
-        drawingBuffer: { width, height },
+        sharedBufferHoldsFrame: true,
       });
       const frame = await ghostlight.readFrame();
       expect([frame.width, frame.height], `${name}: frame read back`).toEqual([width, height]);

@@ -2,7 +2,8 @@
 // their callers. It comes back at once (so listeners can be added before anything happens); the
 // game is built behind `ready`. Whatever goes wrong (a bad option, a bad level, a failed frame)
 // rejects `ready` or fires `error`, with the panel in the container saying why; the host page is
-// never thrown at from a callback and keeps working. Nothing here is shared between two games.
+// never thrown at from a callback and keeps working. Two games share only their turn to be built
+// (buildTurns.ts) and, below, the page's WebGL context.
 
 import { describeThrown, describeValue } from '../core/describe.js';
 import { GhostlightInputError } from '../core/errors.js';
@@ -11,6 +12,7 @@ import type { Settings } from '../settings/playerSettings.js';
 import { claimContainer } from '../ui/containerClaim.js';
 import { showErrorPanel, showPoster } from './errorPanel.js';
 import { EVENT_TYPES, type GhostlightEventMap, type GhostlightEventType } from './events.js';
+import { takeBuildTurn } from './buildTurns.js';
 import { buildGame, type GameOptions, type GameSession } from './game.js';
 import type { GhostlightGame } from './gameApi.js';
 import { whenNearViewport } from './visibility.js';
@@ -184,7 +186,18 @@ export function startGame(container: HTMLElement, prepare: () => StartOptions): 
       poster.remove();
       if (destroyed) throw new Error('mount: the game was destroyed before it was ready');
     }
-    const started = await buildGame(container, { ...options, onEvent: emit, onError: (error) => fail(error) });
+    // One game built at a time, each in its own task (buildTurns.ts).
+    const endTurn = await takeBuildTurn();
+    if (destroyed) {
+      endTurn();
+      throw new Error('mount: the game was destroyed before it was ready');
+    }
+    let started: GameSession;
+    try {
+      started = await buildGame(container, { ...options, onEvent: emit, onError: (error) => fail(error) });
+    } finally {
+      endTurn();
+    }
     if (destroyed) {
       started.destroy();
       throw new Error('mount: the game was destroyed before it was ready');

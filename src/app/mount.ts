@@ -7,6 +7,7 @@ import { applyCanvasSize, watchContainerSize, type CanvasSizing } from './canvas
 import { showErrorPanel, showNotice } from './errorPanel.js';
 import { claimContainer } from '../ui/containerClaim.js';
 import { startFrameLoop, worldLoopCallbacks, type FrameLoopCallbacks } from './frameLoop.js';
+import { cancelGameFrame, requestGameFrame } from './frameScheduler.js';
 import { checkRenderQuality, QUALITY_PRESETS, TESSELLATIONS, type RenderQuality, type RenderQualityOptions } from '../settings/quality.js';
 import { runFrame } from '../ecs/pipeline.js';
 import { setReducedFlashing } from '../ecs/systems/ghostSystem.js';
@@ -16,6 +17,7 @@ import { describeValue } from '../core/describe.js';
 import { GhostlightInputError } from '../core/errors.js';
 import { DEFAULT_FIXED_STEP, DEFAULT_PIXEL_RATIO_CAP, EXPECTED, isCanvasSide, isFixedStep, isPixelRatioCap, isSeed, MAX_SEED } from './optionLimits.js';
 import { createRenderer, destroyRenderer, useLitVariant, useSceneFeatures, type Renderer } from '../render/renderer.js';
+import { joinSharedContext, type ContextMembership } from '../render/sharedContext.js';
 import { sceneFeatureSets } from '../ecs/systems/render.js';
 import type { SceneDescription } from '../scene/description.js';
 import { roomScene } from '../scene/room.js';
@@ -184,21 +186,31 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   const clearErrorPanel = (): void => container.querySelector('.ghostlight-error')?.remove();
 
   const antialias = options.antialias ?? !deterministic;
+  // The page's one WebGL context, which every game on it draws through (render/sharedContext.ts).
+  let membership: ContextMembership;
   /** A renderer for the quality in force, with the light selection set: at mount, and after a lost context returns. */
   const newRenderer = (): Renderer => {
-    const next = createRenderer(canvas, { antialias, checkErrors: deterministic, lighting: quality.lighting, precision: quality.precision });
+    const next = createRenderer(canvas, membership.current(), { antialias, checkErrors: deterministic, lighting: quality.lighting, precision: quality.precision });
     setLightSelection(next, quality);
     return next;
   };
   let renderer: Renderer;
   try {
-    renderer = newRenderer();
+    membership = joinSharedContext({ lost: () => onContextLost(), restored: () => onContextRestored() }, antialias);
   } catch (error) {
     canvas.remove();
     releaseContainer();
     return fail(error);
   }
-  /** Between webglcontextlost and webglcontextrestored: no GL call can do anything, so the world is drawn by none. */
+  try {
+    renderer = newRenderer();
+  } catch (error) {
+    membership.leave();
+    canvas.remove();
+    releaseContainer();
+    return fail(error);
+  }
+  /** Between the context's loss and its return: no GL call can do anything, so the world is drawn by none. */
   let contextLost = false;
 
   const buildWorld = (scene: SceneDescription, setup = options.setupWorld): GhostlightWorld => {
@@ -228,6 +240,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     world = buildWorld(options.scene ?? roomScene());
   } catch (error) {
     destroyRenderer(renderer);
+    membership.leave();
     canvas.remove();
     releaseContainer();
     return fail(error);
@@ -253,13 +266,12 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     showErrorPanel(container, error);
     options.onError?.(error);
   };
-  // A lost context is the browser's, and it gives one back if asked (preventDefault): the world is
-  // kept, drawn by no renderer meanwhile (the draw systems skip a world without one), and every GL
-  // resource is built again in the restored context. A play loop that was running runs again.
+  // A lost context is the browser's, and the shared context asks for it back: the world is kept,
+  // drawn by no renderer meanwhile (the draw systems skip a world without one), and every GL
+  // resource is built again in the restored (or a new) context. A play loop that was running runs again.
   let resumeLoopOnRestore = false;
   let lostNotice: HTMLElement | null = null;
-  const onContextLost = (event: Event): void => {
-    event.preventDefault();
+  const onContextLost = (): void => {
     contextLost = true;
     resumeLoopOnRestore = stopLoop !== null;
     stopLoop?.();
@@ -277,7 +289,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       onFrameError(error);
       return;
     }
-    // The old renderer's objects went with the old context: nothing of it to delete.
+    // The old renderer's objects went with the lost context: nothing of it to delete.
     renderer = next;
     world.renderer = next;
     contextLost = false;
@@ -286,8 +298,6 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     options.onContextRestored?.();
     if (resumeLoopOnRestore) instance.start();
   };
-  canvas.addEventListener('webglcontextlost', onContextLost);
-  canvas.addEventListener('webglcontextrestored', onContextRestored);
 
   let destroyed = false;
   const refuseIfDestroyed = (call: string): void => {
@@ -303,7 +313,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     step(frames = 1) {
       refuseIfDestroyed('step');
       const frame = options.frame;
-      if (contextLost && !frame) throw new Error('step: the WebGL context is lost; frames go on once the browser restores it (webglcontextrestored)');
+      if (contextLost && !frame) throw new Error('step: the WebGL context is lost; frames go on once the browser restores it (or a new one is made)');
       if (!(Number.isInteger(frames) && frames >= 0)) {
         throw new GhostlightInputError(`step: frames is ${frames}; expected a whole number >= 0`);
       }
@@ -324,11 +334,15 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
         resumeLoopOnRestore = true;
         return;
       }
-      if (!stopLoop) stopLoop = startFrameLoop(options.frame ?? worldLoopCallbacks(() => world), onFrameError, { step: fixedStep });
+      if (!stopLoop) {
+        stopLoop = startFrameLoop(options.frame ?? worldLoopCallbacks(() => world), onFrameError, {
+          step: fixedStep, requestFrame: requestGameFrame, cancelFrame: cancelGameFrame,
+        });
+      }
     },
     requestDraw() {
       if (destroyed || deterministic || stopLoop || drawRequest !== 0) return;
-      drawRequest = requestAnimationFrame(() => {
+      drawRequest = requestGameFrame(() => {
         drawRequest = 0;
         if (destroyed || stopLoop || contextLost) return;
         try {
@@ -379,15 +393,13 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       if (destroyed) return;
       destroyed = true;
       instance.stop();
-      if (drawRequest !== 0) cancelAnimationFrame(drawRequest);
+      if (drawRequest !== 0) cancelGameFrame(drawRequest);
       detachInput();
       unwatchSize();
-      canvas.removeEventListener('webglcontextlost', onContextLost);
-      canvas.removeEventListener('webglcontextrestored', onContextRestored);
       lostNotice?.remove();
-      destroyRenderer(renderer);
-      // Browsers keep only a few contexts alive; give this one back now rather than at GC.
-      renderer.gl.getExtension('WEBGL_lose_context')?.loseContext();
+      // A lost context's objects are gone (and not the restored context's to delete).
+      if (!contextLost) destroyRenderer(renderer);
+      membership.leave();
       canvas.remove();
       clearErrorPanel();
       releaseContainer();

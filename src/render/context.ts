@@ -5,17 +5,16 @@ export class WebGLUnavailableError extends Error {
 }
 
 /**
- * The canvas's context, with its own 24-bit depth buffer (enough for most clip ranges, depth.ts)
- * but no multisampling: frames are multisampled by the off-screen frame buffer (frameTarget.ts),
- * and a context with samples of its own could not be drawn to the same way.
+ * A context for the page's games (sharedContext.ts), with its own 24-bit depth buffer (enough for
+ * most clip ranges, depth.ts), multisampled or not.
  */
-export function createContext(canvas: HTMLCanvasElement, antialias: boolean): WebGL2RenderingContext {
+export function createContext(canvas: OffscreenCanvas | HTMLCanvasElement, antialias: boolean): WebGL2RenderingContext {
   if (typeof WebGL2RenderingContext === 'undefined') {
     throw new WebGLUnavailableError(
       'This browser has no WebGL2, which Ghostlight needs. Use a current Chrome, Edge, Firefox or Safari.',
     );
   }
-  const gl = canvas.getContext('webgl2', {
+  const gl = (canvas as HTMLCanvasElement).getContext('webgl2', {
     antialias,
     alpha: false,
     depth: true,

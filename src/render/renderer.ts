@@ -1,14 +1,15 @@
-// The renderer resource: the GL context, the programs built so far (never inside a frame), the uploaded meshes,
-// and where frames go (the canvas, or an off-screen target for the test instruments).
+// A game's renderer: its GL objects in the page's shared context (sharedContext.ts), the programs it
+// uses (built there once for every game, never inside a frame), its uploaded meshes, and where its
+// frames go: the shared drawing buffer, handed to the game's own canvas (showFrame), or an
+// off-screen target for the test instruments.
 
 import { MAX_LIGHT_COUNT } from '../lighting/limits.js';
-import { createContext } from './context.js';
-import { setUpDepth, type DepthMode } from './depth.js';
+import type { DepthMode } from './depth.js';
 import { createFrameTarget, deleteFrameTarget, type FrameTarget } from './frameTarget.js';
 import { buildProgram, type LinkedProgram, type ProgramInterface, type UniformName } from './program.js';
-import { EMISSIVE_SOURCE, litProgramSource, PRESENT_SOURCE } from './shaderSources.js';
+import { litProgramSource } from './shaderSources.js';
 import {
-  ALL_FEATURES, FEATURE_SETS, hasLightSlotVariants, LIT_VARIANT_INDICES, litVariant, litVariantIndex, type LitVariant,
+  ALL_FEATURES, FEATURE_SETS, hasLightSlotVariants, litVariant, litVariantIndex, type LitVariant,
 } from './litVariant.js';
 import { deleteMesh, uploadGeometry, type GpuMesh } from './gpuMesh.js';
 import type { MeshLibrary } from './geometry.js';
@@ -18,21 +19,23 @@ import { createInstanceStream, deleteInstanceStream, type InstanceStream } from 
 import { createLightSets, deleteLightSets, type LightSets } from './lightSets.js';
 import type { RenderTarget } from './renderTarget.js';
 import type { FragmentPrecision, LightingMode } from './options.js';
-
-/** The unlit programs, built at start-up. `present` copies a frame drawn with float depth into the canvas (frameTarget.ts). */
-export interface RendererPrograms {
-  readonly emissive: LinkedProgram;
-  readonly present: LinkedProgram;
-}
+import type { SharedContext, UnlitPrograms } from './sharedContext.js';
 
 export interface Renderer {
+  /** The shared context's. */
   readonly gl: WebGL2RenderingContext;
+  readonly shared: SharedContext;
+  /** The game's own canvas, which shows its frames: its size is the frame's. */
   readonly canvas: HTMLCanvasElement;
-  readonly programs: RendererPrograms;
+  /** How the canvas is given frames: whole, as bitmaps (from an OffscreenCanvas), or copied in. */
+  readonly view: ImageBitmapRenderingContext | CanvasRenderingContext2D;
+  /** Set while a frame is read back before it is shown (drawAndRead). */
+  holdFrame: boolean;
+  readonly programs: UnlitPrograms;
   /**
-   * The lit programs built so far, by litVariantIndex. The starting quality's variant is built at
-   * start-up, another when a quality first asks for it (useLitVariant), never in a frame. A variant
-   * with light slots is built whole: every count from 0 to MAX_LIGHT_COUNT.
+   * The lit programs built so far in the shared context, by litVariantIndex. The starting quality's
+   * variant is built at start-up, another when a quality first asks for it (useLitVariant), never
+   * in a frame. A variant with light slots is built whole: every count from 0 to MAX_LIGHT_COUNT.
    */
   readonly litPrograms: readonly (LinkedProgram | undefined)[];
   /** Which lit variant the draw systems use (set through useLitVariant, which builds it first). */
@@ -68,8 +71,8 @@ export interface Renderer {
   /** Where the draw systems render; null is the canvas. */
   target: RenderTarget | null;
   /**
-   * Where a canvas frame whose clip range needs float depth is drawn, then copied into the canvas
-   * (depth.ts); made the first time one does.
+   * Where a canvas frame whose clip range needs float depth is drawn, then copied into the shared
+   * drawing buffer (depth.ts); made the first time one does.
    */
   frame: FrameTarget | null;
   /** Whether the frame being drawn goes through `frame` (set by Start3DDraw, read by Stop3DDraw). */
@@ -133,25 +136,21 @@ export function requiredInterface(variant: LitVariant): ProgramInterface {
   return variant.slots === 0 ? UNLIT_SLOT_INTERFACE : SLOT_INTERFACE;
 }
 
-// Its one sampler reads texture unit 0, the default.
-const PRESENT_INTERFACE: ProgramInterface = { uniforms: [], blocks: [] };
+/** The game's canvas as a picture, opaque as the frames are: given bitmaps where the shared canvas makes them. */
+function viewOf(canvas: HTMLCanvasElement, shared: SharedContext): ImageBitmapRenderingContext | CanvasRenderingContext2D {
+  const view = 'transferToImageBitmap' in shared.canvas ? canvas.getContext('bitmaprenderer', { alpha: false }) : canvas.getContext('2d', { alpha: false });
+  if (!view) throw new Error('the game\'s canvas would not give a context to show its frames in (it has another context?)');
+  return view;
+}
 
-export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptions): Renderer {
-  const gl = createContext(canvas, options.antialias);
-  // The unlit programs now; the quality's lit variant just below.
-  const emissive = buildProgram(gl, EMISSIVE_SOURCE, UNLIT_SLOT_INTERFACE);
-  let programs: RendererPrograms;
-  try {
-    programs = { emissive, present: buildProgram(gl, PRESENT_SOURCE, PRESENT_INTERFACE) };
-  } catch (error) {
-    gl.deleteProgram(emissive.program);
-    throw error;
-  }
+/** A renderer for the game whose frames `canvas` shows, in the page's shared context (sharedContext.ts). */
+export function createRenderer(canvas: HTMLCanvasElement, shared: SharedContext, options: RendererOptions): Renderer {
+  const { gl } = shared;
   const renderer: Renderer = {
-    gl, canvas, programs, litPrograms: new Array<LinkedProgram | undefined>(LIT_VARIANT_INDICES).fill(undefined),
+    gl, shared, canvas, view: viewOf(canvas, shared), holdFrame: false, programs: shared.programs, litPrograms: shared.litPrograms,
     lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], warmUpPending: true, lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0, maxTrianglePixels: 0, surfaces: createSurfacePool(),
     meshes: [], meshLibrary: null, target: null, frame: null, floatDepth: false, antialias: options.antialias,
-    depth: setUpDepth(gl), checkErrors: options.checkErrors,
+    depth: shared.depth, checkErrors: options.checkErrors,
     instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
     frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0, tessellatedObjects: 0, tessellatedVertices: 0, coarsenedObjects: 0 },
   };
@@ -161,12 +160,10 @@ export function createRenderer(canvas: HTMLCanvasElement, options: RendererOptio
     destroyRenderer(renderer);
     throw error;
   }
-  gl.enable(gl.CULL_FACE);
-  gl.cullFace(gl.BACK);
   return renderer;
 }
 
-/** Builds the variants this renderer lacks; all or nothing (a variant missing one light count could not draw every object). */
+/** Builds the variants the shared context lacks; all or nothing (a variant missing one light count could not draw every object). */
 function buildPrograms(renderer: Renderer, variants: readonly LitVariant[]): void {
   const programs = renderer.litPrograms as (LinkedProgram | undefined)[];
   const built: number[] = [];
@@ -242,13 +239,42 @@ export function syncMeshes(renderer: Renderer, library: MeshLibrary): void {
   }
 }
 
-/** Width and height of what the draw systems render into. */
+/** Width and height of what the draw systems render into: the target, or the game's canvas. */
 export function targetWidth(renderer: Renderer): number {
-  return renderer.target ? renderer.target.width : renderer.gl.drawingBufferWidth;
+  return renderer.target ? renderer.target.width : renderer.canvas.width;
 }
 
 export function targetHeight(renderer: Renderer): number {
-  return renderer.target ? renderer.target.height : renderer.gl.drawingBufferHeight;
+  return renderer.target ? renderer.target.height : renderer.canvas.height;
+}
+
+/** Gives the frame just drawn in the shared drawing buffer to the game's canvas, before another game draws there. */
+export function showFrame(renderer: Renderer): void {
+  const { view, shared } = renderer;
+  // Lost, but not yet told (the event comes later): GL drew nothing, and a transfer would throw.
+  if (renderer.gl.isContextLost()) return;
+  if ('transferFromImageBitmap' in view) view.transferFromImageBitmap((shared.canvas as OffscreenCanvas).transferToImageBitmap());
+  else view.drawImage(shared.canvas, 0, 0);
+}
+
+/**
+ * Draws a frame for the canvas with `draw` and reads it with `read` while the shared drawing buffer
+ * still holds it, then shows it (a bitmap handed over leaves the buffer blank). A draw that throws
+ * shows nothing.
+ */
+export function drawAndRead<T>(renderer: Renderer, draw: () => void, read: () => T): T {
+  const target = renderer.target;
+  renderer.target = null; // the canvas, whatever an instrument had bound
+  renderer.holdFrame = true;
+  try {
+    draw();
+    const result = read();
+    showFrame(renderer);
+    return result;
+  } finally {
+    renderer.holdFrame = false;
+    renderer.target = target;
+  }
 }
 
 function deleteMeshes(renderer: Renderer): void {
@@ -256,10 +282,10 @@ function deleteMeshes(renderer: Renderer): void {
   renderer.meshes.length = 0;
 }
 
+/** Deletes the game's own GL objects; the programs are the shared context's, kept for the other games. */
 export function destroyRenderer(renderer: Renderer): void {
   const { gl } = renderer;
   deleteMeshes(renderer);
-  for (const program of [...Object.values(renderer.programs), ...renderer.litPrograms]) if (program) gl.deleteProgram(program.program);
   deleteSurfacePool(gl, renderer.surfaces);
   deleteInstanceStream(gl, renderer.instances);
   deleteLightSets(gl, renderer.lightSets);

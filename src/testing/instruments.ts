@@ -16,7 +16,7 @@ import { drawMesh } from '../render/gpuMesh.js';
 import { drawnMesh, libraryMesh } from '../render/levelOfDetail.js';
 import { beginSurfaces, drawnModel, gpuMeshOf } from '../render/surfaceTessellation.js';
 import { buildProgram, type LinkedProgram } from '../render/program.js';
-import { targetHeight, targetWidth, type Renderer } from '../render/renderer.js';
+import { drawAndRead, targetHeight, targetWidth, type Renderer } from '../render/renderer.js';
 import { createFloatTarget, deleteTarget, readFloatAttachment, type RenderTarget } from '../render/renderTarget.js';
 import { PROBE_BACKGROUND, PROBE_KIND } from './probeLabels.js';
 import { SURFACE_PROBE_INTERFACE, SURFACE_PROBE_SOURCE } from './surfaceProbe.js';
@@ -79,8 +79,9 @@ export interface Instruments {
   glErrors(): string[];
 }
 
-// Keyed weakly by renderer: a destroyed renderer's context is lost, and the program goes with it.
-const probePrograms = new WeakMap<Renderer, LinkedProgram>();
+// One per context, keyed weakly by its unlit programs, which a restored or new context replaces:
+// the probe goes with the context it was built in.
+const probePrograms = new WeakMap<object, LinkedProgram>();
 
 function requireRenderer(world: GhostlightWorld): Renderer {
   if (!world.renderer) throw new Error('instruments need a world with a renderer');
@@ -153,12 +154,13 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
       const world = currentWorld();
       const renderer = requireRenderer(world);
       const { gl } = renderer;
-      redraw(world);
-      const width = gl.drawingBufferWidth;
-      const height = gl.drawingBufferHeight;
-      const pixels = new Uint8Array(width * height * 4);
-      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-      return { width, height, rgba: Array.from(pixels) };
+      return drawAndRead(renderer, () => redraw(world), () => {
+        const width = targetWidth(renderer);
+        const height = targetHeight(renderer);
+        const pixels = new Uint8Array(width * height * 4);
+        gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+        return { width, height, rgba: Array.from(pixels) };
+      });
     },
 
     readFloatFrame() {
@@ -174,11 +176,11 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
       const world = currentWorld();
       const renderer = requireRenderer(world);
       const { gl } = renderer;
-      let program = probePrograms.get(renderer);
+      let program = probePrograms.get(renderer.programs);
       if (!program) {
         // Built on first use: only tests ever probe.
         program = buildProgram(gl, SURFACE_PROBE_SOURCE, SURFACE_PROBE_INTERFACE);
-        probePrograms.set(renderer, program);
+        probePrograms.set(renderer.programs, program);
       }
       const probe = program;
       const slots = world.lightSetup.count;

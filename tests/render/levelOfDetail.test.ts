@@ -23,7 +23,7 @@ function sceneOf(distance: number, scale: number, lodPixelError: number) {
     components: { MeshRef: { mesh: [sphere] }, TransformationMatrix: { model: [model] }, Transformation: { scale: [new Float32Array([scale, scale, scale])] } },
     view: { projection: mat4.perspective(mat4.create(), FOV_Y, 1, 0.1, 1000), cameraPosition: new Float32Array(3) },
   } as unknown as GhostlightWorld;
-  const renderer = { lodPixelError, target: null, gl: { drawingBufferHeight: HEIGHT } } as unknown as Renderer;
+  const renderer = { lodPixelError, target: null, canvas: { height: HEIGHT } } as unknown as Renderer;
   return { world, renderer, meshes, sphere };
 }
 
