@@ -3,7 +3,8 @@
 // so that a benchmark drives both through one RendererBench interface.
 //
 // What a timed frame is: window.ghostlight.step(1) (the whole pipeline: GhostSystem, light setup,
-// matrices, drawing) and then a 1-pixel gl.readPixels, which waits for the GPU. In deterministic
+// matrices, drawing, and handing the frame to the game's canvas) and then a 1-pixel gl.readPixels,
+// which waits for the GPU. In deterministic
 // mode step(1) also ends with gl.getError() (Stop3DDraw: renderer.checkErrors), a round trip to the
 // GPU process that three.js does not make; it is timed by default, as the page runs it, and
 // `glErrorCheck: false` switches it off for the run to show what it costs.
