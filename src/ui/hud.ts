@@ -44,6 +44,8 @@ export function createHud(): Hud {
   const item = (key: string, label: string | null): HTMLElement => {
     const wrapper = document.createElement('div');
     wrapper.className = 'ghostlight-hud-item';
+    // What a compact HUD keeps or leaves out (styles.ts).
+    wrapper.setAttribute('data-hud-item', key);
     if (label !== null) {
       const name = document.createElement('span');
       name.className = 'ghostlight-hud-label';

@@ -2,9 +2,10 @@
 // the `.ghostlight-ui` root, so nothing leaks into the embedding page; no fonts, images, animations
 // or transitions (screenshots must be the same frame to frame).
 //
-// Sizes follow the container, not the page: the root is a size container and lengths use `cqmin`
-// (with a plain pixel fallback first for browsers without container units), so a 320×240 embed and
-// a full-screen phone both read.
+// Sizes follow the container, not the page: the root is a size container and its children's lengths
+// use `cqmin` (with a plain pixel fallback first for browsers without container units), so a
+// 320×240 embed and a full-screen phone both read. (Container units on the container itself would
+// measure the viewport.) Under 280×210 the HUD and menus go compact, down to 160×120.
 
 const CSS = `
 .ghostlight-ui {
@@ -12,10 +13,11 @@ const CSS = `
   pointer-events: none;
   container-type: size;
   font-family: system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
-  font-size: 14px; font-size: clamp(11px, 3.6cqmin, 19px);
+  font-size: 14px;
   line-height: 1.35; color: #e4dbff;
   -webkit-text-size-adjust: 100%; text-size-adjust: 100%;
 }
+.ghostlight-ui > * { font-size: 14px; font-size: clamp(11px, 3.6cqmin, 19px); }
 .ghostlight-ui *, .ghostlight-ui *::before, .ghostlight-ui *::after { box-sizing: border-box; }
 .ghostlight-ui [hidden] { display: none !important; }
 .ghostlight-ui .ghostlight-hud {
@@ -103,6 +105,27 @@ const CSS = `
   color: #f1ebff; background: #1c1430; border: 1px solid rgba(190, 160, 255, 0.45);
 }
 .ghostlight-ui .ghostlight-setting-note { margin: 0; font-size: 0.8em; color: #a99bd0; }
+@container (max-height: 239px) {
+  .ghostlight-ui [data-screen="title"] .ghostlight-menu-controls { display: none; }
+}
+@container (max-width: 279px) or (max-height: 209px) {
+  .ghostlight-ui .ghostlight-hud { flex-wrap: nowrap; padding: 0.2em 0.45em 0.5em; }
+  .ghostlight-ui .ghostlight-hud-label,
+  .ghostlight-ui [data-hud-item="level"],
+  .ghostlight-ui [data-hud-item="pellets"] { display: none; }
+  .ghostlight-ui .ghostlight-menu { padding: 0.2em; }
+  .ghostlight-ui .ghostlight-menu-panel { padding: 0.35em 0.5em; border-radius: 0.4em; }
+  .ghostlight-ui .ghostlight-menu-title,
+  .ghostlight-ui [data-screen="title"] .ghostlight-menu-title { font-size: 1.3em; letter-spacing: 0.03em; margin-bottom: 0.15em; }
+  .ghostlight-ui .ghostlight-menu-story,
+  .ghostlight-ui .ghostlight-menu-controls,
+  .ghostlight-ui .ghostlight-setting-note { display: none; }
+  .ghostlight-ui .ghostlight-menu-text { margin: 0.15em 0; }
+  .ghostlight-ui .ghostlight-menu-buttons { gap: 0.25em; margin-top: 0.3em; }
+  .ghostlight-ui .ghostlight-menu button { min-width: 0; min-height: 1.7em; padding: 0.15em 0.55em; }
+  .ghostlight-ui .ghostlight-settings { gap: 0.25em; margin: 0.2em 0; }
+  .ghostlight-ui .ghostlight-setting { grid-template-columns: 4.5em 1fr auto; gap: 0.3em; }
+}
 `;
 
 /** The page's CSP nonce, where it publishes one (Vite's `html.cspNonce` meta, or a nonced script). */
