@@ -40,6 +40,24 @@ export default defineConfig({
     viewport: { width: 320, height: 240 },
     deviceScaleFactor: 1,
   },
+  projects: [
+    { name: 'e2e', testIgnore: /screenshotYourEmbed\.spec\.ts/ },
+    // The screenshot recipe page authors copy (docs/embedding.md), as they would run it: Playwright's
+    // default timeouts and screenshot comparison, twice in a row, on two pages (its `goto('./')` is
+    // each project's page), each page with its own golden.
+    ...[
+      { name: 'recipe-example-page', path: '/examples/' },
+      { name: 'recipe-default-element', path: '/e2e/pages/recipe/' },
+    ].map(({ name, path }) => ({
+      name,
+      testMatch: /screenshotYourEmbed\.spec\.ts/,
+      repeatEach: 2,
+      timeout: 30_000,
+      expect: { timeout: 5_000, toHaveScreenshot: {} },
+      snapshotPathTemplate: '{testDir}/__screenshots__/{testFileName}/{projectName}/{arg}{ext}',
+      use: { baseURL: `http://127.0.0.1:${PORT}${path}` },
+    })),
+  ],
   webServer: {
     // --bypass-lock: Vite 8 otherwise refuses to start while `npm start` serves the same project.
     command: `npx vite --port ${PORT} --strictPort --host 127.0.0.1 --bypass-lock`,

@@ -9,6 +9,8 @@ export default defineConfig({
   ...baseConfig,
   testDir: '.',
   testMatch: '*.bench.ts',
+  // One project: the browser tests' projects (the screenshot recipe's pages) are not the benchmarks'.
+  projects: undefined,
   snapshotPathTemplate: undefined,
   timeout: 600_000,
   outputDir: '../test-results/bench',
