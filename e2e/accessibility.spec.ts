@@ -45,9 +45,26 @@ test('nothing takes focus by itself; Tab goes from the host\'s first button thro
   console.log(`Tab order: #first → ${visited.join(' → ')}`);
   // The menu's controls, the canvas (where the keys play), then out; the touch pad is for fingers.
   expect(visited).toEqual(['button:Start', 'button:Settings', 'canvas', '#last']);
-  // And back with Shift+Tab.
+  // And back with Shift+Tab, where the game shows its focus ring.
   await page.keyboard.press('Shift+Tab');
   expect(await focused(page)).toBe('canvas');
+  expect(await focusRing(page)).toBe('solid');
+});
+
+/** The outline drawn over the game (the canvas's focus ring), or "none". */
+const focusRing = (page: Page) => page.evaluate(() => getComputedStyle(document.querySelector('#one .ghostlight-ui')!).outlineStyle);
+
+test('the game shows a focus ring when reached by keyboard, and none when clicked', async ({ page }) => {
+  await openHostPage(page, { skipTitle: true });
+  expect(await focusRing(page)).toBe('none');
+  // A corner under the HUD, which lets clicks through, away from the touch pad.
+  await page.locator('#one canvas').click({ position: { x: 4, y: 4 } });
+  expect(await focused(page)).toBe('canvas');
+  expect(await focusRing(page)).toBe('none');
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Shift+Tab');
+  expect(await focused(page)).toBe('canvas');
+  expect(await focusRing(page)).toBe('solid');
 });
 
 test('Escape opens the pause menu from play and leaves it again, focus staying in the game', async ({ page }) => {

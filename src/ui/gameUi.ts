@@ -98,11 +98,13 @@ export function createGameUi(container: HTMLElement, actions: GameUiActions, set
     if (hud.element.hidden !== hidden) hud.element.hidden = hidden;
   };
 
+  /** What has focus in the game's own tree (its document, or its shadow root), or null. */
+  const focusedInTree = (): Element | null => {
+    const active = (container.getRootNode() as Document | ShadowRoot).activeElement;
+    return active && active !== container.ownerDocument.body ? active : null;
+  };
+
   const giveFocusBack = (): void => {
-    const doc = container.ownerDocument;
-    const active = doc.activeElement;
-    // Only when the menu held focus: a player who clicked elsewhere on the page keeps that.
-    if (active && active !== doc.body && active.isConnected && !root.contains(active)) return;
     const canvas = container.querySelector('canvas');
     const target = focusBefore instanceof HTMLElement && focusBefore.isConnected && !root.contains(focusBefore)
       ? focusBefore
@@ -127,20 +129,20 @@ export function createGameUi(container: HTMLElement, actions: GameUiActions, set
         return;
       }
       const wasOpen = menu !== null;
-      if (!wasOpen && next !== null) {
-        const active = container.ownerDocument.activeElement;
-        focusBefore = active && active !== container.ownerDocument.body ? active : null;
-      }
+      if (!wasOpen && next !== null) focusBefore = focusedInTree();
+      // Focus goes back into the game only from a menu that held it: a player who clicked elsewhere
+      // on the page keeps that, and a game that starts with no menu takes none.
+      const menuHadFocus = menu !== null && menu.element.contains(focusedInTree());
       menu?.destroy();
       menu = null;
       screen = next;
       updateHudVisibility();
       if (next === null) {
-        giveFocusBack();
+        if (menuHadFocus) giveFocusBack();
         focusBefore = null;
         return;
       }
-      const focusInGame = container.contains(container.ownerDocument.activeElement);
+      const focusInGame = container.contains(focusedInTree());
       menu = createMenu(next, actions, currentSettings, options.modal === true);
       root.append(menu.element);
       // Never from under a page the player is reading: only where the game has focus, or asked to.

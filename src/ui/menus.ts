@@ -304,7 +304,7 @@ export function createMenu(screen: MenuScreen, actions: GameUiActions, initialSe
     event.preventDefault();
     const nodes = focusables();
     if (nodes.length === 0) return;
-    const active = element.ownerDocument.activeElement;
+    const active = (element.getRootNode() as Document | ShadowRoot).activeElement;
     const index = nodes.findIndex((node) => node === active);
     const step = event.shiftKey ? -1 : 1;
     const next = index < 0 ? (event.shiftKey ? nodes.length - 1 : 0) : (index + step + nodes.length) % nodes.length;

@@ -18,6 +18,8 @@ const CSS = `
   -webkit-text-size-adjust: 100%; text-size-adjust: 100%;
 }
 .ghostlight-ui > * { font-size: 14px; font-size: clamp(11px, 3.6cqmin, 19px); }
+/* The game's focus ring, for keyboard users: the canvas takes the keys, the overlay (before it) draws the ring. */
+.ghostlight-ui:has(~ .ghostlight-canvas:focus-visible) { outline: 2px solid #d7c2ff; outline-offset: -2px; }
 .ghostlight-ui *, .ghostlight-ui *::before, .ghostlight-ui *::after { box-sizing: border-box; }
 .ghostlight-ui [hidden] { display: none !important; }
 .ghostlight-ui .ghostlight-hud {
