@@ -30,8 +30,8 @@ test('two elements become ready independently, each with its own canvas and opti
   const problems = await openElementPage(page);
   const result = await page.evaluate(() => {
     const [one, two] = ['one', 'two'].map((id) => document.getElementById(id) as GhostlightGameElement) as [GhostlightGameElement, GhostlightGameElement];
-    const canvasOne = one.querySelector('canvas');
-    const canvasTwo = two.querySelector('canvas');
+    const canvasOne = one.shadowRoot!.querySelector('canvas');
+    const canvasTwo = two.shadowRoot!.querySelector('canvas');
     const before = two.state();
     one.hold('ArrowLeft');
     one.step(12);
@@ -111,9 +111,9 @@ test('quality and muted apply to the running game; other attributes remount it o
     const added: string[] = [];
     new MutationObserver((records) => {
       for (const record of records) for (const node of record.addedNodes) added.push(node.nodeName);
-    }).observe(one, { childList: true });
+    }).observe(one.shadowRoot!.querySelector('.ghostlight-stage')!, { childList: true });
     const gameBefore = one.game!;
-    const canvasBefore = one.querySelector('canvas')!;
+    const canvasBefore = one.shadowRoot!.querySelector('canvas')!;
     one.hold('ArrowLeft');
     one.step(12);
     one.release('ArrowLeft');
@@ -125,7 +125,7 @@ test('quality and muted apply to the running game; other attributes remount it o
     await Promise.resolve();
     const live = {
       sameGame: one.game === gameBefore,
-      sameCanvas: one.querySelector('canvas') === canvasBefore,
+      sameCanvas: one.shadowRoot!.querySelector('canvas') === canvasBefore,
       attribute: one.getAttribute('quality'),
       bufferSize: [canvasBefore.width, canvasBefore.height],
       // Not started over: the pellets eaten stay eaten (a new game has all three).
@@ -139,7 +139,7 @@ test('quality and muted apply to the running game; other attributes remount it o
     one.setAttribute('max-pixel-ratio', '1');
     const gameAfter = one.game!;
     await gameAfter.ready;
-    const canvases = one.querySelectorAll('canvas');
+    const canvases = one.shadowRoot!.querySelectorAll('canvas');
     return {
       live,
       remount: {
@@ -226,7 +226,7 @@ test('a bad attribute fires error with the message, and nothing else breaks', as
     fresh.deterministic = true;
     fresh.level = window.elementPage!.level;
     await fresh.ready;
-    return { errors, running, readyError, stepError, freshState, fixed: fresh.querySelectorAll('canvas').length };
+    return { errors, running, readyError, stepError, freshState, fixed: fresh.shadowRoot!.querySelectorAll('canvas').length };
   });
   const message = 'ghostlight-game: attribute seed is "abc"; expected a whole number from 0 to 4294967295';
   expect(result.errors).toEqual([
@@ -246,26 +246,26 @@ test('removing the element destroys its game; moving it keeps the game', async (
   const result = await page.evaluate(async () => {
     const [one, two] = ['one', 'two'].map((id) => document.getElementById(id) as GhostlightGameElement) as [GhostlightGameElement, GhostlightGameElement];
     const game = one.game!;
-    const canvas = one.querySelector('canvas')!;
+    const canvas = one.shadowRoot!.querySelector('canvas')!;
 
     // Moved within one task: the same game, its canvas still in the element.
     const box = document.createElement('div');
     document.body.append(box);
     box.append(one);
     await Promise.resolve();
-    const moved = { sameGame: one.game === game, destroyed: game.destroyed, canvasInside: canvas.parentElement === one };
+    const moved = { sameGame: one.game === game, destroyed: game.destroyed, canvasInside: canvas.getRootNode() === one.shadowRoot && canvas.isConnected };
     one.step(1);
 
     one.remove();
     await Promise.resolve();
-    const removed = { game: one.game, destroyed: game.destroyed, canvasConnected: canvas.isConnected, canvases: one.querySelectorAll('canvas').length };
+    const removed = { game: one.game, destroyed: game.destroyed, canvasConnected: canvas.isConnected, canvases: one.shadowRoot!.querySelectorAll('canvas').length };
     two.step(1);
 
     // Back in the document: a new game.
     box.append(one);
     const again = one.game;
     await again!.ready;
-    return { moved, removed, remounted: again !== game && one.querySelectorAll('canvas').length === 1, twoScreen: two.state().screen };
+    return { moved, removed, remounted: again !== game && one.shadowRoot!.querySelectorAll('canvas').length === 1, twoScreen: two.state().screen };
   });
   expect(result).toEqual({
     moved: { sameGame: true, destroyed: false, canvasInside: true },
@@ -332,7 +332,7 @@ test('an element with no height of its own gets display: block and a 240 px min-
     const styled = make('styled');
     await Promise.all([plain.ready, styled.ready]);
     const box = (element: HTMLElement) => {
-      const canvas = element.querySelector('canvas')!;
+      const canvas = element.shadowRoot!.querySelector('canvas')!;
       return { display: getComputedStyle(element).display, minHeight: element.style.minHeight, height: element.getBoundingClientRect().height, buffer: [canvas.width, canvas.height] };
     };
     return { plain: box(plain), styled: box(styled) };
@@ -342,5 +342,43 @@ test('an element with no height of its own gets display: block and a 240 px min-
     plain: { display: 'block', minHeight: '240px', height: 240, buffer: [464, 240] },
     styled: { display: 'inline-block', minHeight: '', height: 100, buffer: [200, 100] },
   });
+  expect(problems).toEqual([]);
+});
+
+test('the host page\'s CSS does not reach the game: its menus and HUD live in the element\'s shadow root', async ({ page }) => {
+  const problems = await openElementPage(page);
+  const looks = await page.evaluate(async () => {
+    // What issue 15 found leaking in: rules for every button and heading, and text properties the
+    // element would pass down by inheritance.
+    const style = document.createElement('style');
+    style.textContent = [
+      'button { text-transform: uppercase; background: red; }',
+      'h2::before, h1::before { content: "LEAK "; }',
+      'ghostlight-game { letter-spacing: 9px; font-family: serif; font-style: italic; text-transform: uppercase; text-align: right; }',
+    ].join('\n');
+    document.head.append(style);
+    const element = document.getElementById('one') as HTMLElement & { ready: Promise<unknown>; pause(): void };
+    await element.ready;
+    element.pause();
+    const shadow = element.shadowRoot!;
+    const button = shadow.querySelector('.ghostlight-menu button')!;
+    const title = shadow.querySelector('.ghostlight-menu-title')!;
+    const buttonStyle = getComputedStyle(button);
+    const titleStyle = getComputedStyle(title);
+    return {
+      inLightDom: element.querySelectorAll('*').length,
+      button: { textTransform: buttonStyle.textTransform, background: buttonStyle.backgroundColor, fontStyle: buttonStyle.fontStyle },
+      title: { before: getComputedStyle(title, '::before').content, textTransform: titleStyle.textTransform, fontFamily: titleStyle.fontFamily, textAlign: titleStyle.textAlign },
+      hudLetterSpacing: getComputedStyle(shadow.querySelector('.ghostlight-hud-value')!).letterSpacing,
+    };
+  });
+  console.log(`under the hostile page CSS: ${JSON.stringify(looks)}`);
+  expect(looks.inLightDom).toBe(0);
+  expect(looks.button).toEqual({ textTransform: 'none', background: 'rgba(64, 44, 110, 0.75)', fontStyle: 'normal' });
+  expect(looks.title.before).toBe('none');
+  expect(looks.title.textTransform).toBe('none');
+  expect(looks.title.fontFamily).toContain('system-ui');
+  expect(looks.title.textAlign).toBe('center');
+  expect(looks.hudLetterSpacing).toBe('normal');
   expect(problems).toEqual([]);
 });

@@ -190,7 +190,7 @@ test('a bad value in any attribute leaves the running game as it was, with an er
       element.step(10);
       element.release('ArrowLeft');
       const game = element.game!;
-      const canvas = element.querySelector('canvas')!;
+      const canvas = element.shadowRoot!.querySelector('canvas')!;
       const original = element.getAttribute(name);
       const before = JSON.stringify(element.state());
       const buffer = `${canvas.width}x${canvas.height}`;
@@ -203,10 +203,10 @@ test('a bad value in any attribute leaves the running game as it was, with an er
           name,
           value: value.length > 60 ? `${value.slice(0, 60)}… (${value.length})` : value,
           sameGame: now === game && !game.destroyed,
-          sameCanvas: element.querySelector('canvas') === canvas && canvas.isConnected && `${canvas.width}x${canvas.height}` === buffer,
+          sameCanvas: element.shadowRoot!.querySelector('canvas') === canvas && canvas.isConnected && `${canvas.width}x${canvas.height}` === buffer,
           sameState: JSON.stringify(element.state()) === before,
           errors: errors.slice(seen),
-          panels: element.querySelectorAll('.ghostlight-error').length,
+          panels: element.shadowRoot!.querySelectorAll('.ghostlight-error').length,
         });
       }
       // Still playable, then back to the good value (which mounts a new game, as any change does).

@@ -55,7 +55,20 @@ async function countFromTheStart(page: Page): Promise<void> {
  * for it) and returns when each was first seen so, in page time.
  */
 async function whenEachGameIsDrawn(page: Page, timeoutMs: number): Promise<number[]> {
-  const hideMenus = await page.addStyleTag({ content: 'ghostlight-game > :not(canvas) { visibility: hidden !important; }' });
+  // The page's CSS cannot reach into a game's shadow root: the test's own rule goes into each.
+  const showMenus = (shown: boolean) => page.evaluate((show) => {
+    for (const element of window.manyPage!.elements) {
+      const root = element.shadowRoot!;
+      if (show) {
+        root.querySelector('style[data-test-hides-menus]')?.remove();
+      } else {
+        const style = Object.assign(document.createElement('style'), { textContent: '.ghostlight-stage > :not(canvas) { visibility: hidden !important; }' });
+        style.setAttribute('data-test-hides-menus', '');
+        root.append(style);
+      }
+    }
+  }, shown);
+  await showMenus(false);
   const boxes = await page.evaluate(() => window.manyPage!.elements.map((element) => {
     const { x, y, width, height } = element.getBoundingClientRect();
     return { x, y, width, height };
@@ -79,7 +92,7 @@ async function whenEachGameIsDrawn(page: Page, timeoutMs: number): Promise<numbe
     });
     await page.waitForTimeout(100);
   }
-  await hideMenus.evaluate((style) => (style as HTMLStyleElement).remove());
+  await showMenus(true);
   return drawnAt;
 }
 
@@ -207,7 +220,7 @@ const sharedGl = `(window.manyPage.elements[0].game.instance.world.renderer.gl)`
 /** Blanks every game's canvas (its bitmap taken away), so that a picture there afterwards was drawn afterwards. */
 async function blankCanvases(page: Page): Promise<void> {
   await page.evaluate(() => {
-    for (const element of window.manyPage!.elements) element.querySelector('canvas')!.getContext('bitmaprenderer')!.transferFromImageBitmap(null);
+    for (const element of window.manyPage!.elements) element.shadowRoot!.querySelector('canvas')!.getContext('bitmaprenderer')!.transferFromImageBitmap(null);
   });
 }
 

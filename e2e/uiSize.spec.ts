@@ -31,8 +31,8 @@ async function layout(page: Page) {
       return { x, y, width, height };
     };
     const shown = (node: Element): boolean => getComputedStyle(node).display !== 'none' && node.getClientRects().length > 0;
-    const panel = element.querySelector('.ghostlight-menu-panel');
-    const hud = element.querySelector('.ghostlight-hud');
+    const panel = element.shadowRoot!.querySelector('.ghostlight-menu-panel');
+    const hud = element.shadowRoot!.querySelector('.ghostlight-hud');
     return {
       element: box(element),
       hudFont: hud ? getComputedStyle(hud).fontSize : null,
@@ -40,7 +40,7 @@ async function layout(page: Page) {
       panel: panel ? { ...box(panel), overflowsSideways: panel.scrollWidth > panel.clientWidth, overflowsDown: panel.scrollHeight > panel.clientHeight } : null,
       buttons: panel ? [...panel.querySelectorAll('button')].filter(shown).map(box) : [],
       hudItems: hud && shown(hud) ? [...hud.querySelectorAll('.ghostlight-hud-item')].filter(shown).map(box) : [],
-      padButtons: [...element.querySelectorAll('.ghostlight-touchpad-button')].filter(shown).map(box),
+      padButtons: [...element.shadowRoot!.querySelectorAll('.ghostlight-touchpad-button')].filter(shown).map(box),
     };
   });
 }

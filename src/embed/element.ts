@@ -1,5 +1,7 @@
 // <ghostlight-game>: the embedding API (mount.ts) as a custom element, for pages that would rather
-// write HTML than script. The element is the game's container; its attributes are the mount
+// write HTML than script. The game lives in the element's shadow root (an open one, its `stage`),
+// where the host page's CSS cannot reach its menus and HUD, and the inherited properties are set
+// back to their initial values at the stage; its attributes are the mount
 // options, parsed strictly here so that a typo is an `error` event naming the attribute instead of
 // a game quietly started with a default. Nothing runs at import time: a page (or a Node test that
 // only wants parseGameAttributes) opts in with defineGhostlightGame().
@@ -55,6 +57,8 @@ export class GhostlightGameElement extends ElementBase {
   #stale = false;
   /** Why there is no game, for `ready` and the methods to say. */
   #failure: Error | null = null;
+  /** The game's container, in the shadow root, made on first connect. */
+  #stage: HTMLElement | null = null;
 
   // ---- the game ----
 
@@ -117,7 +121,25 @@ export class GhostlightGameElement extends ElementBase {
   connectedCallback(): void {
     this.#upgradeProperties();
     this.#applyDefaultStyle();
+    this.#stage ??= this.#makeStage();
     this.#schedule();
+  }
+
+  /**
+   * The box the game is mounted into, filling the element inside its shadow root. Styled through
+   * CSSOM, which no style-src policy blocks; `all: initial` first, so that nothing the page sets on
+   * the element (letter-spacing, text-transform, a font) is inherited by the game's text.
+   */
+  #makeStage(): HTMLElement {
+    const root = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
+    const stage = document.createElement('div');
+    stage.className = 'ghostlight-stage';
+    stage.setAttribute('part', 'stage');
+    stage.style.setProperty('all', 'initial');
+    // min-height too: the element's default one (or the page's) must reach the game, as 100 % of an auto height is auto.
+    Object.assign(stage.style, { display: 'block', position: 'relative', width: '100%', height: '100%', minHeight: 'inherit' });
+    root.append(stage);
+    return stage;
   }
 
   disconnectedCallback(): void {
@@ -209,7 +231,7 @@ export class GhostlightGameElement extends ElementBase {
   #start(options: GhostlightMountOptions): void {
     let game: GhostlightGame;
     try {
-      game = mount(this, options);
+      game = mount(this.#stage!, options);
     } catch (error) {
       this.#fail(error);
       return;
