@@ -30,8 +30,9 @@ function runFrame(now: number): void {
       console.error(error);
     }
   }
-  // Those not reached go first next time, before the ones that asked again in this frame.
-  waiting = [...batch.slice(served), ...waiting];
+  // Those not reached go first next time, before the ones that asked again in this frame (no new
+  // array in the usual frame, where every game was reached).
+  if (served < batch.length) waiting = batch.slice(served).concat(waiting);
   if (waiting.length > 0 && browserFrame === 0) browserFrame = requestAnimationFrame(runFrame);
 }
 
