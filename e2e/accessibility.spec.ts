@@ -56,6 +56,8 @@ const focusRing = (page: Page) => page.evaluate(() => getComputedStyle(document.
 
 test('the game shows a focus ring when reached by keyboard, and none when clicked', async ({ page }) => {
   await openHostPage(page, { skipTitle: true });
+  // A game that starts in play takes no focus by itself either.
+  expect(await focused(page)).toBe('body');
   expect(await focusRing(page)).toBe('none');
   // A corner under the HUD, which lets clicks through, away from the touch pad.
   await page.locator('#one canvas').click({ position: { x: 4, y: 4 } });

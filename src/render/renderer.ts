@@ -19,7 +19,7 @@ import { createInstanceStream, deleteInstanceStream, type InstanceStream } from 
 import { createLightSets, deleteLightSets, type LightSets } from './lightSets.js';
 import type { RenderTarget } from './renderTarget.js';
 import type { FragmentPrecision, LightingMode } from './options.js';
-import type { SharedContext, UnlitPrograms } from './sharedContext.js';
+import { UNLIT_INTERFACE, type SharedContext, type UnlitPrograms } from './sharedContext.js';
 
 export interface Renderer {
   /** The shared context's. */
@@ -128,12 +128,11 @@ const LIT_UNIFORMS = [
  * block, the lights from the Lights block (none with no slot).
  */
 const SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Instances', 'Lights'] };
-const UNLIT_SLOT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Instances'] };
 
 /** The uniforms and blocks a lit program must expose: all of them are set every frame or every draw. */
 export function requiredInterface(variant: LitVariant): ProgramInterface {
   if (!hasLightSlotVariants(variant.lighting)) return { uniforms: LIT_UNIFORMS, blocks: [] };
-  return variant.slots === 0 ? UNLIT_SLOT_INTERFACE : SLOT_INTERFACE;
+  return variant.slots === 0 ? UNLIT_INTERFACE : SLOT_INTERFACE;
 }
 
 /** The game's canvas as a picture, opaque as the frames are: given bitmaps where the shared canvas makes them. */

@@ -62,7 +62,8 @@ const LONGEST_RESTORE_WAIT_MS = 300_000;
 /** A context that lived this long resets the wait to RESTORE_WAIT_MS. */
 const STEADY_MS = 60_000;
 
-const UNLIT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Instances'] };
+/** What an instanced program that reads no light exposes: the emitters', and a lit one with no light slot. */
+export const UNLIT_INTERFACE: ProgramInterface = { uniforms: [], blocks: ['Frame', 'Instances'] };
 // Its one sampler reads texture unit 0, the default.
 const PRESENT_INTERFACE: ProgramInterface = { uniforms: [], blocks: [] };
 
