@@ -29,6 +29,17 @@
 //   z instead of 0·Infinity = NaN.
 // - Over-saturation is not clamped here: like the seed, the sum may exceed 1 and the framebuffer
 //   clamps it (see toDisplayByte).
+//
+// Planar reflections, beyond the seed (its "no reflections" limitation): a material of reflectance r
+// in [0, 1] on a plane shows what the plane mirrors, blended with its own lit colour:
+//
+//   I_shown   = (1 − r) · I  +  r · clamp(I_mirror, 0, 1)
+//
+// where I is the plane's own sum above, and I_mirror is that same formula, with the same lights, at
+// the point Q the camera's ray hits after reflecting off the plane: Q's own material and normal, and
+// to_camera pointing back along the reflected ray (from Q toward the camera mirrored in the plane).
+// I_mirror is clamped because the mirror image is an RGBA8 picture (what the surface shows); I is
+// not, and the framebuffer clamps the blend. r = 0 is the seed's I exactly; r = 1 is the mirror alone.
 
 import { SPECULAR_FADE_SLOPE } from './limits.js';
 
@@ -41,6 +52,8 @@ export interface ReferenceMaterial {
   ambient: Vec3;
   /** The seed's f; a whole number (a GLSL uint). */
   shininess: number;
+  /** r of the reflection blend (0 to 1; absent is 0, no reflection). */
+  reflectance?: number;
 }
 
 export interface ReferenceLight {
@@ -186,6 +199,13 @@ export function shade(input: ShadingInput): [number, number, number] {
     material: input.material,
     globalAmbient: input.globalAmbient,
   });
+}
+
+/** I_shown = (1 − r)·lit + r·clamp(reflected, 0, 1): a reflective surface's colour, unclamped (see the header). */
+export function blendReflection(lit: Vec3, reflected: Vec3, reflectance: number): [number, number, number] {
+  const r = reflectance;
+  const clamp = (c: number): number => Math.min(Math.max(c, 0), 1);
+  return [(1 - r) * lit[0] + r * clamp(reflected[0]), (1 - r) * lit[1] + r * clamp(reflected[1]), (1 - r) * lit[2] + r * clamp(reflected[2])];
 }
 
 /** What an RGBA8 framebuffer stores for a shader output c: clamped to [0, 1], rounded to 1/255. */
