@@ -8,8 +8,8 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { MAX_LIGHT_COUNT } from '../src/lighting/limits';
 import { INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW } from '../src/render/bindings';
-import { allLitVariants, FEATURE_ATTENUATION, FEATURE_SPECULAR, litVariant } from '../src/render/litVariant';
-import { EMISSIVE_SOURCE, PRESENT_SOURCE, describeShaderLog, litProgramSource, type ComposedShader } from '../src/render/shaderSources';
+import { ALL_FEATURES, allLitVariants, FEATURE_ATTENUATION, FEATURE_SPECULAR, litVariant } from '../src/render/litVariant';
+import { EMISSIVE_MIRRORED_SOURCE, EMISSIVE_SOURCE, PRESENT_SOURCE, describeShaderLog, litProgramSource, type ComposedShader } from '../src/render/shaderSources';
 import { SURFACE_PROBE_SOURCE } from '../src/testing/surfaceProbe';
 
 function findValidator(): string {
@@ -42,7 +42,7 @@ function runValidator(args: string[]): { ok: boolean; output: string } {
 
 describe('shader validation (glslangValidator, GLSL ES 3.00)', () => {
   // The test instruments' probe too: it is built from the renderer's parts, in the browser tests.
-  for (const program of [...allLitVariants().map(litProgramSource), EMISSIVE_SOURCE, PRESENT_SOURCE, SURFACE_PROBE_SOURCE]) {
+  for (const program of [...allLitVariants().map(litProgramSource), EMISSIVE_SOURCE, EMISSIVE_MIRRORED_SOURCE, PRESENT_SOURCE, SURFACE_PROBE_SOURCE]) {
     it(`${program.name}: both stages compile and link`, () => {
       expect(program.vertex.source.startsWith('#version 300 es\n')).toBe(true);
       expect(program.fragment.source.startsWith('#version 300 es\n')).toBe(true);
@@ -218,7 +218,7 @@ describe('the fully per-fragment lit programs, one per light count', () => {
       for (const value of FROM_RECORD) expect(program.vertex.source).toContain(value);
       // Only the world position and the normal are interpolated (the material is flat); to_light is formed per fragment.
       expect([...program.vertex.source.matchAll(/^out\s+vec3\s+(\w+);/gm)].map((match) => match[1])).toEqual(['world_position', 'normal']);
-      expect([...program.vertex.source.matchAll(/^flat out\s+\w+\s+(\w+);/gm)].map((match) => match[1]))
+      expect([...preprocessed(program.name, program.vertex).matchAll(/^flat out\s+\w+\s+(\w+);/gm)].map((match) => match[1]))
         .toEqual(['material_diffuse', 'material_specular', 'material_ambient', 'material_shininess']);
       expect(program.fragment.parts.map((p) => p.file)).toEqual(['(prelude)', 'src/shaders/frame.glsl', 'src/shaders/lighting.glsl', 'src/shaders/lightSum.glsl',
         'src/shaders/litPerFragment.frag.glsl']);
@@ -235,7 +235,8 @@ describe('the fully per-fragment lit programs, one per light count', () => {
 describe('the mediump variants', () => {
   it('each runs its fragment stage at mediump and is otherwise its highp program', () => {
     const highpVariants = allLitVariants().filter((variant) => variant.precision === 'highp');
-    expect(highpVariants.length).toBe(1 + 2 * (MAX_LIGHT_COUNT + 1) * 4);
+    // The split: one program per mirror role; the slotted modes: each feature set, and the two mirror roles' full one, per count.
+    expect(highpVariants.length).toBe(3 + 2 * (MAX_LIGHT_COUNT + 1) * (4 + 2));
     for (const variant of highpVariants) {
       const highp = litProgramSource(variant);
       const mediump = litProgramSource({ ...variant, precision: 'mediump' });
@@ -290,4 +291,32 @@ describe('the variants derived from a scene (no specular code, no attenuation ma
       for (const source of [diffuse, unattenuated, neither]) expect(slotsRead(source, 'light_color')).toEqual([0, 1, 2, 3]);
     });
   }
+});
+
+describe('the mirror roles (planar reflections)', () => {
+  const roles = (lighting: 'split' | 'vertex' | 'fragment') => ({
+    none: litProgramSource(litVariant(lighting, 'highp', 3)),
+    mirrored: litProgramSource(litVariant(lighting, 'highp', 3, ALL_FEATURES, 'mirrored')),
+    reflective: litProgramSource(litVariant(lighting, 'highp', 3, ALL_FEATURES, 'reflective')),
+  });
+  for (const lighting of ['split', 'vertex', 'fragment'] as const) {
+    it(`${lighting}: only the mirrored variant cuts at the mirror's plane, only the reflective one reads the mirror image`, () => {
+      const { none, mirrored, reflective } = roles(lighting);
+      const stages = (program: typeof none) => [preprocessed(`${program.name}-v`, program.vertex), preprocessed(`${program.name}-f`, program.fragment)] as const;
+      const [noneVertex, noneFragment] = stages(none);
+      const [mirroredVertex, mirroredFragment] = stages(mirrored);
+      const [reflectiveVertex, reflectiveFragment] = stages(reflective);
+      for (const source of [noneVertex, noneFragment, reflectiveVertex, reflectiveFragment]) expect(source).not.toMatch(/mirror_plane|discard/);
+      expect(mirroredVertex).toMatch(/mirror_side\s*=\s*mirror_distance\(/);
+      expect(mirroredFragment).toMatch(/if\s*\(\s*mirror_side\s*<\s*0\.0\s*\)\s*discard/);
+      for (const source of [noneFragment, mirroredFragment]) expect(source).not.toMatch(/\btexture\s*\(/);
+      expect(reflectiveFragment).toMatch(/texture\s*\(\s*reflection\s*,\s*gl_FragCoord\s*\.\s*xy\s*\*\s*reflection_scale\s*\)/);
+      expect(reflectiveFragment).toMatch(/with_reflection\(/);
+    });
+  }
+
+  it('the mirrored emitters cut at the plane as the lit programs do', () => {
+    expect(preprocessed('emissive-mirrored-f', EMISSIVE_MIRRORED_SOURCE.fragment)).toMatch(/if\s*\(\s*mirror_side\s*<\s*0\.0\s*\)\s*discard/);
+    expect(preprocessed('emissive-f', EMISSIVE_SOURCE.fragment)).not.toMatch(/discard/);
+  });
 });

@@ -18,7 +18,7 @@ import { GhostlightInputError } from '../core/errors.js';
 import { DEFAULT_FIXED_STEP, DEFAULT_PIXEL_RATIO_CAP, EXPECTED, isCanvasSide, isFixedStep, isPixelRatioCap, isSeed, MAX_SEED } from './optionLimits.js';
 import { createRenderer, destroyRenderer, useLitVariant, useSceneFeatures, type Renderer } from '../render/renderer.js';
 import { joinSharedContext, type ContextMembership } from '../render/sharedContext.js';
-import { sceneFeatureSets } from '../ecs/systems/render.js';
+import { sceneFeatureSets, sceneIsReflective } from '../ecs/systems/render.js';
 import type { SceneDescription } from '../scene/description.js';
 import { roomScene } from '../scene/room.js';
 import { spawnScene } from '../scene/spawn.js';
@@ -153,6 +153,8 @@ function setLightSelection(renderer: Renderer, quality: Readonly<RenderQuality>)
   renderer.lightCutoff = quality.lightCutoff;
   renderer.lodPixelError = quality.lodPixelError;
   renderer.maxTrianglePixels = quality.maxTrianglePixels;
+  renderer.reflectedObjects = quality.reflectedObjects;
+  renderer.reflectionDistance = quality.reflectionDistance;
 }
 
 export function mountGhostlight(container: HTMLElement, options: GhostlightOptions = {}): GhostlightInstance {
@@ -190,7 +192,9 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
   let membership: ContextMembership;
   /** A renderer for the quality in force, with the light selection set: at mount, and after a lost context returns. */
   const newRenderer = (): Renderer => {
-    const next = createRenderer(canvas, membership.current(), { antialias, checkErrors: deterministic, lighting: quality.lighting, precision: quality.precision });
+    const next = createRenderer(canvas, membership.current(), {
+      antialias, checkErrors: deterministic, lighting: quality.lighting, precision: quality.precision, reflection: quality.reflection,
+    });
     setLightSelection(next, quality);
     return next;
   };
@@ -230,7 +234,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     // While the context is lost the programs are built when it returns (onContextRestored).
     if (contextLost) return next;
     // The shader variants this scene can use, built now: nothing links while it plays.
-    useSceneFeatures(renderer, sceneFeatureSets(next));
+    useSceneFeatures(renderer, sceneFeatureSets(next), sceneIsReflective(next));
     next.renderer = renderer;
     return next;
   };
@@ -284,7 +288,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
     let next: Renderer;
     try {
       next = newRenderer();
-      useSceneFeatures(next, sceneFeatureSets(world));
+      useSceneFeatures(next, sceneFeatureSets(world), sceneIsReflective(world));
     } catch (error) {
       onFrameError(error);
       return;
@@ -381,7 +385,7 @@ export function mountGhostlight(container: HTMLElement, options: GhostlightOptio
       const checked = checkRenderQuality('setQuality', next);
       // Builds the variant if this renderer has not yet: here, between frames, never inside one. With
       // the context lost there is no renderer to build for: the restored one is built with this quality.
-      if (!contextLost) useLitVariant(renderer, checked.lighting, checked.precision);
+      if (!contextLost) useLitVariant(renderer, checked.lighting, checked.precision, checked.reflection);
       quality = checked;
       if (!contextLost) setLightSelection(renderer, checked);
       if (sizing.resolutionScale !== checked.resolutionScale) {

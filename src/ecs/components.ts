@@ -38,6 +38,8 @@ export function createComponents() {
       specular: [] as vec3[],
       ambient: [] as vec3[],
       shininess: [] as number[],
+      /** How much of what it mirrors a plane shows, 0 (none, the default) to 1 (lighting/model.ts, the reflection blend). */
+      reflectance: [] as number[],
     },
     /** The seed's Light: colour, attenuation (x, y, z) of attFactor, and whether it shines now. */
     Light: { color: [] as vec3[], attenuation: [] as vec3[], enabled: [] as boolean[] },

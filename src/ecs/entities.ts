@@ -5,7 +5,7 @@
 import { addComponent, addEntity, entityExists, hasComponent } from 'bitecs';
 import { mat3, quat, vec3 } from 'gl-matrix';
 import { createPosition, createWorldMatrix } from './components.js';
-import { checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkPositive, checkPositiveVec3, checkScale, checkShininess, checkVec3 } from '../lighting/validate.js';
+import { checkAttenuation, checkColor, checkGpuNumber, checkPosition, checkPositive, checkPositiveVec3, checkReflectance, checkScale, checkShininess, checkVec3 } from '../lighting/validate.js';
 import { describeEntity, describeValue } from '../core/describe.js';
 import { GhostlightInputError } from '../core/errors.js';
 import { MAX_FOV_Y_DEGREES, MIN_FOV_Y_DEGREES, MIN_NEAR } from '../lighting/limits.js';
@@ -88,6 +88,8 @@ export interface MaterialValues {
   ambient?: Vec3;
   /** The seed's f, a whole number; defaults to 1. */
   shininess?: number;
+  /** How much of what it mirrors a flat mesh shows, 0 to 1; defaults to 0 (no reflection). */
+  reflectance?: number;
 }
 
 export function setMaterial(world: GhostlightWorld, eid: number, values: MaterialValues): void {
@@ -97,6 +99,8 @@ export function setMaterial(world: GhostlightWorld, eid: number, values: Materia
   const specular = checkColor(at, 'specular', values.specular ?? [0, 0, 0]);
   const ambient = checkColor(at, 'ambient', values.ambient ?? diffuse);
   const shininess = checkShininess(at, values.shininess ?? 1);
+  const reflectance = checkReflectance(at, values.reflectance ?? 0);
+  if (reflectance > 0) checkMirrorMesh(world, eid, at);
   const m = world.components.ObjectMaterial;
   ensure(world, eid, m, () => {
     m.diffuse[eid] = vec3.create();
@@ -107,6 +111,17 @@ export function setMaterial(world: GhostlightWorld, eid: number, values: Materia
   vec3.set(m.specular[eid]!, ...specular);
   vec3.set(m.ambient[eid]!, ...ambient);
   m.shininess[eid] = shininess;
+  m.reflectance[eid] = reflectance;
+}
+
+/** A reflective material mirrors in its mesh's plane: the mesh must be flat (geometry.ts, planeOf). */
+function checkMirrorMesh(world: GhostlightWorld, eid: number, at: string): void {
+  const mesh = world.components.MeshRef.mesh[eid];
+  if (mesh === undefined) throw new GhostlightInputError(`${at}: reflectance needs a mesh to mirror in; give the entity its mesh (a plane) first`);
+  if (!world.meshes.planes[mesh]) {
+    const name = world.meshes.geometries[mesh]?.name ?? String(mesh);
+    throw new GhostlightInputError(`${at}: reflectance is for flat meshes (a plane mirrors), and mesh "${name}" is not flat; expected a 'plane' or geometry whose vertices and normals all lie in one plane`);
+  }
 }
 
 export interface LightValues {

@@ -124,6 +124,15 @@ export function checkShininess(where: string, value: unknown): number {
   return shininess;
 }
 
+/** A material's reflectance: the r of the reflection blend, from 0 to 1. */
+export function checkReflectance(where: string, value: unknown): number {
+  const reflectance = checkGpuNumber(where, 'reflectance', value);
+  if (!(reflectance >= 0 && reflectance <= 1)) {
+    fail(where, 'reflectance', reflectance, `is ${reflectance}; expected a number from 0 (no reflection) to 1 (a perfect mirror)`);
+  }
+  return reflectance;
+}
+
 /**
  * The smallest attFactor = x·d² + y·d + z over d >= 0, where it occurs, and the size of the terms
  * there (what float32 rounding errors scale with). x < 0 has no minimum: it falls without bound.

@@ -33,6 +33,8 @@ export interface ObjectArrays {
     readonly specular: PerObject<vec3>;
     readonly ambient: PerObject<vec3>;
     readonly shininess: PerObject<number>;
+    /** 0 to 1; a plane above 0 shows the scene mirrored in it. */
+    readonly reflectance: PerObject<number>;
   };
   /** An emitter's colour, drawn unlit. */
   readonly Emissive: { readonly color: PerObject<vec3> };

@@ -34,6 +34,14 @@ export interface MeshLibrary {
    * on screen (surfaceTessellation.ts).
    */
   readonly flatFaces: Map<number, readonly FlatFace[]>;
+  /** Per geometry: the plane it lies in, for a flat one (planeOf), else null; only a flat mesh can mirror. */
+  readonly planes: (MeshPlane | null)[];
+}
+
+/** A plane in a mesh's own frame: the points p with normal · p = offset, facing along the unit normal. */
+export interface MeshPlane {
+  readonly normal: readonly [number, number, number];
+  readonly offset: number;
 }
 
 /**
@@ -48,7 +56,7 @@ export interface FlatFace {
 }
 
 export function createMeshLibrary(): MeshLibrary {
-  return { geometries: [], byName: new Map(), radius: [], coarser: [], facetDepth: [], facesByRegion: new Map(), flatFaces: new Map() };
+  return { geometries: [], byName: new Map(), radius: [], coarser: [], facetDepth: [], facesByRegion: new Map(), flatFaces: new Map(), planes: [] };
 }
 
 function boundingRadius(positions: Float32Array): number {
@@ -79,6 +87,7 @@ export function addGeometry(library: MeshLibrary, geometry: Geometry): number {
   library.radius.push(boundingRadius(geometry.positions));
   library.coarser.push(-1);
   library.facetDepth.push(0);
+  library.planes.push(planeOf(geometry));
   const id = library.geometries.length - 1;
   library.byName.set(geometry.name, id);
   const rectangles = rectanglesOf(geometry);
@@ -117,6 +126,31 @@ export function rectanglesOf(geometry: Geometry): FlatFace[] | null {
     rectangles.push({ centre: [0, 1, 2].map((k) => (a[k]! + c[k]!) / 2) as [number, number, number], u, v, normal });
   }
   return rectangles;
+}
+
+/** How far a flat mesh's vertices may lie off its plane, and its normals off the plane's, relative to its size. */
+const PLANE_TOLERANCE = 1e-6;
+
+/**
+ * The plane a geometry lies in when every vertex's normal is the same unit-length direction and
+ * every vertex lies in the plane through the first one across it; null otherwise (a box, a sphere,
+ * a bent surface, a mesh with no triangles).
+ */
+export function planeOf(geometry: Geometry): MeshPlane | null {
+  const { positions: p, normals: n } = geometry;
+  if (geometry.indices.length === 0 || p.length === 0) return null;
+  const length = Math.hypot(n[0]!, n[1]!, n[2]!);
+  if (!(Math.abs(length - 1) <= PLANE_TOLERANCE)) return null;
+  const normal: [number, number, number] = [n[0]! / length, n[1]! / length, n[2]! / length];
+  const offset = normal[0] * p[0]! + normal[1] * p[1]! + normal[2] * p[2]!;
+  let size = 0;
+  for (let i = 0; i < p.length; i++) size = Math.max(size, Math.abs(p[i]!));
+  for (let i = 0; i < p.length; i += 3) {
+    if (Math.abs(n[i]! - normal[0]) > PLANE_TOLERANCE || Math.abs(n[i + 1]! - normal[1]) > PLANE_TOLERANCE || Math.abs(n[i + 2]! - normal[2]) > PLANE_TOLERANCE) return null;
+    const along = normal[0] * p[i]! + normal[1] * p[i + 1]! + normal[2] * p[i + 2]!;
+    if (Math.abs(along - offset) > PLANE_TOLERANCE * Math.max(size, 1)) return null;
+  }
+  return { normal, offset };
 }
 
 function checkGeometry(geometry: Geometry): void {

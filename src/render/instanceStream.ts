@@ -17,6 +17,7 @@ const COLOUR = 28;
 const SPECULAR = 32;
 const AMBIENT = 36;
 const SHININESS = 40;
+const REFLECTANCE = 41;
 
 export interface InstanceStream {
   readonly buffer: WebGLBuffer;
@@ -122,7 +123,12 @@ export function writeLitInstance(stream: InstanceStream, index: number, frame: F
     words[at + SHININESS] = shininess;
     changed = true;
   }
-  if (changed) markChanged(stream, at, at + SHININESS + 1);
+  const reflectance = ObjectMaterial.reflectance[eid] ?? 0;
+  if (floats[at + REFLECTANCE] !== Math.fround(reflectance)) {
+    floats[at + REFLECTANCE] = reflectance;
+    changed = true;
+  }
+  if (changed) markChanged(stream, at, at + REFLECTANCE + 1);
 }
 
 /** Record `index` becomes emitter `eid`'s model matrix (as drawn: `model`) and Emissive colour. */

@@ -18,6 +18,20 @@ export const MAX_LOD_PIXEL_ERROR = 4;
 export const MIN_TRIANGLE_PIXELS = 8;
 export const MAX_TRIANGLE_PIXELS = 4096;
 
+/**
+ * Planar reflections (lighting/model.ts, the reflection blend): whether a scene with a reflective
+ * material draws the scene mirrored in its plane, and at what share of the frame's resolution the
+ * mirror image is drawn (it is upscaled where smaller). 'off' draws reflective planes as if r were 0.
+ */
+export type ReflectionResolution = 'off' | 'full' | 'half' | 'quarter';
+export const REFLECTION_RESOLUTIONS: readonly ReflectionResolution[] = ['off', 'full', 'half', 'quarter'];
+/** The mirror image's pixels per frame pixel, along each axis. */
+export const REFLECTION_SCALES: Readonly<Record<ReflectionResolution, number>> = { off: 0, full: 1, half: 0.5, quarter: 0.25 };
+
+/** What the mirrored pass draws: everything, or only what gives light (emitters, and lit objects that carry a Light, such as ghosts). */
+export type ReflectedObjects = 'all' | 'light-sources';
+export const REFLECTED_OBJECTS: readonly ReflectedObjects[] = ['all', 'light-sources'];
+
 export interface RenderOptions {
   lighting: LightingMode;
   /** How many lights each object evaluates at most: those that reach it most strongly (1 to MAX_LIGHT_COUNT). */
@@ -40,4 +54,11 @@ export interface RenderOptions {
    * 0, or MIN_TRIANGLE_PIXELS to MAX_TRIANGLE_PIXELS.
    */
   maxTrianglePixels: number;
+  reflection: ReflectionResolution;
+  reflectedObjects: ReflectedObjects;
+  /**
+   * Objects farther than this from the camera mirrored in the plane (the length of the reflected
+   * path to their nearest point) are left out of the mirror image; Infinity leaves none out. > 0.
+   */
+  reflectionDistance: number;
 }

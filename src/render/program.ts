@@ -19,7 +19,7 @@ export interface ProgramInterface {
 const ALL_UNIFORMS = [
   'model', 'normal_matrix', 'view_projection', 'light_position', 'light_count', 'light_index', 'camera_position',
   'diffuse', 'specular', 'ambient', 'shininess', 'light_color', 'light_attenuation', 'global_ambient',
-  'emission', 'probe_entity', 'probe_kind', 'probe_slot',
+  'emission', 'probe_entity', 'probe_kind', 'probe_slot', 'mirror_plane', 'reflection', 'reflection_scale', 'reflectance',
 ] as const;
 
 export type UniformName = (typeof ALL_UNIFORMS)[number];

@@ -7,10 +7,11 @@ import { MAX_LIGHT_COUNT } from '../lighting/limits.js';
 import type { DepthMode } from './depth.js';
 import { createFrameTarget, deleteFrameTarget, type FrameTarget } from './frameTarget.js';
 import { buildProgram, type LinkedProgram, type ProgramInterface, type UniformName } from './program.js';
-import { litProgramSource } from './shaderSources.js';
+import { EMISSIVE_MIRRORED_SOURCE, litProgramSource } from './shaderSources.js';
 import {
-  ALL_FEATURES, FEATURE_SETS, hasLightSlotVariants, litVariant, litVariantIndex, type LitVariant,
+  ALL_FEATURES, FEATURE_SETS, hasLightSlotVariants, litVariant, litVariantIndex, type LitVariant, type MirrorRole,
 } from './litVariant.js';
+import { deleteMirrorPass, type MirrorPass } from './mirror.js';
 import { deleteMesh, uploadGeometry, type GpuMesh } from './gpuMesh.js';
 import type { MeshLibrary } from './geometry.js';
 import { createSurfacePool, deleteSurfacePool, type SurfacePool } from './surfacePool.js';
@@ -18,7 +19,7 @@ import { createFrameBlock, deleteFrameBlock, type FrameBlock } from './frameBloc
 import { createInstanceStream, deleteInstanceStream, type InstanceStream } from './instanceStream.js';
 import { createLightSets, deleteLightSets, type LightSets } from './lightSets.js';
 import type { RenderTarget } from './renderTarget.js';
-import type { FragmentPrecision, LightingMode } from './options.js';
+import type { FragmentPrecision, LightingMode, ReflectedObjects, ReflectionResolution } from './options.js';
 import { UNLIT_INTERFACE, type SharedContext, type UnlitPrograms } from './sharedContext.js';
 
 export interface Renderer {
@@ -62,6 +63,20 @@ export interface Renderer {
    * faces are tessellated to the screen each frame (surfaceTessellation.ts); 0 draws them as they are.
    */
   maxTrianglePixels: number;
+  /** Planar reflections (options.ts): the mirror image's resolution, what it draws, and its distance cut-off. */
+  readonly reflection: ReflectionResolution;
+  reflectedObjects: ReflectedObjects;
+  reflectionDistance: number;
+  /** Whether the current scene has a reflective material (useSceneFeatures). */
+  readonly sceneReflective: boolean;
+  /**
+   * The lit programs of the two mirror roles (litVariant.ts, MirrorRole) by light count, for the
+   * variant in use: built only for a scene with a reflective material and reflections on, else empty.
+   */
+  readonly mirroredPrograms: readonly LinkedProgram[];
+  readonly reflectivePrograms: readonly LinkedProgram[];
+  /** The mirrored pass's image and buffers, made the first frame that draws a mirror. */
+  mirror: MirrorPass | null;
   /** This frame's tessellated surfaces. */
   readonly surfaces: SurfacePool;
   /** Uploaded geometry, by index into `meshLibrary`. */
@@ -104,6 +119,9 @@ export interface FrameStats {
   tessellatedObjects: number;
   tessellatedVertices: number;
   coarsenedObjects: number;
+  /** Of the draw calls and objects above, those of the mirrored pass (0 when no mirror was drawn). */
+  mirroredDrawCalls: number;
+  mirroredObjects: number;
 }
 
 export interface RendererOptions {
@@ -114,6 +132,8 @@ export interface RendererOptions {
   lighting?: LightingMode;
   /** Default 'highp'. */
   precision?: FragmentPrecision;
+  /** Default 'full'. */
+  reflection?: ReflectionResolution;
 }
 
 /** The seed's nine uniforms, the three matrices, ambient, and light_index (the per-object selection). */
@@ -147,14 +167,16 @@ export function createRenderer(canvas: HTMLCanvasElement, shared: SharedContext,
   const { gl } = shared;
   const renderer: Renderer = {
     gl, shared, canvas, view: viewOf(canvas, shared), holdFrame: false, programs: shared.programs, litPrograms: shared.litPrograms,
-    lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], warmUpPending: true, lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0, maxTrianglePixels: 0, surfaces: createSurfacePool(),
+    lighting: 'split', precision: 'highp', litByFeatures: [], sceneFeatures: [], warmUpPending: true, lightBudget: MAX_LIGHT_COUNT, lightCutoff: 0, lodPixelError: 0, maxTrianglePixels: 0,
+    reflection: options.reflection ?? 'full', reflectedObjects: 'all', reflectionDistance: Infinity, sceneReflective: false, mirroredPrograms: [], reflectivePrograms: [], mirror: null,
+    surfaces: createSurfacePool(),
     meshes: [], meshLibrary: null, target: null, frame: null, floatDepth: false, antialias: options.antialias,
     depth: shared.depth, checkErrors: options.checkErrors,
     instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
-    frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0, tessellatedObjects: 0, tessellatedVertices: 0, coarsenedObjects: 0 },
+    frameStats: { drawCalls: 0, objectsDrawn: 0, lightsEvaluated: 0, tessellatedObjects: 0, tessellatedVertices: 0, coarsenedObjects: 0, mirroredDrawCalls: 0, mirroredObjects: 0 },
   };
   try {
-    useLitVariant(renderer, options.lighting ?? 'split', options.precision ?? 'highp');
+    useLitVariant(renderer, options.lighting ?? 'split', options.precision ?? 'highp', renderer.reflection);
   } catch (error) {
     destroyRenderer(renderer);
     throw error;
@@ -182,10 +204,21 @@ function buildPrograms(renderer: Renderer, variants: readonly LitVariant[]): voi
   }
 }
 
-/** A lit variant's programs with a feature set: one per light count, or the split's one. */
-function variantsOf(lighting: LightingMode, precision: FragmentPrecision, features: number): LitVariant[] {
-  if (!hasLightSlotVariants(lighting)) return [litVariant(lighting, precision)];
-  return Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => litVariant(lighting, precision, slots, features));
+/** A lit variant's programs with a feature set (and mirror role): one per light count, or the split's one. */
+function variantsOf(lighting: LightingMode, precision: FragmentPrecision, features: number, mirror: MirrorRole = 'none'): LitVariant[] {
+  if (!hasLightSlotVariants(lighting)) return [litVariant(lighting, precision, MAX_LIGHT_COUNT, ALL_FEATURES, mirror)];
+  return Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => litVariant(lighting, precision, slots, features, mirror));
+}
+
+/** A mirror role's programs by light count (the split's one at every count). */
+function mirrorTable(renderer: Renderer, lighting: LightingMode, precision: FragmentPrecision, mirror: MirrorRole): LinkedProgram[] {
+  const variants = variantsOf(lighting, precision, ALL_FEATURES, mirror);
+  return Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => renderer.litPrograms[litVariantIndex(variants[Math.min(slots, variants.length - 1)]!)]!);
+}
+
+/** The emitters' mirrored program, built once for the shared context. */
+function buildEmissiveMirrored(renderer: Renderer): void {
+  renderer.shared.emissiveMirrored ??= buildProgram(renderer.gl, EMISSIVE_MIRRORED_SOURCE, UNLIT_INTERFACE);
 }
 
 /**
@@ -193,29 +226,43 @@ function variantsOf(lighting: LightingMode, precision: FragmentPrecision, featur
  * one the draw systems use. Called at start-up, by setQuality (behind the game's menus) and when a
  * scene loads, never by a frame. A variant that fails to build throws and leaves the current one in use.
  */
-function useVariant(renderer: Renderer, lighting: LightingMode, precision: FragmentPrecision, sceneFeatures: readonly number[]): void {
+function useVariant(
+  renderer: Renderer, lighting: LightingMode, precision: FragmentPrecision, sceneFeatures: readonly number[], reflective: boolean, reflection: ReflectionResolution,
+): void {
   const slotted = hasLightSlotVariants(lighting);
   const featureSets = slotted ? [ALL_FEATURES, ...sceneFeatures.filter((features) => features !== ALL_FEATURES)] : [ALL_FEATURES];
-  buildPrograms(renderer, featureSets.flatMap((features) => variantsOf(lighting, precision, features)));
+  // "Model only what a scene requires": the mirror's programs only for a scene that reflects, with reflections on.
+  const mirrors = reflective && reflection !== 'off';
+  const mirrorVariants = mirrors ? [...variantsOf(lighting, precision, ALL_FEATURES, 'mirrored'), ...variantsOf(lighting, precision, ALL_FEATURES, 'reflective')] : [];
+  buildPrograms(renderer, [...featureSets.flatMap((features) => variantsOf(lighting, precision, features)), ...mirrorVariants]);
+  if (mirrors) buildEmissiveMirrored(renderer);
   const table = (features: number): LinkedProgram[] => {
     const variants = variantsOf(lighting, precision, featureSets.includes(features) ? features : ALL_FEATURES);
     return Array.from({ length: MAX_LIGHT_COUNT + 1 }, (_, slots) => renderer.litPrograms[litVariantIndex(variants[Math.min(slots, variants.length - 1)]!)]!);
   };
   const litByFeatures = Array.from({ length: FEATURE_SETS }, (_, features) => table(features));
-  Object.assign(renderer, { lighting, precision, litByFeatures, sceneFeatures: [...sceneFeatures], warmUpPending: true });
-}
-
-/** Makes a lit variant the one the draw systems use, building it (with the scene's feature sets) first if needed. */
-export function useLitVariant(renderer: Renderer, lighting: LightingMode, precision: FragmentPrecision): void {
-  useVariant(renderer, lighting, precision, renderer.sceneFeatures);
+  const mirroredPrograms = mirrors ? mirrorTable(renderer, lighting, precision, 'mirrored') : [];
+  const reflectivePrograms = mirrors ? mirrorTable(renderer, lighting, precision, 'reflective') : [];
+  Object.assign(renderer, {
+    lighting, precision, litByFeatures, sceneFeatures: [...sceneFeatures], sceneReflective: reflective, reflection, mirroredPrograms, reflectivePrograms, warmUpPending: true,
+  });
 }
 
 /**
- * A scene has loaded that can use these feature sets (sceneFeatures.ts): builds their programs
- * now, so that no light switched, added or removed while it plays links one.
+ * Makes a lit variant (and a reflection resolution) the one the draw systems use, building it (with
+ * the scene's feature sets, and its mirror programs if the scene reflects) first if needed.
  */
-export function useSceneFeatures(renderer: Renderer, featureSets: readonly number[]): void {
-  useVariant(renderer, renderer.lighting, renderer.precision, featureSets);
+export function useLitVariant(renderer: Renderer, lighting: LightingMode, precision: FragmentPrecision, reflection: ReflectionResolution = renderer.reflection): void {
+  useVariant(renderer, lighting, precision, renderer.sceneFeatures, renderer.sceneReflective, reflection);
+}
+
+/**
+ * A scene has loaded that can use these feature sets (sceneFeatures.ts), and has a reflective
+ * material or not: builds their programs now, so that no light switched, added or removed while it
+ * plays links one.
+ */
+export function useSceneFeatures(renderer: Renderer, featureSets: readonly number[], reflective = false): void {
+  useVariant(renderer, renderer.lighting, renderer.precision, featureSets, reflective, renderer.reflection);
 }
 
 /**
@@ -290,6 +337,16 @@ export function destroyRenderer(renderer: Renderer): void {
   deleteLightSets(gl, renderer.lightSets);
   deleteFrameBlock(gl, renderer.frameBlock);
   if (renderer.frame) deleteFrameTarget(gl, renderer.frame);
+  if (renderer.mirror) deleteMirrorPass(gl, renderer.mirror);
+}
+
+/** Binds where the frame is drawn (the target, the float-depth frame buffer, or the shared drawing buffer) and its viewport. */
+export function bindFrameDestination(renderer: Renderer): void {
+  const { gl } = renderer;
+  if (renderer.target) gl.bindFramebuffer(gl.FRAMEBUFFER, renderer.target.framebuffer);
+  else if (renderer.floatDepth) gl.bindFramebuffer(gl.FRAMEBUFFER, frameTargetOf(renderer).framebuffer);
+  else gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  gl.viewport(0, 0, targetWidth(renderer), targetHeight(renderer));
 }
 
 /** The float-depth frame buffer, made on first use (the maze's and most clip ranges never need it). */

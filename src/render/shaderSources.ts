@@ -6,7 +6,7 @@
 import { MAX_LIGHT_COUNT, SPECULAR_FADE_SLOPE } from '../lighting/limits.js';
 import { INSTANCE_RECORD_VEC4S, INSTANCES_PER_DRAW } from './bindings.js';
 import type { FragmentPrecision } from './options.js';
-import { ALL_FEATURES, FEATURE_ATTENUATION, FEATURE_SPECULAR, hasLightSlotVariants, litVariantLabel, type LitVariant } from './litVariant.js';
+import { ALL_FEATURES, FEATURE_ATTENUATION, FEATURE_SPECULAR, hasLightSlotVariants, litVariantLabel, type LitVariant, type MirrorRole } from './litVariant.js';
 import frameChunk from '../shaders/frame.glsl?raw';
 import instanceChunk from '../shaders/instance.glsl?raw';
 import lightingChunk from '../shaders/lighting.glsl?raw';
@@ -21,6 +21,8 @@ import emissiveVertex from '../shaders/emissive.vert.glsl?raw';
 import emissiveFragment from '../shaders/emissive.frag.glsl?raw';
 import presentVertex from '../shaders/present.vert.glsl?raw';
 import presentFragment from '../shaders/present.frag.glsl?raw';
+import mirrorVertex from '../shaders/mirror.vert.glsl?raw';
+import mirrorFragment from '../shaders/mirror.frag.glsl?raw';
 
 export type ShaderStage = 'vertex' | 'fragment';
 
@@ -55,10 +57,13 @@ function glslFloat(value: number): string {
 // `slots`: for the variants with light slots, how many lights the program sums (LIGHT_SLOTS), the
 // size of its light arrays (LIGHT_ARRAY_SIZE: at least 1, GLSL has no empty arrays), and
 // FOR_EACH_LIGHT(ADD), which expands to ADD(0) ADD(1) ... ADD(LIGHT_SLOTS - 1).
-function prelude(floatPrecision: FragmentPrecision, slots: number | null, features = ALL_FEATURES): string {
+// `mirror`: the program's part in planar reflections (MIRRORED cuts at the mirror, REFLECTIVE blends with it).
+function prelude(floatPrecision: FragmentPrecision, slots: number | null, features = ALL_FEATURES, mirror: MirrorRole = 'none'): string {
   const lines = [
     `#define HAS_SPECULAR ${features & FEATURE_SPECULAR ? 1 : 0}`,
     `#define HAS_ATTENUATION ${features & FEATURE_ATTENUATION ? 1 : 0}`,
+    `#define MIRRORED ${mirror === 'mirrored' ? 1 : 0}`,
+    `#define REFLECTIVE ${mirror === 'reflective' ? 1 : 0}`,
     `precision ${floatPrecision} float;`,
     'precision highp int;',
     `#define MAX_LIGHT_COUNT ${MAX_LIGHT_COUNT}`,
@@ -74,9 +79,15 @@ function prelude(floatPrecision: FragmentPrecision, slots: number | null, featur
   return [...lines, ''].join('\n');
 }
 
-/** A stage's source: the prelude (precision, limits, light slots), then the files in order. */
-export function composeShader(stage: ShaderStage, files: readonly ShaderPart[], floatPrecision: FragmentPrecision = 'highp', slots: number | null = null, features = ALL_FEATURES): ComposedShader {
-  const parts = [{ file: PRELUDE_FILE, source: prelude(floatPrecision, slots, features) }, ...files];
+/**
+ * A stage's source: the prelude (precision, limits, light slots), then the files in order; with a
+ * mirror role, the reflection chunk of the stage before the last file (the stage's main).
+ */
+export function composeShader(
+  stage: ShaderStage, files: readonly ShaderPart[], floatPrecision: FragmentPrecision = 'highp', slots: number | null = null, features = ALL_FEATURES, mirror: MirrorRole = 'none',
+): ComposedShader {
+  const withMirror = mirror === 'none' ? files : [...files.slice(0, -1), stage === 'vertex' ? MIRROR_VERTEX : MIRROR_FRAGMENT, files[files.length - 1]!];
+  const parts = [{ file: PRELUDE_FILE, source: prelude(floatPrecision, slots, features, mirror) }, ...withMirror];
   const body = parts.map((part, index) => `#line 1 ${index + 1}\n${part.source}`).join('\n');
   return { stage, parts, source: `#version 300 es\n${body}` };
 }
@@ -88,32 +99,34 @@ const FRAME = shaderPart('frame.glsl', frameChunk);
 const INSTANCE = shaderPart('instance.glsl', instanceChunk);
 const LIGHTING = shaderPart('lighting.glsl', lightingChunk);
 const LIGHT_SUM = shaderPart('lightSum.glsl', lightSumChunk);
+const MIRROR_VERTEX = shaderPart('mirror.vert.glsl', mirrorVertex);
+const MIRROR_FRAGMENT = shaderPart('mirror.frag.glsl', mirrorFragment);
 /** The seed's vertex stage, which the test instruments' surface probe shares. */
 export const LIT_VERTEX = shaderPart('lit.vert.glsl', litVertex);
 
 /** A lit variant's two stages, composed when the renderer builds it. */
 export function litProgramSource(variant: LitVariant): ProgramSource {
-  const { lighting, precision, slots, features } = variant;
+  const { lighting, precision, slots, features, mirror } = variant;
   const name = litVariantLabel(variant);
   if (!hasLightSlotVariants(lighting)) {
     return {
       name,
-      vertex: composeShader('vertex', [LIT_VERTEX]),
-      fragment: composeShader('fragment', [LIGHTING, shaderPart('lit.frag.glsl', litFragment)], precision),
+      vertex: composeShader('vertex', [LIT_VERTEX], 'highp', null, ALL_FEATURES, mirror),
+      fragment: composeShader('fragment', [LIGHTING, shaderPart('lit.frag.glsl', litFragment)], precision, null, ALL_FEATURES, mirror),
     };
   }
   if (lighting === 'vertex') {
     // Gouraud: the same sum as per fragment, composed into the vertex stage instead.
     return {
       name,
-      vertex: composeShader('vertex', [FRAME, INSTANCE, LIGHTING, LIGHT_SUM, shaderPart('litPerVertex.vert.glsl', litPerVertexVertex)], 'highp', slots, features),
-      fragment: composeShader('fragment', [shaderPart('litPerVertex.frag.glsl', litPerVertexFragment)], precision, slots, features),
+      vertex: composeShader('vertex', [FRAME, INSTANCE, LIGHTING, LIGHT_SUM, shaderPart('litPerVertex.vert.glsl', litPerVertexVertex)], 'highp', slots, features, mirror),
+      fragment: composeShader('fragment', [shaderPart('litPerVertex.frag.glsl', litPerVertexFragment)], precision, slots, features, mirror),
     };
   }
   return {
     name,
-    vertex: composeShader('vertex', [FRAME, INSTANCE, shaderPart('litPerFragment.vert.glsl', litPerFragmentVertex)], 'highp', slots, features),
-    fragment: composeShader('fragment', [FRAME, LIGHTING, LIGHT_SUM, shaderPart('litPerFragment.frag.glsl', litPerFragmentFragment)], precision, slots, features),
+    vertex: composeShader('vertex', [FRAME, INSTANCE, shaderPart('litPerFragment.vert.glsl', litPerFragmentVertex)], 'highp', slots, features, mirror),
+    fragment: composeShader('fragment', [FRAME, LIGHTING, LIGHT_SUM, shaderPart('litPerFragment.frag.glsl', litPerFragmentFragment)], precision, slots, features, mirror),
   };
 }
 
@@ -122,6 +135,13 @@ export const EMISSIVE_SOURCE: ProgramSource = {
   name: 'emissive',
   vertex: composeShader('vertex', [FRAME, INSTANCE, shaderPart('emissive.vert.glsl', emissiveVertex)]),
   fragment: composeShader('fragment', [shaderPart('emissive.frag.glsl', emissiveFragment)]),
+};
+
+/** The emitters' program in the mirrored pass: cut at the mirror's plane. */
+export const EMISSIVE_MIRRORED_SOURCE: ProgramSource = {
+  name: 'emissive.mirrored',
+  vertex: composeShader('vertex', [FRAME, INSTANCE, shaderPart('emissive.vert.glsl', emissiveVertex)], 'highp', null, ALL_FEATURES, 'mirrored'),
+  fragment: composeShader('fragment', [shaderPart('emissive.frag.glsl', emissiveFragment)], 'highp', null, ALL_FEATURES, 'mirrored'),
 };
 
 /** Copies a float-depth frame target to the canvas. */

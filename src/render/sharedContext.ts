@@ -31,6 +31,8 @@ export interface SharedContext {
   readonly programs: UnlitPrograms;
   /** The lit programs any game built so far, by litVariantIndex (renderer.ts builds them). */
   readonly litPrograms: (LinkedProgram | undefined)[];
+  /** The emitters' program of the mirrored pass, built by the first game whose scene reflects (renderer.ts). */
+  emissiveMirrored: LinkedProgram | undefined;
   /** Programs already drawn with once: the driver's first-draw cost is paid once (warmUp.ts). */
   readonly warmed: WeakSet<LinkedProgram>;
   /** Between the browser's webglcontextlost and a working context again. */
@@ -117,7 +119,7 @@ function createPageContext(slot: Slot): PageContext {
     throw error;
   }
   const made: PageContext = {
-    canvas, gl, depth: setUpState(gl), programs, litPrograms: new Array<LinkedProgram | undefined>(LIT_VARIANT_INDICES).fill(undefined),
+    canvas, gl, depth: setUpState(gl), programs, litPrograms: new Array<LinkedProgram | undefined>(LIT_VARIANT_INDICES).fill(undefined), emissiveMirrored: undefined,
     warmed: new WeakSet(), lost: false, createdAt: performance.now(),
     detach() {
       canvas.removeEventListener('webglcontextlost', onLost);
@@ -145,6 +147,7 @@ function createPageContext(slot: Slot): PageContext {
       return;
     }
     made.litPrograms.fill(undefined);
+    made.emissiveMirrored = undefined;
     made.warmed = new WeakSet();
     made.lost = false;
     clearReplacement(slot);
@@ -209,8 +212,8 @@ export function joinSharedContext(user: ContextUser, antialias: boolean): Contex
       if (!slot.users.delete(user) || slot.users.size > 0 || !slot.context) return;
       // The last game gone: its programs deleted, and the context given back to the browser now
       // rather than at garbage collection (browsers keep only a few alive).
-      const { gl, programs, litPrograms, lost } = slot.context;
-      if (!lost) for (const program of [...Object.values(programs), ...litPrograms]) if (program) gl.deleteProgram(program.program);
+      const { gl, programs, litPrograms, emissiveMirrored, lost } = slot.context;
+      if (!lost) for (const program of [...Object.values(programs), ...litPrograms, emissiveMirrored]) if (program) gl.deleteProgram(program.program);
       slot.context.detach();
       gl.getExtension('WEBGL_lose_context')?.loseContext();
       slot.context = null;

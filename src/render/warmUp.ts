@@ -24,7 +24,10 @@ export function warmUpPrograms(renderer: Renderer, mesh: GpuMesh): void {
   const { warmed } = renderer.shared;
   const cold = new Set<LinkedProgram>([renderer.programs.emissive]);
   // The seed's split reads plain uniforms, not these blocks, and draws per object from the first frame anyway.
-  if (hasLightSlotVariants(renderer.lighting)) for (const bySlots of renderer.litByFeatures) for (const program of bySlots) cold.add(program);
+  if (hasLightSlotVariants(renderer.lighting)) {
+    for (const bySlots of [...renderer.litByFeatures, renderer.mirroredPrograms, renderer.reflectivePrograms]) for (const program of bySlots) cold.add(program);
+    if (renderer.mirroredPrograms.length > 0) cold.add(renderer.shared.emissiveMirrored!);
+  }
   for (const program of cold) if (warmed.has(program)) cold.delete(program);
   if (cold.size === 0) return;
   // Record 0: the identity model, so a vertex's world position is (x, y, z, 1).

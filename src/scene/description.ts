@@ -26,7 +26,11 @@ export interface EntityDescription {
   /** A built-in unit mesh, or geometry of its own. */
   mesh?: BuiltInMesh | GeometryDescription;
   /** Drawn lit with the seed's ObjectMaterial. */
-  material?: { diffuse: Vec3; specular?: Vec3; ambient?: Vec3; shininess?: number };
+  material?: {
+    diffuse: Vec3; specular?: Vec3; ambient?: Vec3; shininess?: number;
+    /** A flat mesh (a plane) mirrors what is above it this much, 0 to 1 (lighting/model.ts); default 0. */
+    reflectance?: number;
+  };
   /** Drawn unlit in this colour instead (a light source's body). */
   emissive?: Vec3;
   /** The seed's Light, at this entity's position. */

@@ -73,7 +73,7 @@ function checkEntityFields(description: EntityDescription): void {
   const at = `entity "${description.name}"`;
   checkFields(at, description, ENTITY_FIELDS);
   const nested: Array<[keyof EntityDescription, readonly string[]]> = [
-    ['material', ['diffuse', 'specular', 'ambient', 'shininess']],
+    ['material', ['diffuse', 'specular', 'ambient', 'shininess', 'reflectance']],
     ['light', ['color', 'attenuation', 'enabled']],
     ['collider', ['radius', 'bounce']],
     ['player', ['speed', 'responsiveness']],

@@ -3,7 +3,10 @@
 // or by setQuality, behind a menu), never inside a frame.
 
 import { MAX_LIGHT_COUNT } from '../lighting/limits.js';
-import { FRAGMENT_PRECISIONS, LIGHTING_MODES, MAX_LOD_PIXEL_ERROR, MAX_TRIANGLE_PIXELS, MIN_TRIANGLE_PIXELS, type FragmentPrecision, type LightingMode, type RenderOptions } from '../render/options.js';
+import {
+  FRAGMENT_PRECISIONS, LIGHTING_MODES, MAX_LOD_PIXEL_ERROR, MAX_TRIANGLE_PIXELS, MIN_TRIANGLE_PIXELS, REFLECTED_OBJECTS, REFLECTION_RESOLUTIONS,
+  type FragmentPrecision, type LightingMode, type ReflectedObjects, type ReflectionResolution, type RenderOptions,
+} from '../render/options.js';
 import { describeValue } from '../core/describe.js';
 import { GhostlightInputError } from '../core/errors.js';
 
@@ -23,11 +26,14 @@ export interface RenderQuality extends RenderOptions {
 }
 
 /** What the optional fields of RenderQualityOptions default to. */
-export const QUALITY_DEFAULTS = { lightCutoff: 0, precision: 'highp', tessellation: 'standard', lodPixelError: 0.5, maxTrianglePixels: 256 } as const satisfies Partial<RenderQuality>;
+export const QUALITY_DEFAULTS = {
+  lightCutoff: 0, precision: 'highp', tessellation: 'standard', lodPixelError: 0.5, maxTrianglePixels: 256,
+  reflection: 'full', reflectedObjects: 'all', reflectionDistance: Infinity,
+} as const satisfies Partial<RenderQuality>;
 
-/** A RenderQuality as callers give it: the last five fields may be left out (QUALITY_DEFAULTS). */
+/** A RenderQuality as callers give it: all but the first three fields may be left out (QUALITY_DEFAULTS). */
 export type RenderQualityOptions = Pick<RenderQuality, 'resolutionScale' | 'lighting' | 'lightBudget'> &
-  Partial<Pick<RenderQuality, 'lightCutoff' | 'precision' | 'tessellation' | 'lodPixelError' | 'maxTrianglePixels'>>;
+  Partial<Pick<RenderQuality, 'lightCutoff' | 'precision' | 'tessellation' | 'lodPixelError' | 'maxTrianglePixels' | 'reflection' | 'reflectedObjects' | 'reflectionDistance'>>;
 
 export type QualityName = 'low' | 'medium' | 'high';
 
@@ -48,8 +54,8 @@ export const QUALITY_NAMES: readonly QualityName[] = ['low', 'medium', 'high'];
  * figures for the choice are in docs/precision.md.
  */
 export const QUALITY_PRESETS: Readonly<Record<QualityName, Readonly<RenderQuality>>> = {
-  low: { resolutionScale: 0.5, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
-  medium: { resolutionScale: 1, lighting: 'vertex', lightBudget: 8, ...QUALITY_DEFAULTS, maxTrianglePixels: 128 },
+  low: { resolutionScale: 0.5, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS, reflection: 'quarter', reflectedObjects: 'light-sources' },
+  medium: { resolutionScale: 1, lighting: 'vertex', lightBudget: 8, ...QUALITY_DEFAULTS, maxTrianglePixels: 128, reflection: 'half' },
   high: { resolutionScale: 1, lighting: 'fragment', lightBudget: 8, ...QUALITY_DEFAULTS },
 };
 
@@ -79,6 +85,7 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
   const { resolutionScale, lighting, lightBudget } = quality;
   const { lightCutoff = QUALITY_DEFAULTS.lightCutoff, precision = QUALITY_DEFAULTS.precision, tessellation = QUALITY_DEFAULTS.tessellation } = quality;
   const { lodPixelError = QUALITY_DEFAULTS.lodPixelError, maxTrianglePixels = QUALITY_DEFAULTS.maxTrianglePixels } = quality;
+  const { reflection = QUALITY_DEFAULTS.reflection, reflectedObjects = QUALITY_DEFAULTS.reflectedObjects, reflectionDistance = QUALITY_DEFAULTS.reflectionDistance } = quality;
   if (typeof resolutionScale !== 'number' || !(resolutionScale >= MIN_RESOLUTION_SCALE && resolutionScale <= 1)) {
     fail('quality.resolutionScale', `is ${describeValue(resolutionScale)}; expected a number from ${MIN_RESOLUTION_SCALE} to 1`);
   }
@@ -106,6 +113,15 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
       `is ${describeValue(maxTrianglePixels)}; expected 0 (faces as they are) or a number of pixels from ${MIN_TRIANGLE_PIXELS} to ${MAX_TRIANGLE_PIXELS}`,
     );
   }
+  if (!REFLECTION_RESOLUTIONS.includes(reflection as ReflectionResolution)) {
+    fail('quality.reflection', `is ${describeValue(reflection)}; expected one of ${REFLECTION_RESOLUTIONS.map((name) => `"${name}"`).join(', ')}`);
+  }
+  if (!REFLECTED_OBJECTS.includes(reflectedObjects as ReflectedObjects)) {
+    fail('quality.reflectedObjects', `is ${describeValue(reflectedObjects)}; expected one of ${REFLECTED_OBJECTS.map((name) => `"${name}"`).join(', ')}`);
+  }
+  if (typeof reflectionDistance !== 'number' || !(reflectionDistance > 0)) {
+    fail('quality.reflectionDistance', `is ${describeValue(reflectionDistance)}; expected a distance > 0, or Infinity to mirror everything`);
+  }
   return Object.freeze({
     resolutionScale: resolutionScale as number,
     lighting: lighting as LightingMode,
@@ -115,9 +131,14 @@ export function checkRenderQuality(where: string, value: unknown): Readonly<Rend
     tessellation: tessellation as Tessellation,
     lodPixelError: lodPixelError as number,
     maxTrianglePixels: maxTrianglePixels as number,
+    reflection: reflection as ReflectionResolution,
+    reflectedObjects: reflectedObjects as ReflectedObjects,
+    reflectionDistance: reflectionDistance as number,
   });
 }
 
-const QUALITY_FIELDS: readonly string[] = ['resolutionScale', 'lighting', 'lightBudget', 'lightCutoff', 'precision', 'tessellation', 'lodPixelError', 'maxTrianglePixels'];
+const QUALITY_FIELDS: readonly string[] = [
+  'resolutionScale', 'lighting', 'lightBudget', 'lightCutoff', 'precision', 'tessellation', 'lodPixelError', 'maxTrianglePixels', 'reflection', 'reflectedObjects', 'reflectionDistance',
+];
 const MIN_RESOLUTION_SCALE = 0.25;
 

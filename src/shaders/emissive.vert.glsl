@@ -9,4 +9,7 @@ flat out vec3 emitted;
 void main() {
   emitted = instance_diffuse();
   gl_Position = view_projection * (instance_model() * vec4(vertex_position, 1.0));
+#if MIRRORED
+  mirror_side = mirror_distance((instance_model() * vec4(vertex_position, 1.0)).xyz);
+#endif
 }

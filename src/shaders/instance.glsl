@@ -27,4 +27,6 @@ highp mat3 instance_normal_matrix() {
 vec3 instance_diffuse() { return instance_vector(7).xyz; }
 vec3 instance_specular() { return instance_vector(8).xyz; }
 vec3 instance_ambient() { return instance_vector(9).xyz; }
+// How much of the mirror image a reflective plane shows (its ObjectMaterial's reflectance).
+float instance_reflectance() { return instance_vector(10).y; }
 uint instance_shininess() { return instance_records[int(instance_copy) * INSTANCE_RECORD_VEC4S + 10].x; }

@@ -17,9 +17,16 @@ in highp vec3 to_light[MAX_LIGHT_COUNT];
 in highp vec3 to_camera;
 in highp vec3 normal;
 
+#if REFLECTIVE
+uniform float reflectance;
+#endif
+
 out vec4 frag_color;
 
 void main() {
+#if MIRRORED
+  if (mirror_side < 0.0) discard;
+#endif
   vec3 n = safe_normalize(normal);
   vec3 v = safe_normalize(to_camera);
   highp vec3 diffuse_sum = vec3(0.0);
@@ -33,5 +40,8 @@ void main() {
     specular_sum += light_color[light] * weights.y;
   }
   vec3 intensity = diffuse * diffuse_sum + specular * specular_sum + global_ambient * ambient;
+#if REFLECTIVE
+  intensity = with_reflection(intensity, reflectance);
+#endif
   frag_color = vec4(intensity, 1.0);
 }

@@ -29,4 +29,7 @@ void main() {
   to_camera = camera_position - world_position;
   normal = normal_matrix * vertex_normal;
   gl_Position = view_projection * vec4(world_position, 1.0);
+#if MIRRORED
+  mirror_side = mirror_distance(world_position);
+#endif
 }

@@ -8,11 +8,21 @@ flat in vec3 material_diffuse;
 flat in vec3 material_specular;
 flat in vec3 material_ambient;
 flat in uint material_shininess;
+#if REFLECTIVE
+flat in float material_reflectance;
+#endif
 
 out vec4 frag_color;
 
 void main() {
+#if MIRRORED
+  if (mirror_side < 0.0) discard;
+#endif
   vec3 n = safe_normalize(normal);
   vec3 v = safe_normalize(camera_position - world_position);
-  frag_color = vec4(lit_intensity(n, v, world_position, material_diffuse, material_specular, material_ambient, material_shininess), 1.0);
+  vec3 intensity = lit_intensity(n, v, world_position, material_diffuse, material_specular, material_ambient, material_shininess);
+#if REFLECTIVE
+  intensity = with_reflection(intensity, material_reflectance);
+#endif
+  frag_color = vec4(intensity, 1.0);
 }

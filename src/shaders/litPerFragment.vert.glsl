@@ -13,6 +13,9 @@ flat out vec3 material_diffuse;
 flat out vec3 material_specular;
 flat out vec3 material_ambient;
 flat out uint material_shininess;
+#if REFLECTIVE
+flat out float material_reflectance;
+#endif
 
 void main() {
   vec4 position = instance_model() * vec4(vertex_position, 1.0);
@@ -23,4 +26,10 @@ void main() {
   material_ambient = instance_ambient();
   material_shininess = instance_shininess();
   gl_Position = view_projection * position;
+#if MIRRORED
+  mirror_side = mirror_distance(world_position);
+#endif
+#if REFLECTIVE
+  material_reflectance = instance_reflectance();
+#endif
 }

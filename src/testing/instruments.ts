@@ -238,6 +238,7 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
           specular: vec3Of(ObjectMaterial.specular[eid]!),
           ambient: vec3Of(ObjectMaterial.ambient[eid]!),
           shininess: ObjectMaterial.shininess[eid]!,
+          reflectance: ObjectMaterial.reflectance[eid]!,
         };
         names[eid] = Name[eid] ?? '';
         drawnMeshes[eid] = meshName(eid);

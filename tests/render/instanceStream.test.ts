@@ -35,6 +35,7 @@ function worldOf(objects: number): GhostlightWorld {
       ObjectMaterial: {
         diffuse: range(() => new Float32Array([0.5, 0.25, 1])), specular: range(() => new Float32Array(3)), ambient: range(() => new Float32Array([0.1, 0.1, 0.1])),
         shininess: Array.from({ length: objects }, (_, eid) => eid * 3),
+        reflectance: Array.from({ length: objects }, () => 0),
       },
     },
   } as unknown as GhostlightWorld;
@@ -57,21 +58,25 @@ describe('the instance stream', () => {
     expect(first[0]![1]).toBeGreaterThanOrEqual(100 * 64);
     // The records hold the components as instance.glsl reads them (a record is 64 words): entity
     // 7's model in vec4s 0-3 (its translation relative to the camera, subtracted in float64), its
-    // normal matrix's columns in 4-6, diffuse in 7, shininess a uint in 10.
+    // normal matrix's columns in 4-6, diffuse in 7, shininess a uint in 10 and the reflectance after it.
     expect(Array.from(stream.floats.subarray(7 * 64, 7 * 64 + 16))).toEqual([...new Array(12).fill(7), 7.25, 7.25, 7.25, 7]);
     expect(Array.from(stream.floats.subarray(7 * 64 + 16, 7 * 64 + 28))).toEqual([-7, -7, -7, 0, -7, -7, -7, 0, -7, -7, -7, 0]);
     expect(Array.from(stream.floats.subarray(7 * 64 + 28, 7 * 64 + 31))).toEqual([0.5, 0.25, 1]);
     expect(stream.words[7 * 64 + 40]).toBe(21);
+    expect(stream.floats[7 * 64 + 41]).toBe(0);
     expect(frame()).toEqual([]);
     world.components.TransformationMatrix.model[40]![12] += 2.5;
     world.components.ObjectMaterial.shininess[42] = 1;
-    // Records 40 to 42: from record 40's first word to record 42's shininess (word 40 of its 64).
-    expect(frame()).toEqual([[40 * 256, 2 * 64 + 41]]);
+    // Records 40 to 42: from record 40's first word to record 42's reflectance (word 41 of its 64), the last a lit record writes.
+    expect(frame()).toEqual([[40 * 256, 2 * 64 + 42]]);
+    world.components.ObjectMaterial.reflectance[3] = 0.25;
+    expect(frame()).toEqual([[3 * 256, 42]]);
+    expect(stream.floats[3 * 64 + 41]).toBe(0.25);
     expect(frame()).toEqual([]);
     // A camera that moves moves every object relative to it: every record goes up again.
     const camera = world.view.cameraPosition as Float64Array;
     camera[0] = camera[0]! + 1;
-    expect(frame()).toEqual([[0, 99 * 64 + 41]]);
+    expect(frame()).toEqual([[0, 99 * 64 + 42]]);
     expect(stream.floats[7 * 64 + 12]).toBe(6.25);
   });
 });

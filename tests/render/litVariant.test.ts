@@ -12,12 +12,13 @@ describe('litVariantIndex', () => {
   const variants = allLitVariants();
 
   it('lists every variant: the split once per precision, the slotted modes per count and feature set', () => {
-    const perSlottedMode = (MAX_LIGHT_COUNT + 1) * FEATURE_SETS;
-    expect(variants.length).toBe(FRAGMENT_PRECISIONS.length * (1 + 2 * perSlottedMode));
+    // Per count every feature set, and the mirrored and reflective roles with every feature; the split once per role.
+    const perSlottedMode = (MAX_LIGHT_COUNT + 1) * (FEATURE_SETS + 2);
+    expect(variants.length).toBe(FRAGMENT_PRECISIONS.length * (3 + 2 * perSlottedMode));
     for (const lighting of LIGHTING_MODES) {
       for (const precision of FRAGMENT_PRECISIONS) {
         const found = variants.filter((variant) => variant.lighting === lighting && variant.precision === precision);
-        expect(found.length, `${lighting}, ${precision}`).toBe(lighting === 'split' ? 1 : perSlottedMode);
+        expect(found.length, `${lighting}, ${precision}`).toBe(lighting === 'split' ? 3 : perSlottedMode);
       }
     }
   });
@@ -41,12 +42,14 @@ describe('litVariantIndex', () => {
     expect(litVariantLabel(litVariant('vertex', 'mediump', 0, FEATURE_ATTENUATION))).toBe('litPerVertex.mediump.0.diffuse');
     expect(litVariantLabel(litVariant('fragment', 'highp', 3, FEATURE_SPECULAR))).toBe('litPerFragment.3.unattenuated');
     expect(litVariantLabel(litVariant('fragment', 'highp', 3, 0))).toBe('litPerFragment.3.diffuse.unattenuated');
+    expect(litVariantLabel(litVariant('fragment', 'highp', 3, ALL_FEATURES, 'mirrored'))).toBe('litPerFragment.3.mirrored');
+    expect(litVariantLabel(litVariant('split', 'mediump', 0, ALL_FEATURES, 'reflective'))).toBe('lit.mediump.reflective');
   });
 
   it("folds the split's counts and feature sets into its one program", () => {
     const seed = litVariantIndex(litVariant('split', 'highp'));
     expect(litVariantIndex(litVariant('split', 'highp', 2, 0))).toBe(seed);
-    expect(litVariant('split', 'mediump', 0, 0)).toEqual({ lighting: 'split', precision: 'mediump', slots: MAX_LIGHT_COUNT, features: ALL_FEATURES });
+    expect(litVariant('split', 'mediump', 0, 0)).toEqual({ lighting: 'split', precision: 'mediump', slots: MAX_LIGHT_COUNT, features: ALL_FEATURES, mirror: 'none' });
   });
 
   it('refuses a key no program has, saying which field and what would be right', () => {
@@ -55,5 +58,7 @@ describe('litVariantIndex', () => {
     expect(() => litVariant('vertex', 'highp', 2, ALL_FEATURES + 1)).toThrow('litVariant: features is 4; expected FEATURE_* bits, a whole number from 0 to 3');
     expect(() => litVariant('per-pixel' as never, 'highp')).toThrow('litVariant: lighting is "per-pixel"; expected one of vertex, split, fragment');
     expect(() => litVariant('fragment', 'lowp' as never)).toThrow('litVariant: precision is "lowp"; expected one of highp, mediump');
+    expect(() => litVariant('fragment', 'highp', 2, 0, 'reflective')).toThrow('litVariant: a reflective variant has features 0; mirror roles come with every feature only (ALL_FEATURES, 3)');
+    expect(() => litVariant('fragment', 'highp', 2, ALL_FEATURES, 'shiny' as never)).toThrow('litVariant: mirror is "shiny"; expected one of none, mirrored, reflective');
   });
 });

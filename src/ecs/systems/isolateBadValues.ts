@@ -10,7 +10,7 @@
 // bodies is a sphere against a static box, and collision.ts keeps that from carrying one across).
 // Numbers only on the way through: the messages are built only for an entity that fails.
 
-import { checkAttenuation, checkColor, checkPosition, checkPositive, checkPositiveVec3, checkRotationQuaternion, checkScale, checkShininess, isAttenuationSafe, isColorSafe, isPositionSafe, isPositiveVec3Safe, isRotationSafe, isScaleSafe } from '../../lighting/validate.js';
+import { checkAttenuation, checkColor, checkPosition, checkPositive, checkPositiveVec3, checkRotationQuaternion, checkReflectance, checkScale, checkShininess, isAttenuationSafe, isColorSafe, isPositionSafe, isPositiveVec3Safe, isRotationSafe, isScaleSafe } from '../../lighting/validate.js';
 import { UINT32_MAX } from '../../lighting/limits.js';
 import { checkMeshIndex } from '../entities.js';
 import { isolate } from '../isolation.js';
@@ -89,6 +89,7 @@ function checkDrawables(world: GhostlightWorld): void {
     else if (!(Number.isInteger(shininess) && shininess >= 0 && shininess <= UINT32_MAX)) {
       isolate(world, eid, 'ObjectMaterial', 'shininess', shininess, shininessRule);
     } else if (!(Number.isInteger(mesh) && mesh >= 0 && mesh < meshCount)) isolate(world, eid, 'MeshRef', 'mesh', mesh, meshRule);
+    else if (!((m.reflectance[eid] ?? 0) >= 0 && (m.reflectance[eid] ?? 0) <= 1)) isolate(world, eid, 'ObjectMaterial', 'reflectance', m.reflectance[eid], reflectanceRule);
   }
   const emitters = world.queries.emissiveDrawables();
   for (let i = 0; i < emitters.length; i++) {
@@ -106,6 +107,10 @@ function attenuationRule(where: string, _field: string, value: unknown): void {
 
 function shininessRule(where: string, _field: string, value: unknown): void {
   checkShininess(where, value);
+}
+
+function reflectanceRule(where: string, _field: string, value: unknown): void {
+  checkReflectance(where, value);
 }
 
 function meshRule(where: string, field: string, value: unknown, world: GhostlightWorld): void {
