@@ -54,6 +54,8 @@ export interface ShadingInputsReadback {
   clearColor: Vec3;
   /** Each lit entity's Transformation: position, rotation (quaternion x, y, z, w) and scale. */
   transformations: Record<number, { position: Vec3; rotation: [number, number, number, number]; scale: Vec3 }>;
+  /** Each emitter's Transformation, as for the lit ones (a reference casting rays needs their bodies too). */
+  emitterTransformations: Record<number, { position: Vec3; rotation: [number, number, number, number]; scale: Vec3 }>;
   droppedLights: number;
   /**
    * Per lit entity, the `lights` (by index) it evaluates this frame: at most MAX_LIGHT_COUNT of
@@ -216,6 +218,10 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
       const transformations: ShadingInputsReadback['transformations'] = {};
       const selections: Record<number, number[]> = {};
       const drawnMeshes: Record<number, string> = {};
+      const transformationOf = (eid: number): ShadingInputsReadback['transformations'][number] => {
+        const rotation = Transformation.rotation[eid]!;
+        return { position: vec3Of(Transformation.position[eid]!), rotation: [rotation[0]!, rotation[1]!, rotation[2]!, rotation[3]!], scale: vec3Of(Transformation.scale[eid]!) };
+      };
       const meshName = (eid: number): string => world.meshes.geometries[renderer ? libraryMesh(world, renderer, eid) : world.components.MeshRef.mesh[eid]!]?.name ?? '';
       const renderer = world.renderer;
       const centre = [0, 0, 0];
@@ -227,12 +233,7 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
         } else {
           selections[eid] = lights.map((_, index) => index);
         }
-        const rotation = Transformation.rotation[eid]!;
-        transformations[eid] = {
-          position: vec3Of(Transformation.position[eid]!),
-          rotation: [rotation[0]!, rotation[1]!, rotation[2]!, rotation[3]!],
-          scale: vec3Of(Transformation.scale[eid]!),
-        };
+        transformations[eid] = transformationOf(eid);
         materials[eid] = {
           diffuse: vec3Of(ObjectMaterial.diffuse[eid]!),
           specular: vec3Of(ObjectMaterial.specular[eid]!),
@@ -244,8 +245,10 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
         drawnMeshes[eid] = meshName(eid);
       }
       const emissive: Record<number, Vec3> = {};
+      const emitterTransformations: ShadingInputsReadback['emitterTransformations'] = {};
       for (const eid of world.queries.emissiveDrawables()) {
         emissive[eid] = vec3Of(Emissive.color[eid]!);
+        emitterTransformations[eid] = transformationOf(eid);
         names[eid] = Name[eid] ?? '';
         drawnMeshes[eid] = meshName(eid);
       }
@@ -258,6 +261,7 @@ export function createInstruments(currentWorld: () => GhostlightWorld): Instrume
         materials,
         names,
         transformations,
+        emitterTransformations,
         droppedLights: setup.dropped,
         selections,
         drawnMeshes,

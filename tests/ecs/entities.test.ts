@@ -13,7 +13,7 @@ import { updateLightSetupSystem } from '../../src/ecs/systems/updateLightSetup';
 import { createGhostlightWorld, type GhostlightWorld } from '../../src/ecs/world';
 import { GhostlightInputError } from '../../src/core/errors';
 import { MIN_NEAR } from '../../src/lighting/limits';
-import { addGeometry, boxGeometry } from '../../src/render/geometry';
+import { addGeometry, boxGeometry, planeGeometry } from '../../src/render/geometry';
 import type { Vec3 } from '../../src/lighting/model';
 import { fullEntity, toArray } from './helpers';
 
@@ -182,6 +182,9 @@ interface Refusal {
 }
 
 const REFUSALS: Refusal[] = [
+  { what: 'a reflectance of 1.5', component: 'ObjectMaterial', field: /reflectance is 1\.5; expected a number from 0 \(no reflection\) to 1/, act: (w, e) => setMaterial(w, e, { diffuse: [1, 1, 1], reflectance: 1.5 }) },
+  { what: 'a NaN reflectance', component: 'ObjectMaterial', field: /reflectance/, act: (w, e) => setMaterial(w, e, { diffuse: [1, 1, 1], reflectance: Number.NaN }) },
+  { what: 'a reflective box (not flat)', component: 'ObjectMaterial', field: /reflectance is for flat meshes \(a plane mirrors\), and mesh "box" is not flat/, act: (w, e) => setMaterial(w, e, { diffuse: [1, 1, 1], reflectance: 0.5 }) },
   { what: 'a negative light colour', component: 'Light', field: /color\[1\]/, act: (w, e) => setLight(w, e, { color: [1, -0.1, 0] }) },
   { what: 'a NaN light colour', component: 'Light', field: /color\[0\]/, act: (w, e) => setLight(w, e, { color: [Number.NaN, 0, 0] }) },
   { what: 'a colour beyond float32', component: 'Light', field: /color\[2\]/, act: (w, e) => setLight(w, e, { color: [1, 1, 1e39] }) },
@@ -236,6 +239,27 @@ describe('camera clip distances', () => {
     const eid = fullEntity(world, 'eye');
     setCamera(world, eid, { near: MIN_NEAR, far: Infinity });
     expect([world.components.Camera.near[eid], world.components.Camera.far[eid]]).toEqual([MIN_NEAR, Infinity]);
+  });
+});
+
+describe('reflectance', () => {
+  it('defaults to 0, and a flat mesh takes any value from 0 to 1', () => {
+    const world = createGhostlightWorld({ seed: 1 });
+    const eid = createNamedEntity(world, 'floor');
+    setTransformation(world, eid, { position: [0, 0, 0] });
+    setMesh(world, eid, addGeometry(world.meshes, planeGeometry()));
+    setMaterial(world, eid, { diffuse: [0.3, 0.3, 0.3] });
+    expect(world.components.ObjectMaterial.reflectance[eid]).toBe(0);
+    for (const reflectance of [0, 1e-9, 0.35, 1]) {
+      setMaterial(world, eid, { diffuse: [0.3, 0.3, 0.3], reflectance });
+      expect(world.components.ObjectMaterial.reflectance[eid]).toBe(reflectance);
+    }
+  });
+
+  it('a mesh-less entity is told to get its mesh first', () => {
+    const world = createGhostlightWorld({ seed: 1 });
+    const eid = createNamedEntity(world, 'floor');
+    expect(() => setMaterial(world, eid, { diffuse: [1, 1, 1], reflectance: 0.2 })).toThrow('reflectance needs a mesh to mirror in; give the entity its mesh (a plane) first');
   });
 });
 
