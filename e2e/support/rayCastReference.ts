@@ -157,6 +157,32 @@ export function pixelRay(camera: RayCastCamera, basis: CameraBasis, width: numbe
   ];
 }
 
+/**
+ * Where `point` (world) lands in the image: pixelRay inverted, in pixels from the left and from the
+ * bottom, pixel (x, y)'s centre at (x + 0.5, y + 0.5). A point at or behind the camera plane is refused.
+ */
+export function projectPoint(camera: RayCastCamera, width: number, height: number, point: Vec3): { x: number; y: number } {
+  const { forward, right, up } = cameraBasis(camera);
+  const offset = sub(point, camera.position);
+  const along = (axis: Vec3): number => offset[0] * axis[0] + offset[1] * axis[1] + offset[2] * axis[2];
+  const depth = along(forward);
+  if (!(depth > 0)) throw new Error(`projectPoint: ${JSON.stringify(point)} lies at view depth ${depth}, not in front of the camera`);
+  const tanHalf = Math.tan((camera.fovYDegrees * Math.PI) / 360);
+  return {
+    x: ((along(right) / depth / (tanHalf * (width / height)) + 1) * width) / 2,
+    y: ((along(up) / depth / tanHalf + 1) * height) / 2,
+  };
+}
+
+/** `point` mirrored through the plane through `planePoint` with normal `planeNormal` (any length > 0). */
+export function mirrorPoint(point: Vec3, planePoint: Vec3, planeNormal: Vec3): Vec3 {
+  const n = safeNormalize(planeNormal);
+  if (!(Math.abs(n[0]) + Math.abs(n[1]) + Math.abs(n[2]) > 0)) throw new Error('mirrorPoint: the plane normal has no direction');
+  const offset = sub(point, planePoint);
+  const twice = 2 * (offset[0] * n[0] + offset[1] * n[1] + offset[2] * n[2]);
+  return [point[0] - twice * n[0], point[1] - twice * n[1], point[2] - twice * n[2]];
+}
+
 /** A shape ready to intersect: the camera in its own unit frame, and the maps into and out of it. */
 interface PreparedShape {
   shape: RayCastShape;

@@ -4,8 +4,9 @@
 
 import { describe, expect, it } from 'vitest';
 import {
-  compareToRayCast, describeRayCastComparison, quatFromEulerDegrees, rayCast, rayCastSceneFromDescription, rayCastSceneFromInputs,
-  silhouetteMask, RAY_CAST_FACE, type RayCastImage, type RayCastScene, type RayCastShape,
+  cameraBasis, compareToRayCast, describeRayCastComparison, mirrorPoint, pixelRay, projectPoint, quatFromEulerDegrees, rayCast,
+  rayCastSceneFromDescription, rayCastSceneFromInputs, silhouetteMask, RAY_CAST_FACE, type RayCastImage, type RayCastScene,
+  type RayCastShape,
 } from '../../e2e/support/rayCastReference';
 import { shade, toDisplayByte, type ReferenceMaterial, type Vec3 } from '../../src/lighting/model';
 import { PROBE_BACKGROUND, PROBE_KIND } from '../../src/testing/probeLabels';
@@ -552,5 +553,24 @@ describe('rayCastSceneFromInputs', () => {
 
   it('refuses a custom mesh', () => {
     expect(() => rayCastSceneFromInputs({ ...inputs, drawnMeshes: { 5: 'custom:teapot' } }, lens, 4, 4)).toThrow('"custom:teapot"');
+  });
+});
+
+describe('projectPoint and mirrorPoint', () => {
+  it('projects points as pixelRay casts them, and mirrors them through any plane', () => {
+    const camera = { position: [1, 2, 3] as Vec3, lookAt: [-2, 0.5, -4] as Vec3, fovYDegrees: 47, near: 0.05, far: 200 };
+    const basis = cameraBasis(camera);
+    for (const [x, y, t] of [[0, 0, 1], [13, 7, 4.5], [39, 29, 12]] as const) {
+      const d = pixelRay(camera, basis, 40, 30, x, y);
+      const projected = projectPoint(camera, 40, 30, [camera.position[0] + t * d[0], camera.position[1] + t * d[1], camera.position[2] + t * d[2]]);
+      expect(projected.x).toBeCloseTo(x + 0.5, 10);
+      expect(projected.y).toBeCloseTo(y + 0.5, 10);
+    }
+    expect(() => projectPoint(camera, 40, 30, [1, 2, 10])).toThrow('not in front of the camera');
+    const mirrored = mirrorPoint([1, 5, 2], [0, 1, 0], [0, 2, 0]);
+    expect(mirrored).toEqual([1, -3, 2]);
+    const tilted = mirrorPoint([3, 0, 0], [0, 0, 0], [1, 1, 0]);
+    expect(tilted[0]).toBeCloseTo(0, 12);
+    expect(tilted[1]).toBeCloseTo(-3, 12);
   });
 });
