@@ -18,9 +18,14 @@
 //   (the distance along the camera's forward axis) lies in [near, far], as clipping decides.
 // - Everything is computed relative to the camera, in float64: each shape's and light's position
 //   has the camera subtracted once, so a scene translated by 1e9 casts and shades the same image.
+// - Mirrors (material.reflectance r > 0, planes only): one bounce, as the GPU's mirrored pass draws
+//   it. The view ray reflects about the plane's normal at its hit M and is cast on against every
+//   other shape; the reflected hit Q counts if the unfolded path's depth t_M + s lies in [near,
+//   far] (the mirrored pass keeps the camera's projection) and Q is on the plane's front side (the
+//   pass clips what lies below). Q is shaded as seen from M; the pixel is blendReflection(I_M, I_Q, r).
 
 import { quat } from 'gl-matrix';
-import { safeNormalize, shade, toDisplayByte, type ReferenceLight, type ReferenceMaterial, type Vec3 } from '../../src/lighting/model';
+import { blendReflection, safeNormalize, shade, toDisplayByte, type ReferenceLight, type ReferenceMaterial, type Vec3 } from '../../src/lighting/model';
 import { SCENE_LIGHT_LIMIT } from '../../src/lighting/limits';
 import { PROBE_BACKGROUND, PROBE_KIND } from '../../src/testing/probeLabels';
 import type { PixelReadback, ShadingInputsReadback, SurfaceProbeReadback } from '../../src/testing/instruments';
@@ -52,7 +57,10 @@ export interface RayCastShape {
   rotation: Quat;
   /** Per axis, every one > 0. */
   scale: Vec3;
-  /** Drawn lit with this material; give exactly one of material and emissive. */
+  /**
+   * Drawn lit with this material; give exactly one of material and emissive. A reflectance > 0
+   * makes the shape a mirror, which only a 'plane' may be.
+   */
   material?: ReferenceMaterial;
   /** Drawn unlit in this colour (a light's body). */
   emissive?: Vec3;
@@ -88,6 +96,12 @@ export interface RayCastImage {
   face: Int8Array;
   /** The hit's view depth (distance along the camera's forward axis), NaN where nothing is. */
   depth: Float64Array;
+  /** 1 where the pixel shows a mirror (a plane of reflectance > 0), else 0. */
+  mirror: Uint8Array;
+  /** The entity the mirror shows at the pixel, PROBE_BACKGROUND where it shows none or the pixel is no mirror. */
+  reflectedEntity: Int32Array;
+  /** The face of that entity (RAY_CAST_FACE), −1 where there is none. */
+  reflectedFace: Int8Array;
   /** The scene's clear colour, to tell a frame's background from a surface. */
   clearColor: Vec3;
 }
@@ -183,6 +197,25 @@ export function mirrorPoint(point: Vec3, planePoint: Vec3, planeNormal: Vec3): V
   return [point[0] - twice * n[0], point[1] - twice * n[1], point[2] - twice * n[2]];
 }
 
+/**
+ * The mean position (pixel centres, x + 0.5 and y + 0.5, as projectPoint gives them) of the
+ * pixels whose mirror shows `entity`, and how many there are; NaN for x and y when none does.
+ */
+export function reflectedCentroid(image: Pick<RayCastImage, 'width' | 'height' | 'reflectedEntity'>, entity: number): { x: number; y: number; count: number } {
+  let sumX = 0;
+  let sumY = 0;
+  let count = 0;
+  for (let y = 0; y < image.height; y++) {
+    for (let x = 0; x < image.width; x++) {
+      if (image.reflectedEntity[y * image.width + x] !== entity) continue;
+      sumX += x + 0.5;
+      sumY += y + 0.5;
+      count++;
+    }
+  }
+  return count === 0 ? { x: Number.NaN, y: Number.NaN, count } : { x: sumX / count, y: sumY / count, count };
+}
+
 /** A shape ready to intersect: the camera in its own unit frame, and the maps into and out of it. */
 interface PreparedShape {
   shape: RayCastShape;
@@ -190,7 +223,14 @@ interface PreparedShape {
   inverseRotation: Quat;
   /** The camera's position in the shape's unit frame (local coordinates). */
   origin: Vec3;
+  /** The shape's position relative to the camera, and its bounding sphere's radius (to skip reflected rays that miss it). */
+  centre: Vec3;
+  radius: number;
   lights: ReferenceLight[];
+  /** The material's reflectance, 0 for none and for emitters. */
+  reflectance: number;
+  /** For a mirror: its unit world normal, about which view rays reflect. */
+  mirrorNormal?: Vec3;
 }
 
 function prepare(scene: RayCastScene, shape: RayCastShape, cameraLights: ReferenceLight[]): PreparedShape {
@@ -209,7 +249,30 @@ function prepare(scene: RayCastScene, shape: RayCastShape, cameraLights: Referen
     if (!light) throw new Error(`${where}: light index ${index}; the scene has ${cameraLights.length} lights`);
     return light;
   });
-  return { shape, rotation, inverseRotation, origin, lights };
+  const reflectance = shape.material?.reflectance ?? 0;
+  if (!(reflectance >= 0 && reflectance <= 1)) throw new Error(`${where}: reflectance ${reflectance}; expected 0 to 1`);
+  const prepared: PreparedShape = {
+    shape, rotation, inverseRotation, origin, centre: sub(shape.position, scene.camera.position), radius: boundingRadius(shape), lights, reflectance,
+  };
+  if (reflectance > 0) {
+    // Refused up front, seen or not: the GPU's mirrored pass reflects through a plane, nothing else.
+    if (shape.kind !== 'plane') throw new Error(`${where}: reflectance ${reflectance} on a ${shape.kind}; only planes mirror`);
+    prepared.mirrorNormal = safeNormalize(rotate(rotation, [0, 1, 0]));
+  }
+  return prepared;
+}
+
+/** A direction (or offset) from world axes into the shape's unit frame: the inverse rotation, then 1/scale. */
+function toLocal(prepared: PreparedShape, v: Vec3): Vec3 {
+  const r = rotate(prepared.inverseRotation, v);
+  const s = prepared.shape.scale;
+  return [r[0] / s[0], r[1] / s[1], r[2] / s[2]];
+}
+
+/** The world normal of a hit (the inverse transpose; shade() normalises it). */
+function worldNormal(prepared: PreparedShape, hit: Hit): Vec3 {
+  const s = prepared.shape.scale;
+  return rotate(prepared.rotation, [hit.normal[0] / s[0], hit.normal[1] / s[1], hit.normal[2] / s[2]]);
 }
 
 interface Hit {
@@ -272,7 +335,6 @@ function intersect(kind: RayCastShapeKind, o: Vec3, d: Vec3): Hit | null {
   return { t: enter, face: enterAxis * 2 + (enterSign > 0 ? 0 : 1), normal };
 }
 
-/** Casts the ray of every pixel centre and shades the nearest front-facing hit within [near, far]. */
 /** A shape's bounding sphere's radius, in world units. */
 function boundingRadius(shape: RayCastShape): number {
   const [x, y, z] = shape.scale;
@@ -318,6 +380,61 @@ export interface RayCastOptions {
   cull?: boolean;
 }
 
+/** The colour of a lit or emissive hit seen from `viewer` (camera-relative, like `point`). */
+function shadeHit(scene: RayCastScene, prepared: PreparedShape, hit: Hit, point: Vec3, viewer: Vec3): Vec3 {
+  const { shape } = prepared;
+  if (shape.emissive) return shape.emissive;
+  return shade({ point, normal: worldNormal(prepared, hit), camera: viewer, material: shape.material!, lights: prepared.lights, globalAmbient: scene.globalAmbient });
+}
+
+interface ReflectedHit {
+  hit: Hit;
+  prepared: PreparedShape;
+  /** Q, relative to the camera. */
+  point: Vec3;
+}
+
+/**
+ * The nearest front-facing hit of the reflected ray M + s·reflected (s > 0, M = tM·direction on
+ * `mirror`, both relative to the camera) among the other shapes, kept only where the mirrored
+ * pass draws it: unfolded depth tM + s within [near, far] (|reflected| = |direction|, whose forward
+ * component is 1), and on the mirror's front side.
+ */
+function castReflected(
+  shapes: readonly PreparedShape[], mirror: PreparedShape, camera: RayCastCamera, tM: number, m: Vec3, reflected: Vec3, cull: boolean,
+): ReflectedHit | null {
+  const n = mirror.mirrorNormal!;
+  const lengthSquared = reflected[0] * reflected[0] + reflected[1] * reflected[1] + reflected[2] * reflected[2];
+  let best: ReflectedHit | null = null;
+  for (const prepared of shapes) {
+    if (prepared === mirror) continue;
+    if (cull) {
+      // The bounding sphere's distance from the ray's line, with slack for rounding: this only
+      // skips shapes no hit could come from.
+      const w = sub(prepared.centre, m);
+      const along = w[0] * reflected[0] + w[1] * reflected[1] + w[2] * reflected[2];
+      const wSquared = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+      const r = prepared.radius;
+      if (wSquared - (along * along) / lengthSquared > r * r * (1 + 1e-6) + 1e-12 * wSquared) continue;
+    }
+    const local = toLocal(prepared, m);
+    const origin: Vec3 = [prepared.origin[0] + local[0], prepared.origin[1] + local[1], prepared.origin[2] + local[2]];
+    const hit = intersect(prepared.shape.kind, origin, toLocal(prepared, reflected));
+    if (!hit) continue;
+    const depth = tM + hit.t;
+    if (depth < camera.near || depth > camera.far) continue;
+    const offset: Vec3 = [hit.t * reflected[0], hit.t * reflected[1], hit.t * reflected[2]];
+    // Below the plane is clipped. The reflected ray leaves upward, so this holds but for rounding.
+    if (n[0] * offset[0] + n[1] * offset[1] + n[2] * offset[2] < 0) continue;
+    if (!best || hit.t < best.hit.t) best = { hit, prepared, point: [m[0] + offset[0], m[1] + offset[1], m[2] + offset[2]] };
+  }
+  return best;
+}
+
+/**
+ * Casts the ray of every pixel centre and shades the nearest front-facing hit within [near, far];
+ * a mirror's pixel adds one bounce (see the header).
+ */
 export function rayCast(scene: RayCastScene, options: RayCastOptions = {}): RayCastImage {
   const { width, height, camera } = scene;
   if (!(Number.isInteger(width) && width > 0 && Number.isInteger(height) && height > 0)) {
@@ -337,6 +454,9 @@ export function rayCast(scene: RayCastScene, options: RayCastOptions = {}): RayC
     kind: new Uint8Array(pixels).fill(PROBE_KIND.background),
     face: new Int8Array(pixels).fill(RAY_CAST_FACE.none),
     depth: new Float64Array(pixels).fill(Number.NaN),
+    mirror: new Uint8Array(pixels),
+    reflectedEntity: new Int32Array(pixels).fill(PROBE_BACKGROUND),
+    reflectedFace: new Int8Array(pixels).fill(RAY_CAST_FACE.none),
     clearColor: scene.clearColor,
   };
   const directions: Vec3[] = [];
@@ -346,12 +466,10 @@ export function rayCast(scene: RayCastScene, options: RayCastOptions = {}): RayC
   const bestShape: (PreparedShape | null)[] = new Array(pixels).fill(null);
   for (const prepared of shapes) {
     const [x0, x1, y0, y1] = options.cull === false ? [0, width - 1, 0, height - 1] : pixelBounds(camera, basis, width, height, prepared.shape);
-    const s = prepared.shape.scale;
     for (let y = y0; y <= y1; y++) {
       for (let x = x0; x <= x1; x++) {
         const pixel = y * width + x;
-        const r = rotate(prepared.inverseRotation, directions[pixel]!);
-        const hit = intersect(prepared.shape.kind, prepared.origin, [r[0] / s[0], r[1] / s[1], r[2] / s[2]]);
+        const hit = intersect(prepared.shape.kind, prepared.origin, toLocal(prepared, directions[pixel]!));
         // Clipping: a hit outside [near, far] is not drawn, and what lies behind it shows.
         if (!hit || hit.t < camera.near || hit.t > camera.far) continue;
         const held = best[pixel];
@@ -372,20 +490,23 @@ export function rayCast(scene: RayCastScene, options: RayCastOptions = {}): RayC
       image.entity[pixel] = shape.entity;
       image.face[pixel] = hit.face;
       image.depth[pixel] = hit.t;
-      if (shape.emissive) {
-        image.kind[pixel] = PROBE_KIND.emitter;
-        colour = shape.emissive;
-      } else {
-        image.kind[pixel] = PROBE_KIND.lit;
-        const s = shape.scale;
-        colour = shade({
-          point: [hit.t * direction[0], hit.t * direction[1], hit.t * direction[2]],
-          normal: rotate(prepared.rotation, [hit.normal[0] / s[0], hit.normal[1] / s[1], hit.normal[2] / s[2]]),
-          camera: [0, 0, 0],
-          material: shape.material!,
-          lights: prepared.lights,
-          globalAmbient: scene.globalAmbient,
-        });
+      image.kind[pixel] = shape.emissive ? PROBE_KIND.emitter : PROBE_KIND.lit;
+      const point: Vec3 = [hit.t * direction[0], hit.t * direction[1], hit.t * direction[2]];
+      colour = shadeHit(scene, prepared, hit, point, [0, 0, 0]);
+      if (prepared.reflectance > 0) {
+        const n = prepared.mirrorNormal!;
+        const along = 2 * (n[0] * direction[0] + n[1] * direction[1] + n[2] * direction[2]);
+        const reflected: Vec3 = [direction[0] - along * n[0], direction[1] - along * n[1], direction[2] - along * n[2]];
+        const seen = castReflected(shapes, prepared, camera, hit.t, point, reflected, options.cull !== false);
+        image.mirror[pixel] = 1;
+        let mirrored: Vec3 = scene.clearColor;
+        if (seen) {
+          image.reflectedEntity[pixel] = seen.prepared.shape.entity;
+          image.reflectedFace[pixel] = seen.hit.face;
+          // One bounce: a mirror seen in a mirror shows its own lit colour.
+          mirrored = shadeHit(scene, seen.prepared, seen.hit, seen.point, point);
+        }
+        colour = blendReflection(colour, mirrored, prepared.reflectance);
       }
     }
     image.rgb[pixel * 3] = colour[0];

@@ -1,12 +1,13 @@
 // Holds the ray-cast reference (e2e/support/rayCastReference.ts) to analytic geometry: hit depths,
 // projected areas, shade() at hand-computed points, culling, clipping, invariance under large
-// translations, the silhouette mask and the frame comparison, and the room scene's description.
+// translations, the silhouette mask and the frame comparison, and the room scene's description;
+// and its mirrors: the one bounce, solved here apart from the cast, and where a reflection lands.
 
 import { describe, expect, it } from 'vitest';
 import {
   cameraBasis, compareToRayCast, describeRayCastComparison, mirrorPoint, pixelRay, projectPoint, quatFromEulerDegrees, rayCast,
-  rayCastSceneFromDescription, rayCastSceneFromInputs, silhouetteMask, RAY_CAST_FACE, type RayCastImage, type RayCastScene,
-  type RayCastShape,
+  rayCastSceneFromDescription, rayCastSceneFromInputs, reflectedCentroid, silhouetteMask, RAY_CAST_FACE, type RayCastImage,
+  type RayCastScene, type RayCastShape,
 } from '../../e2e/support/rayCastReference';
 import { shade, toDisplayByte, type ReferenceMaterial, type Vec3 } from '../../src/lighting/model';
 import { PROBE_BACKGROUND, PROBE_KIND } from '../../src/testing/probeLabels';
@@ -572,5 +573,310 @@ describe('projectPoint and mirrorPoint', () => {
     const tilted = mirrorPoint([3, 0, 0], [0, 0, 0], [1, 1, 0]);
     expect(tilted[0]).toBeCloseTo(0, 12);
     expect(tilted[1]).toBeCloseTo(-3, 12);
+  });
+});
+
+describe('rayCast with a mirror', () => {
+  // A floor mirror 20 × 20 at y = 0 seen from above and in front; things stand on and above it.
+  const WIDTH = 160;
+  const HEIGHT = 120;
+  const CAMERA = { position: [0, 1.5, 2] as Vec3, lookAt: [0, 0.3, -6] as Vec3, fovYDegrees: 60, near: 0.05, far: 200 };
+  const LAMP_COLOUR: Vec3 = [1, 0.75, 0.45];
+  const SHINY: ReferenceMaterial = { diffuse: [0.3, 0.5, 0.7], specular: [0.8, 0.8, 0.8], ambient: [0.3, 0.5, 0.7], shininess: 16 };
+
+  function floor(reflectance: number | undefined, extra: Partial<RayCastShape> = {}): RayCastShape {
+    const material: ReferenceMaterial = reflectance === undefined ? MATTE : { ...MATTE, reflectance };
+    return { entity: 1, kind: 'plane', position: [0, 0, -5], rotation: IDENTITY, scale: [20, 1, 20], material, ...extra };
+  }
+
+  function mirrorScene(shapes: RayCastShape[], overrides: Partial<RayCastScene> = {}): RayCastScene {
+    return sceneOf(shapes, { width: WIDTH, height: HEIGHT, camera: CAMERA, lights: [{ position: [1, 4, -2], color: [1, 0.9, 0.8], attenuation: [0, 0.05, 1] }], ...overrides });
+  }
+
+  /** The pixel a point projects into. */
+  const pixelAt = (point: Vec3, camera = CAMERA): number => {
+    const { x, y } = projectPoint(camera, WIDTH, HEIGHT, point);
+    return Math.floor(y) * WIDTH + Math.floor(x);
+  };
+
+  /** Where the pixel's ray, from camera, meets the plane y = 0 (solved here, apart from the cast). */
+  function floorPointOf(pixel: number, camera = CAMERA): { point: Vec3; direction: Vec3 } {
+    const direction = pixelRay(camera, cameraBasis(camera), WIDTH, HEIGHT, pixel % WIDTH, Math.floor(pixel / WIDTH));
+    const t = -camera.position[1] / direction[1];
+    return { point: [camera.position[0] + t * direction[0], 0, camera.position[2] + t * direction[2]], direction };
+  }
+
+  const floorShade = (point: Vec3, scene: RayCastScene): Vec3 =>
+    shade({ point, normal: [0, 1, 0], camera: scene.camera.position, material: MATTE, lights: scene.lights, globalAmbient: scene.globalAmbient });
+
+  const expectRgb = (image: RayCastImage, pixel: number, expected: Vec3, tolerance = 1e-12): void => {
+    for (let channel = 0; channel < 3; channel++) expect(Math.abs(image.rgb[pixel * 3 + channel]! - expected[channel]!)).toBeLessThan(tolerance);
+  };
+
+  const lamp: RayCastShape = { entity: 2, kind: 'sphere', position: [0, 1.2, -6], rotation: IDENTITY, scale: [0.5, 0.5, 0.5], emissive: LAMP_COLOUR };
+
+  it('shows an emissive sphere above it at its mirror image, blended by r, and the clear colour where the reflection meets nothing', () => {
+    const r = 0.3;
+    const scene = mirrorScene([floor(r), lamp]);
+    const image = rayCast(scene);
+    const mirrored = pixelAt(mirrorPoint(lamp.position, [0, 0, 0], [0, 1, 0]));
+    expect(image.entity[mirrored]).toBe(1);
+    expect(image.mirror[mirrored]).toBe(1);
+    expect(image.reflectedEntity[mirrored]).toBe(2);
+    expect(image.reflectedFace[mirrored]).toBe(0);
+    const lit = floorShade(floorPointOf(mirrored).point, scene);
+    expectRgb(image, mirrored, [0, 1, 2].map((c) => (1 - r) * lit[c]! + r * LAMP_COLOUR[c]!) as unknown as Vec3);
+    // The mirror's bottom-left corner reflects the sky behind the camera's view: the clear colour.
+    const corner = 0;
+    expect(image.mirror[corner]).toBe(1);
+    expect(image.reflectedEntity[corner]).toBe(PROBE_BACKGROUND);
+    expect(image.reflectedFace[corner]).toBe(RAY_CAST_FACE.none);
+    const cornerLit = floorShade(floorPointOf(corner).point, scene);
+    expectRgb(image, corner, [0, 1, 2].map((c) => (1 - r) * cornerLit[c]! + r * scene.clearColor[c]!) as unknown as Vec3);
+    // The sphere itself is no mirror, and the mirror image lies below it, apart.
+    const direct = pixelAt(lamp.position);
+    expect([image.entity[direct], image.mirror[direct], image.reflectedEntity[direct]]).toEqual([2, 0, PROBE_BACKGROUND]);
+    expect(Math.floor(direct / WIDTH) - Math.floor(mirrored / WIDTH)).toBeGreaterThan(20);
+    // Every mirror pixel is the plane's; nothing else is.
+    for (let pixel = 0; pixel < WIDTH * HEIGHT; pixel++) expect(image.mirror[pixel]).toBe(image.entity[pixel] === 1 ? 1 : 0);
+  });
+
+  it('with reflectance 0 is the image without reflectance, exactly', () => {
+    const lit = sphere(3, [0.8, 0.6, -4], 0.6, { material: SHINY });
+    const without = rayCast(mirrorScene([floor(undefined), lamp, lit]));
+    const zero = rayCast(mirrorScene([floor(0), lamp, lit]));
+    expect(zero).toEqual(without);
+    expect(count(zero.mirror, 1)).toBe(0);
+    expect(count(zero.reflectedEntity, PROBE_BACKGROUND)).toBe(WIDTH * HEIGHT);
+    // ... which reflectance does change.
+    expect(rayCast(mirrorScene([floor(0.5), lamp, lit])).rgb).not.toEqual(without.rgb);
+  });
+
+  it('with reflectance 1 shows the reflection alone, a lit object shaded as seen from the mirror point', () => {
+    const ball = sphere(3, [0.4, 0.7, -4], 0.6, { material: SHINY });
+    const scene = mirrorScene([floor(1), ball]);
+    const image = rayCast(scene);
+    let checked = 0;
+    let viewMatters = 0;
+    for (let pixel = 0; pixel < WIDTH * HEIGHT; pixel += 7) {
+      if (image.mirror[pixel] !== 1) continue;
+      const { point: m, direction } = floorPointOf(pixel);
+      const reflected: Vec3 = [direction[0], -direction[1], direction[2]];
+      // |m + s·reflected − c|² = 0.36, the nearer root.
+      const w = [m[0] - 0.4, m[1] - 0.7, m[2] + 4];
+      const a = reflected[0] ** 2 + reflected[1] ** 2 + reflected[2] ** 2;
+      const b = w[0]! * reflected[0] + w[1]! * reflected[1] + w[2]! * reflected[2];
+      const c = w[0]! ** 2 + w[1]! ** 2 + w[2]! ** 2 - 0.36;
+      const discriminant = b * b - a * c;
+      if (!(discriminant >= 0 && b < 0)) {
+        expect(image.reflectedEntity[pixel]).toBe(PROBE_BACKGROUND);
+        expectRgb(image, pixel, scene.clearColor);
+        continue;
+      }
+      const s = (-b - Math.sqrt(discriminant)) / a;
+      const q: Vec3 = [m[0] + s * reflected[0], m[1] + s * reflected[1], m[2] + s * reflected[2]];
+      const normal: Vec3 = [q[0] - 0.4, q[1] - 0.7, q[2] + 4];
+      const input = { point: q, normal, material: SHINY, lights: scene.lights, globalAmbient: scene.globalAmbient };
+      const fromMirror = shade({ ...input, camera: m }).map((v) => Math.min(Math.max(v, 0), 1)) as unknown as Vec3;
+      const fromCamera = shade({ ...input, camera: CAMERA.position }).map((v) => Math.min(Math.max(v, 0), 1));
+      if (Math.max(...fromCamera.map((v, k) => Math.abs(v - fromMirror[k]!))) > 1e-3) viewMatters++;
+      expect(image.reflectedEntity[pixel]).toBe(3);
+      expectRgb(image, pixel, fromMirror, 1e-9);
+      checked++;
+    }
+    expect(checked).toBeGreaterThan(30);
+    // The specular depends on where it is seen from: shading from the camera would be wrong here.
+    expect(viewMatters).toBeGreaterThan(10);
+  });
+
+  it('seen from below or from within its plane, shows nothing of itself and changes nothing', () => {
+    const ball = sphere(3, [0, 1.2, -6], 0.6, { material: SHINY });
+    for (const position of [[0, -1, 2], [0, 0, 2]] as Vec3[]) {
+      const camera = { ...CAMERA, position, lookAt: [0, 0.8, -6] as Vec3 };
+      const withMirror = rayCast(mirrorScene([floor(0.7), ball], { camera }));
+      const withoutMirror = rayCast(mirrorScene([ball], { camera }));
+      expect(withMirror).toEqual(withoutMirror);
+      expect(count(withMirror.entity, 1)).toBe(0);
+      expect(count(withMirror.entity, 3)).toBeGreaterThan(100);
+    }
+  });
+
+  it('bounces once: a mirror seen in a mirror shows its own lit colour, whichever way round', () => {
+    // A wall mirror standing on the floor mirror, facing the camera: fromEuler(90, 0, 0) turns the
+    // plane's +y to +z, its local z to −y, so it spans x from −3 to 3 and y from 0 to 2 at z = −7.
+    const WALL: ReferenceMaterial = { ...SHINY, reflectance: 0.6 };
+    const wall: RayCastShape = { entity: 8, kind: 'plane', position: [0, 1, -7], rotation: quatFromEulerDegrees([90, 0, 0]), scale: [6, 1, 2], material: WALL };
+    const r = 0.5;
+    const scene = mirrorScene([floor(r), wall]);
+    const image = rayCast(scene);
+    const clamp = (c: Vec3): Vec3 => c.map((v) => Math.min(Math.max(v, 0), 1)) as unknown as Vec3;
+    const blend = (lit: Vec3, seen: Vec3, reflectance: number): Vec3 => [0, 1, 2].map((k) => (1 - reflectance) * lit[k]! + reflectance * seen[k]!) as unknown as Vec3;
+    const basis = cameraBasis(CAMERA);
+    let floorShowsWall = 0;
+    let wallShowsFloor = 0;
+    for (let pixel = 0; pixel < WIDTH * HEIGHT; pixel += 3) {
+      const d = pixelRay(CAMERA, basis, WIDTH, HEIGHT, pixel % WIDTH, Math.floor(pixel / WIDTH));
+      if (image.entity[pixel] === 1 && image.reflectedEntity[pixel] === 8) {
+        const { point: m } = floorPointOf(pixel);
+        const s = (-7 - m[2]) / d[2];
+        const q: Vec3 = [m[0] + s * d[0], -s * d[1], -7];
+        const seen = shade({ point: q, normal: [0, 0, 1], camera: m, material: WALL, lights: scene.lights, globalAmbient: scene.globalAmbient });
+        expectRgb(image, pixel, blend(floorShade(m, scene), clamp(seen), r), 1e-9);
+        floorShowsWall++;
+      } else if (image.entity[pixel] === 8 && image.reflectedEntity[pixel] === 1) {
+        const t = (-7 - CAMERA.position[2]) / d[2];
+        const m: Vec3 = [t * d[0], CAMERA.position[1] + t * d[1], -7];
+        const s = -m[1] / d[1];
+        const q: Vec3 = [m[0] + s * d[0], 0, -7 - s * d[2]];
+        const input = { normal: [0, 0, 1] as Vec3, camera: CAMERA.position, material: WALL, lights: scene.lights, globalAmbient: scene.globalAmbient };
+        const seen = shade({ point: q, normal: [0, 1, 0], camera: m, material: MATTE, lights: scene.lights, globalAmbient: scene.globalAmbient });
+        expectRgb(image, pixel, blend(shade({ ...input, point: m }), clamp(seen), 0.6), 1e-9);
+        wallShowsFloor++;
+      }
+    }
+    expect(floorShowsWall).toBeGreaterThan(100);
+    expect(wallShowsFloor).toBeGreaterThan(100);
+  });
+
+  it('meets an object resting on it: the sphere and its reflection both reach the contact point', () => {
+    // The sphere touches the mirror at P, which its own front just hides (P's tangent plane is the
+    // mirror's); P lies inside both the sphere's image and its reflection's, so in P's column the
+    // pixel below the sphere's lowest already shows the reflection, with no bare mirror between.
+    const resting = sphere(3, [0, 1, -5], 1, { material: SHINY });
+    const image = rayCast(mirrorScene([floor(0.5), resting]));
+    const contact = projectPoint(CAMERA, WIDTH, HEIGHT, [0, 0, -5]);
+    const x = Math.floor(contact.x);
+    let lowest = 0;
+    while (lowest < HEIGHT && image.entity[lowest * WIDTH + x] !== 3) lowest++;
+    expect(Math.abs(lowest + 0.5 - contact.y)).toBeLessThan(1.5);
+    const below = (lowest - 1) * WIDTH + x;
+    expect(image.mirror[below]).toBe(1);
+    expect(image.reflectedEntity[below]).toBe(3);
+    // Away from P they part: a column 4 px aside has bare mirror between the two.
+    let aside = 0;
+    while (image.entity[aside * WIDTH + x + 4] !== 3) aside++;
+    expect(image.reflectedEntity[(aside - 1) * WIDTH + x + 4]).toBe(PROBE_BACKGROUND);
+  });
+
+  it('ignores the part of an object below its plane: a box reaching far under it mirrors as its upper part alone', () => {
+    // From −3 to 0.3 in y against from 0 to 0.3. Casting from the camera mirrored below the plane
+    // without clipping there would find the lower part on the way up to the mirror point.
+    const deep: RayCastShape = { entity: 4, kind: 'box', position: [0, -1.35, -1], rotation: quatFromEulerDegrees([0, 25, 0]), scale: [1, 3.3, 1], material: SHINY };
+    const upper: RayCastShape = { ...deep, position: [0, 0.15, -1], scale: [1, 0.3, 1] };
+    const withDeep = rayCast(mirrorScene([floor(0.6), deep, lamp]));
+    const withUpper = rayCast(mirrorScene([floor(0.6), upper, lamp]));
+    expect(count(withDeep.reflectedEntity, 4)).toBeGreaterThan(50);
+    expect(withDeep.entity).toEqual(withUpper.entity);
+    expect(withDeep.face).toEqual(withUpper.face);
+    expect(withDeep.mirror).toEqual(withUpper.mirror);
+    expect(withDeep.reflectedEntity).toEqual(withUpper.reflectedEntity);
+    expect(withDeep.reflectedFace).toEqual(withUpper.reflectedFace);
+    for (let k = 0; k < withDeep.rgb.length; k++) expect(Math.abs(withDeep.rgb[k]! - withUpper.rgb[k]!)).toBeLessThan(1e-12);
+  });
+
+  it('casts reflected rays with or without bounds culling to the same image', () => {
+    const shapes = [floor(0.5), lamp, sphere(3, [0.8, 0.6, -4], 0.6, { material: SHINY }), { ...floor(0.5), entity: 5, position: [0, 0.001, -30] as Vec3, scale: [0.5, 1, 0.5] as Vec3 }];
+    const culled = rayCast(mirrorScene(shapes));
+    const everywhere = rayCast(mirrorScene(shapes), { cull: false });
+    expect(culled).toEqual(everywhere);
+    expect(new Set(culled.reflectedEntity)).toEqual(new Set([PROBE_BACKGROUND, 2, 3]));
+  });
+
+  it('gives the same image translated by (1e7, 1e7, 1e7)', () => {
+    const at = (p: Vec3, t: number): Vec3 => [p[0] + t, p[1] + t, p[2] + t];
+    const sceneAt = (t: number): RayCastScene =>
+      mirrorScene(
+        [
+          floor(0.4, { position: at([0, 0, -5], t) }),
+          { ...lamp, position: at(lamp.position, t) },
+          sphere(3, at([0.8, 0.6, -4], t), 0.6, { material: SHINY }),
+          { entity: 4, kind: 'box', position: at([-1, 0.2, -3], t), rotation: quatFromEulerDegrees([0, 30, 0]), scale: [0.8, 1, 0.8], material: MATTE },
+        ],
+        {
+          camera: { ...CAMERA, position: at(CAMERA.position, t), lookAt: at(CAMERA.lookAt, t) },
+          lights: [{ position: at([1, 4, -2], t), color: [1, 0.9, 0.8], attenuation: [0, 0.05, 1] }],
+        },
+      );
+    const base = rayCast(sceneAt(0));
+    const moved = rayCast(sceneAt(1e7));
+    expect(new Set(base.reflectedEntity)).toEqual(new Set([PROBE_BACKGROUND, 2, 3, 4]));
+    let labelChanges = 0;
+    let worst = 0;
+    let worstInMirror = 0;
+    for (let pixel = 0; pixel < WIDTH * HEIGHT; pixel++) {
+      const labels = [base.entity, base.face, base.mirror, base.reflectedEntity, base.reflectedFace];
+      const movedLabels = [moved.entity, moved.face, moved.mirror, moved.reflectedEntity, moved.reflectedFace];
+      if (labels.some((values, k) => values[pixel] !== movedLabels[k]![pixel])) {
+        labelChanges++;
+        continue;
+      }
+      for (let channel = 0; channel < 3; channel++) {
+        const error = Math.abs(moved.rgb[pixel * 3 + channel]! - base.rgb[pixel * 3 + channel]!);
+        worst = Math.max(worst, error);
+        if (base.mirror[pixel]) worstInMirror = Math.max(worstInMirror, error);
+      }
+    }
+    // ulp(1e7) = 1.9e-9: each position is that far off against the camera, a few 1e-10 of the
+    // distances here, which shininess 16 amplifies. Measured: no label changes; rgb within 5.8e-9
+    // (the shiny sphere seen directly, a channel of 0.13), 1.0e-9 on the mirror.
+    expect(worst).toBeLessThan(2e-8);
+    expect(worstInMirror).toBeLessThan(5e-9);
+    expect(labelChanges).toBeLessThanOrEqual(2);
+  });
+
+  it('clips the reflection by its unfolded depth, as the mirrored pass with the camera’s projection does', () => {
+    // Unfolded, the pixel's ray goes straight on into the mirrored world: the reflection of the
+    // lamp shows where that ray meets the mirrored lamp at a view depth within [near, far]. Far
+    // 8 cuts the mirrored lamp's image in two (82 pixels kept, 44 clipped) and keeps all of the
+    // lamp, which is nearer.
+    const far = 8;
+    const camera = { ...CAMERA, far };
+    const image = rayCast(mirrorScene([floor(0.5), lamp], { camera }));
+    const centre = mirrorPoint(lamp.position, [0, 0, 0], [0, 1, 0]);
+    let shown = 0;
+    let clipped = 0;
+    for (let pixel = 0; pixel < WIDTH * HEIGHT; pixel++) {
+      if (!image.mirror[pixel]) continue;
+      const d = pixelRay(camera, cameraBasis(camera), WIDTH, HEIGHT, pixel % WIDTH, Math.floor(pixel / WIDTH));
+      const w = [camera.position[0] - centre[0], camera.position[1] - centre[1], camera.position[2] - centre[2]];
+      const a = d[0] ** 2 + d[1] ** 2 + d[2] ** 2;
+      const b = w[0]! * d[0] + w[1]! * d[1] + w[2]! * d[2];
+      const discriminant = b * b - a * (w[0]! ** 2 + w[1]! ** 2 + w[2]! ** 2 - 0.25);
+      const depth = discriminant >= 0 ? (-b - Math.sqrt(discriminant)) / a : Infinity;
+      // A pixel whose depth lies within rounding of far could go either way.
+      if (Math.abs(depth - far) < 1e-9) continue;
+      const expected = depth <= far ? 2 : PROBE_BACKGROUND;
+      expect(image.reflectedEntity[pixel]).toBe(expected);
+      if (expected === 2) shown++;
+      else if (Number.isFinite(depth)) clipped++;
+    }
+    expect(shown).toBeGreaterThan(20);
+    expect(clipped).toBeGreaterThan(20);
+    // The lamp itself, nearer, is whole on screen.
+    expect(count(image.entity, 2)).toBe(count(rayCast(mirrorScene([floor(0.5), lamp])).entity, 2));
+  });
+
+  it('puts the reflection of a small sphere where its mirrored centre projects, to a quarter pixel', () => {
+    // A small sphere, 0.2 seen at about 6 (4 px across, 51 px): perspective moves a sphere's
+    // image centroid off its projected centre by about (r/d)² times its distance from the image
+    // centre, a few hundredths of a pixel here; at 0.6 it is 0.54 px off (measured), at 1, 0.88 px.
+    const small: RayCastShape = { entity: 7, kind: 'sphere', position: [0.6, 0.6, -3], rotation: IDENTITY, scale: [0.2, 0.2, 0.2], emissive: LAMP_COLOUR };
+    const image = rayCast(mirrorScene([floor(0.8), small]));
+    const centroid = reflectedCentroid(image, 7);
+    const expected = projectPoint(CAMERA, WIDTH, HEIGHT, mirrorPoint(small.position, [0, 0, 0], [0, 1, 0]));
+    expect(centroid.count).toBeGreaterThan(40);
+    expect(Math.hypot(centroid.x - expected.x, centroid.y - expected.y)).toBeLessThan(0.25);
+    // Not where the sphere itself is, nor where nothing is reflected.
+    const direct = projectPoint(CAMERA, WIDTH, HEIGHT, small.position);
+    expect(Math.hypot(centroid.x - direct.x, centroid.y - direct.y)).toBeGreaterThan(10);
+    expect(reflectedCentroid(image, 99)).toEqual({ x: Number.NaN, y: Number.NaN, count: 0 });
+  });
+
+  it('refuses a reflective shape that is not a plane, naming it, and a reflectance outside 0 to 1', () => {
+    const box: RayCastShape = { entity: 5, name: 'crate', kind: 'box', position: [0, 0.5, -4], rotation: IDENTITY, scale: [1, 1, 1], material: { ...MATTE, reflectance: 0.5 } };
+    expect(() => rayCast(mirrorScene([floor(0.5), box]))).toThrow('entity 5 ("crate"): reflectance 0.5 on a box; only planes mirror');
+    expect(() => rayCast(mirrorScene([sphere(6, [0, 1, -4], 0.5, { material: { ...MATTE, reflectance: 1 } })]))).toThrow('entity 6: reflectance 1 on a sphere');
+    expect(() => rayCast(mirrorScene([floor(1.5)]))).toThrow('reflectance 1.5; expected 0 to 1');
+    expect(() => rayCast(mirrorScene([floor(Number.NaN)]))).toThrow('expected 0 to 1');
   });
 });
