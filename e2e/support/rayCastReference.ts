@@ -712,12 +712,16 @@ export function probeEntityLabels(probe: SurfaceProbeReadback): Int32Array {
 
 /**
  * 1 for pixels within 1 px (8-neighbourhood) of a change of label: of entity or face in the ray
- * cast, or of `otherLabels` (e.g. probeEntityLabels of the GPU's frame). There a pixel's colour is
- * decided by which side of an edge its centre falls, so a sub-pixel shift flips it whole; the rest
- * is the interior, where a frame must match closely.
+ * cast, of the entity or face a mirror shows (the reflected image has edges of its own), or of
+ * `otherLabels` (e.g. probeEntityLabels of the GPU's frame). There a pixel's colour is decided by
+ * which side of an edge its centre falls, so a sub-pixel shift flips it whole; the rest is the
+ * interior, where a frame must match closely.
  */
-export function silhouetteMask(image: Pick<RayCastImage, 'width' | 'height' | 'entity' | 'face'>, otherLabels?: ArrayLike<number>): Uint8Array {
-  const { width, height, entity, face } = image;
+export function silhouetteMask(
+  image: Pick<RayCastImage, 'width' | 'height' | 'entity' | 'face'> & Partial<Pick<RayCastImage, 'reflectedEntity' | 'reflectedFace'>>,
+  otherLabels?: ArrayLike<number>,
+): Uint8Array {
+  const { width, height, entity, face, reflectedEntity, reflectedFace } = image;
   if (otherLabels && otherLabels.length !== width * height) {
     throw new Error(`silhouetteMask: ${otherLabels.length} other labels for ${width}×${height} pixels`);
   }
@@ -732,7 +736,12 @@ export function silhouetteMask(image: Pick<RayCastImage, 'width' | 'height' | 'e
           const ny = y + dy;
           if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
           const q = ny * width + nx;
-          edge = entity[q] !== entity[p] || face[q] !== face[p] || (otherLabels !== undefined && otherLabels[q] !== otherLabels[p]);
+          edge =
+            entity[q] !== entity[p] ||
+            face[q] !== face[p] ||
+            (reflectedEntity !== undefined && reflectedEntity[q] !== reflectedEntity[p]) ||
+            (reflectedFace !== undefined && reflectedFace[q] !== reflectedFace[p]) ||
+            (otherLabels !== undefined && otherLabels[q] !== otherLabels[p]);
         }
       }
       if (edge) mask[p] = 1;
@@ -747,12 +756,17 @@ export interface RayCastRegionStats extends ErrorStats {
 }
 
 export interface RayCastComparison {
-  /** Pixels away from every edge: the frame must match the ideal image here. */
+  /** Pixels away from every edge that show no mirror: the frame must match the ideal image here. */
   interior: RayCastRegionStats;
+  /**
+   * Pixels away from every edge that show a mirror (RayCastImage.mirror), measured apart: their
+   * colour comes through the GPU's second, mirrored pass. None in a scene without reflectance.
+   */
+  mirror: RayCastRegionStats;
   /** Pixels within 1 px of an edge (silhouetteMask), measured apart. */
   silhouette: RayCastRegionStats;
   /**
-   * Interior pixels where the frame shows something else than the reference: the clear colour
+   * Interior pixels (mirrors' too) where the frame shows something else than the reference: the clear colour
    * where a surface should be (when their bytes differ by more than 2/255), a colour where the
    * background should be, and with otherLabels, another entity than the one the ray hit.
    */
@@ -787,8 +801,9 @@ function statsOf(a: Accumulator): RayCastRegionStats {
 
 /**
  * A frame (RGBA8 bytes, bottom row first) against the ray-cast image, as bytes: each reference
- * value through toDisplayByte. Interior and silhouette pixels are measured apart (see
- * silhouetteMask; otherLabels widens the silhouette by the GPU's own edges).
+ * value through toDisplayByte. Interior, mirror-interior and silhouette pixels are measured apart
+ * (see silhouetteMask; otherLabels widens the silhouette by the GPU's own edges); the mismatches
+ * count over both interiors.
  */
 export function compareToRayCast(frame: PixelReadback, image: RayCastImage, options: { otherLabels?: ArrayLike<number> } = {}): RayCastComparison {
   const { width, height } = image;
@@ -797,7 +812,9 @@ export function compareToRayCast(frame: PixelReadback, image: RayCastImage, opti
   }
   const { otherLabels } = options;
   const mask = silhouetteMask(image, otherLabels);
-  const regions: [Accumulator, Accumulator] = [
+  // Interior, silhouette, mirror interior.
+  const regions: [Accumulator, Accumulator, Accumulator] = [
+    { pixels: 0, worst: 0, absoluteSum: 0, squareSum: 0, over2: 0 },
     { pixels: 0, worst: 0, absoluteSum: 0, squareSum: 0, over2: 0 },
     { pixels: 0, worst: 0, absoluteSum: 0, squareSum: 0, over2: 0 },
   ];
@@ -808,7 +825,7 @@ export function compareToRayCast(frame: PixelReadback, image: RayCastImage, opti
   // The bytes the clear colour is stored as; 1/255 of slack for how the driver rounds it.
   const clear = image.clearColor.map(toDisplayByte);
   for (let pixel = 0; pixel < width * height; pixel++) {
-    const region = regions[mask[pixel]!]!;
+    const region = regions[mask[pixel] ? 1 : image.mirror[pixel] ? 2 : 0]!;
     region.pixels++;
     let pixelOver2 = false;
     let looksClear = true;
@@ -843,7 +860,7 @@ export function compareToRayCast(frame: PixelReadback, image: RayCastImage, opti
       note(`entity ${otherLabels[pixel]} at ${at} where the ray hits ${image.entity[pixel]}`);
     }
   }
-  return { interior: statsOf(regions[0]), silhouette: statsOf(regions[1]), mismatches, mask };
+  return { interior: statsOf(regions[0]), mirror: statsOf(regions[2]), silhouette: statsOf(regions[1]), mismatches, mask };
 }
 
 export function describeRayCastComparison(label: string, result: RayCastComparison): string {
@@ -853,5 +870,5 @@ export function describeRayCastComparison(label: string, result: RayCastComparis
   };
   const m = result.mismatches;
   const other = m.otherEntity === null ? '' : `, ${m.otherEntity} another entity`;
-  return `${label}: ${region('interior', result.interior)}; ${region('silhouette', result.silhouette)}; interior mismatches: ${m.backgroundForSurface} background for a surface, ${m.surfaceForBackground} a surface for the background${other}`;
+  return `${label}: ${region('interior', result.interior)}; ${region('mirror', result.mirror)}; ${region('silhouette', result.silhouette)}; interior mismatches: ${m.backgroundForSurface} background for a surface, ${m.surfaceForBackground} a surface for the background${other}`;
 }

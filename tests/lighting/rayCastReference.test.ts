@@ -395,6 +395,7 @@ describe('compareToRayCast', () => {
     expect(result.interior.worst).toBe(0);
     expect(result.silhouette.worst).toBe(0);
     expect(result.interior.pixels + result.silhouette.pixels).toBe(61 * 61);
+    expect(result.mirror.pixels).toBe(0);
     expect(result.silhouette.pixels).toBe(count(mask, 1));
     expect(result.interior.worstAt).toBeUndefined();
     expect(result.mismatches).toEqual({ backgroundForSurface: 0, surfaceForBackground: 0, otherEntity: null, first: [] });
@@ -445,6 +446,59 @@ describe('compareToRayCast', () => {
 
   it('refuses a frame of another size', () => {
     expect(() => compareToRayCast({ width: 2, height: 2, rgba: new Array<number>(16).fill(0) }, image)).toThrow('differ in size');
+  });
+});
+
+describe('silhouetteMask and compareToRayCast with a mirror', () => {
+  // The floor mirror under a lamp, as in 'rayCast with a mirror', smaller.
+  const camera = { position: [0, 1.5, 2] as Vec3, lookAt: [0, 0.3, -6] as Vec3, fovYDegrees: 60, near: 0.05, far: 200 };
+  const mirror: RayCastShape = { entity: 1, kind: 'plane', position: [0, 0, -5], rotation: IDENTITY, scale: [20, 1, 20], material: { ...MATTE, reflectance: 0.4 } };
+  const lamp: RayCastShape = { entity: 2, kind: 'sphere', position: [0, 1.2, -6], rotation: IDENTITY, scale: [0.5, 0.5, 0.5], emissive: [1, 0.75, 0.45] };
+  const image = rayCast(sceneOf([mirror, lamp], { width: 80, height: 60, camera }));
+  const mask = silhouetteMask(image);
+  const reflectionCentre = (() => {
+    const { x, y } = projectPoint(camera, 80, 60, mirrorPoint(lamp.position, [0, 0, 0], [0, 1, 0]));
+    return Math.floor(y) * 80 + Math.floor(x);
+  })();
+
+  it('marks the edge of the reflected image, which the mirror’s own labels do not show', () => {
+    const withoutReflection = silhouetteMask({ width: 80, height: 60, entity: image.entity, face: image.face });
+    let reflectedEdge = 0;
+    for (let y = 1; y < 59; y++) {
+      for (let x = 1; x < 79; x++) {
+        const p = y * 80 + x;
+        let changes = false;
+        for (let dy = -1; dy <= 1; dy++) for (let dx = -1; dx <= 1; dx++) if (image.reflectedEntity[p + dy * 80 + dx] !== image.reflectedEntity[p]) changes = true;
+        if (changes) expect(mask[p]).toBe(1);
+        if (changes && image.entity[p] === 1 && !withoutReflection[p]) reflectedEdge++;
+      }
+    }
+    expect(reflectedEdge).toBeGreaterThan(20);
+    expect(image.reflectedEntity[reflectionCentre]).toBe(2);
+    expect(mask[reflectionCentre]).toBe(0);
+  });
+
+  it('measures the mirror’s interior apart from the rest, and a non-reflective scene has none', () => {
+    const perfect = compareToRayCast(frameOf(image), image);
+    let mirrorInterior = 0;
+    for (let pixel = 0; pixel < 80 * 60; pixel++) if (!mask[pixel] && image.mirror[pixel]) mirrorInterior++;
+    expect(perfect.mirror.pixels).toBe(mirrorInterior);
+    expect(mirrorInterior).toBeGreaterThan(1000);
+    expect(perfect.interior.pixels + perfect.mirror.pixels + perfect.silhouette.pixels).toBe(80 * 60);
+    expect([perfect.interior.worst, perfect.mirror.worst, perfect.silhouette.worst]).toEqual([0, 0, 0]);
+    expect(describeRayCastComparison('mirror', perfect)).toContain(`mirror ${mirrorInterior} pixels`);
+    // One byte off in the reflection: the mirror's worst, not the interior's.
+    const frame = frameOf(image);
+    frame.rgba[reflectionCentre * 4]! += frame.rgba[reflectionCentre * 4]! > 200 ? -5 : 5;
+    const off = compareToRayCast(frame, image);
+    expect(off.mirror.worst).toBe(5);
+    expect(off.mirror.worstAt).toEqual({ x: reflectionCentre % 80, y: Math.floor(reflectionCentre / 80), channel: 0 });
+    expect(off.interior.worst).toBe(0);
+    // Without reflectance the same scene's mirror region is empty and its interior takes those pixels.
+    const matte = rayCast(sceneOf([{ ...mirror, material: MATTE }, lamp], { width: 80, height: 60, camera }));
+    const plain = compareToRayCast(frameOf(matte), matte);
+    expect(plain.mirror.pixels).toBe(0);
+    expect(plain.interior.pixels + plain.silhouette.pixels).toBe(80 * 60);
   });
 });
 
