@@ -571,6 +571,20 @@ export interface FromDescriptionOptions {
   entityIds?: ReadonlyMap<string, number>;
 }
 
+/** A description's material with the world's defaults filled in, its reflectance (if any) passed through. */
+export function materialOfDescription(m: NonNullable<EntityDescription['material']>): ReferenceMaterial {
+  const material: ReferenceMaterial = {
+    diffuse: m.diffuse,
+    specular: m.specular ?? DESCRIPTION_DEFAULTS.specular,
+    ambient: m.ambient ?? m.diffuse,
+    shininess: m.shininess ?? DESCRIPTION_DEFAULTS.shininess,
+  };
+  // Read loosely until the description's material declares the field (issue 16).
+  const reflectance = (m as { reflectance?: number }).reflectance;
+  if (reflectance !== undefined) material.reflectance = reflectance;
+  return material;
+}
+
 function scaleOf(entity: EntityDescription): Vec3 {
   const scale = entity.scale ?? 1;
   return typeof scale === 'number' ? [scale, scale, scale] : scale;
@@ -612,15 +626,7 @@ export function rayCastSceneFromDescription(scene: SceneDescription, width: numb
       rotation: quatFromEulerDegrees(entity.rotation ?? [0, 0, 0]),
       scale: scaleOf(entity),
     };
-    if (entity.material) {
-      const m = entity.material;
-      shape.material = {
-        diffuse: m.diffuse,
-        specular: m.specular ?? DESCRIPTION_DEFAULTS.specular,
-        ambient: m.ambient ?? m.diffuse,
-        shininess: m.shininess ?? DESCRIPTION_DEFAULTS.shininess,
-      };
-    }
+    if (entity.material) shape.material = materialOfDescription(entity.material);
     if (entity.emissive) shape.emissive = entity.emissive;
     shapes.push(shape);
   });

@@ -571,6 +571,22 @@ describe('rayCastSceneFromDescription', () => {
     };
     expect(() => rayCastSceneFromDescription(custom, 8, 8)).toThrow('"tri" (triangle)');
   });
+
+  it('passes a material’s reflectance through, and leaves it out where the material has none', () => {
+    // Cast to the wider material type: the description's material gains the field with issue 16.
+    const mirrorMaterial = { diffuse: [0.2, 0.2, 0.25], reflectance: 0.35 } as { diffuse: Vec3 };
+    const scene: SceneDescription = {
+      camera: { position: [0, 2, 4], lookAt: [0, 0, 0] },
+      entities: [
+        { name: 'mirror', mesh: 'plane', position: [0, 0, 0], scale: [10, 1, 10], material: mirrorMaterial },
+        { name: 'ball', mesh: 'sphere', position: [0, 1, 0], scale: 0.5, material: { diffuse: [0.5, 0.5, 0.5] } },
+      ],
+    };
+    const built = rayCastSceneFromDescription(scene, 32, 24);
+    expect(built.shapes[0]!.material!.reflectance).toBe(0.35);
+    expect('reflectance' in built.shapes[1]!.material!).toBe(false);
+    expect(count(rayCast(built).reflectedEntity, 1)).toBeGreaterThan(10);
+  });
 });
 
 describe('rayCastSceneFromInputs', () => {
