@@ -39,6 +39,23 @@ function sphere(entity: number, position: Vec3, radius: number, extra: Partial<R
 
 const count = (values: ArrayLike<number>, wanted: number): number => Array.prototype.filter.call(values, (v: number) => v === wanted).length;
 
+const IMAGE_ARRAYS = ['rgb', 'entity', 'kind', 'face', 'depth', 'mirror', 'reflectedEntity', 'reflectedFace'] as const;
+
+/**
+ * Where two images differ (NaN equal to NaN), the first few as "field[index]: a vs b": a plain loop
+ * where toEqual on a dozen typed arrays of 20 000 values would take seconds.
+ */
+function imageDifferences(a: RayCastImage, b: RayCastImage, fields: readonly (typeof IMAGE_ARRAYS)[number][] = IMAGE_ARRAYS): string[] {
+  const found: string[] = [];
+  if (a.width !== b.width || a.height !== b.height) return [`size ${a.width}×${a.height} vs ${b.width}×${b.height}`];
+  for (const field of fields) {
+    const x = a[field];
+    const y = b[field];
+    for (let k = 0; k < x.length && found.length < 5; k++) if (!Object.is(x[k], y[k])) found.push(`${field}[${k}]: ${x[k]} vs ${y[k]}`);
+  }
+  return found;
+}
+
 /** The RGBA8 frame a perfect renderer would show for the image. */
 function frameOf(image: RayCastImage): PixelReadback {
   const rgba: number[] = [];
@@ -715,11 +732,11 @@ describe('rayCast with a mirror', () => {
     const lit = sphere(3, [0.8, 0.6, -4], 0.6, { material: SHINY });
     const without = rayCast(mirrorScene([floor(undefined), lamp, lit]));
     const zero = rayCast(mirrorScene([floor(0), lamp, lit]));
-    expect(zero).toEqual(without);
+    expect(imageDifferences(zero, without)).toEqual([]);
     expect(count(zero.mirror, 1)).toBe(0);
     expect(count(zero.reflectedEntity, PROBE_BACKGROUND)).toBe(WIDTH * HEIGHT);
     // ... which reflectance does change.
-    expect(rayCast(mirrorScene([floor(0.5), lamp, lit])).rgb).not.toEqual(without.rgb);
+    expect(imageDifferences(rayCast(mirrorScene([floor(0.5), lamp, lit])), without, ['rgb']).length).toBeGreaterThan(0);
   });
 
   it('with reflectance 1 shows the reflection alone, a lit object shaded as seen from the mirror point', () => {
@@ -765,7 +782,7 @@ describe('rayCast with a mirror', () => {
       const camera = { ...CAMERA, position, lookAt: [0, 0.8, -6] as Vec3 };
       const withMirror = rayCast(mirrorScene([floor(0.7), ball], { camera }));
       const withoutMirror = rayCast(mirrorScene([ball], { camera }));
-      expect(withMirror).toEqual(withoutMirror);
+      expect(imageDifferences(withMirror, withoutMirror)).toEqual([]);
       expect(count(withMirror.entity, 1)).toBe(0);
       expect(count(withMirror.entity, 3)).toBeGreaterThan(100);
     }
@@ -836,19 +853,17 @@ describe('rayCast with a mirror', () => {
     const withDeep = rayCast(mirrorScene([floor(0.6), deep, lamp]));
     const withUpper = rayCast(mirrorScene([floor(0.6), upper, lamp]));
     expect(count(withDeep.reflectedEntity, 4)).toBeGreaterThan(50);
-    expect(withDeep.entity).toEqual(withUpper.entity);
-    expect(withDeep.face).toEqual(withUpper.face);
-    expect(withDeep.mirror).toEqual(withUpper.mirror);
-    expect(withDeep.reflectedEntity).toEqual(withUpper.reflectedEntity);
-    expect(withDeep.reflectedFace).toEqual(withUpper.reflectedFace);
-    for (let k = 0; k < withDeep.rgb.length; k++) expect(Math.abs(withDeep.rgb[k]! - withUpper.rgb[k]!)).toBeLessThan(1e-12);
+    expect(imageDifferences(withDeep, withUpper, ['entity', 'face', 'mirror', 'reflectedEntity', 'reflectedFace'])).toEqual([]);
+    let worst = 0;
+    for (let k = 0; k < withDeep.rgb.length; k++) worst = Math.max(worst, Math.abs(withDeep.rgb[k]! - withUpper.rgb[k]!));
+    expect(worst).toBeLessThan(1e-12);
   });
 
   it('casts reflected rays with or without bounds culling to the same image', () => {
     const shapes = [floor(0.5), lamp, sphere(3, [0.8, 0.6, -4], 0.6, { material: SHINY }), { ...floor(0.5), entity: 5, position: [0, 0.001, -30] as Vec3, scale: [0.5, 1, 0.5] as Vec3 }];
     const culled = rayCast(mirrorScene(shapes));
     const everywhere = rayCast(mirrorScene(shapes), { cull: false });
-    expect(culled).toEqual(everywhere);
+    expect(imageDifferences(culled, everywhere)).toEqual([]);
     expect(new Set(culled.reflectedEntity)).toEqual(new Set([PROBE_BACKGROUND, 2, 3]));
   });
 
