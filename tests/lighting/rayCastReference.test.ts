@@ -3,6 +3,7 @@
 // translations, the silhouette mask and the frame comparison, and the room scene's description;
 // and its mirrors: the one bounce, solved here apart from the cast, and where a reflection lands.
 
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
   cameraBasis, compareToRayCast, describeRayCastComparison, mirrorPoint, pixelRay, projectPoint, quatFromEulerDegrees, rayCast,
@@ -13,9 +14,14 @@ import { shade, toDisplayByte, type ReferenceMaterial, type Vec3 } from '../../s
 import { PROBE_BACKGROUND, PROBE_KIND } from '../../src/testing/probeLabels';
 import { roomScene } from '../../src/scene/room';
 import type { PixelReadback, ShadingInputsReadback } from '../../src/testing/instruments';
-import type { SceneDescription } from '../../src/scene/description';
+import type { EntityDescription, SceneDescription } from '../../src/scene/description';
 import { createGhostlightWorld } from '../../src/ecs/world';
 import { createNamedEntity, setTransformation } from '../../src/ecs/entities';
+import { mazeRayCastScene } from '../../e2e/support/mazeRayCast';
+import { parseLevel } from '../../src/maze/level';
+import { mazeScene, WALL_MATERIAL } from '../../src/maze/scene';
+import { createMazeGrid, isOpen, tileCentreX, tileCentreZ } from '../../src/maze/grid';
+import { CHUNK_TILES, WALL_HEIGHT } from '../../src/maze/geometry';
 
 const MATTE: ReferenceMaterial = { diffuse: [0.6, 0.5, 0.4], specular: [0.3, 0.3, 0.3], ambient: [0.6, 0.5, 0.4], shininess: 8 };
 const IDENTITY = [0, 0, 0, 1] as const;
@@ -963,5 +969,113 @@ describe('rayCast with a mirror', () => {
     expect(() => rayCast(mirrorScene([sphere(6, [0, 1, -4], 0.5, { material: { ...MATTE, reflectance: 1 } })]))).toThrow('entity 6: reflectance 1 on a sphere');
     expect(() => rayCast(mirrorScene([floor(1.5)]))).toThrow('reflectance 1.5; expected 0 to 1');
     expect(() => rayCast(mirrorScene([floor(Number.NaN)]))).toThrow('expected 0 to 1');
+  });
+});
+
+describe('mazeRayCastScene', () => {
+  // Three blocks across and two down (CHUNK_TILES = 4): walls, a lamp, pellets, power orbs, the
+  // player and a ghost, every kind of tile mazeScene lays.
+  const LEVEL_TEXT = ['#########', '#o.....o#', '#.##L##.#', '#...P...#', '#.##G##.#', '#########'].join('\n');
+  const level = parseLevel(LEVEL_TEXT, 'levels/ray-cast.txt');
+  const WIDTH = 160;
+  const HEIGHT = 120;
+  // Straight down but for a hair (a lookAt camera has no right axis exactly down): north up.
+  const topDown = (origin: { x: number; z: number }) => ({ position: [origin.x, 14, origin.z + 1e-3] as Vec3, lookAt: [origin.x, 0, origin.z] as Vec3, fovYDegrees: 50, near: 0.05, far: 100 });
+  const idsOf = (scene: SceneDescription): Map<string, number> => new Map(scene.entities.map((entity, index) => [entity.name, 1000 + 3 * index]));
+
+  function castAt(origin: { x: number; z: number }) {
+    const grid = createMazeGrid(level, origin);
+    const description = mazeScene(level, grid);
+    const ids = idsOf(description);
+    const scene = mazeRayCastScene(description, grid, WIDTH, HEIGHT, { entityIds: ids });
+    scene.camera = topDown(origin);
+    return { grid, description, ids, scene, image: rayCast(scene) };
+  }
+
+  const origin = castAt({ x: 0, z: 0 });
+
+  it('casts every wall tile as a box top at WALL_HEIGHT and every open tile as floor at 0, with its chunk’s id', () => {
+    const { grid, ids, scene, image } = origin;
+    const basis = cameraBasis(scene.camera);
+    for (let row = 0; row < grid.height; row++) {
+      for (let column = 0; column < grid.width; column++) {
+        const open = isOpen(grid, column, row);
+        // Off the centre toward a corner, clear of what stands on the tile (a ghost is 0.34 round).
+        const point: Vec3 = [tileCentreX(grid, column) + 0.35, open ? 0 : WALL_HEIGHT, tileCentreZ(grid, row) + 0.35];
+        const { x, y } = projectPoint(scene.camera, WIDTH, HEIGHT, point);
+        const pixel = Math.floor(y) * WIDTH + Math.floor(x);
+        const block = `${Math.floor(column / CHUNK_TILES)}-${Math.floor(row / CHUNK_TILES)}`;
+        const where = `tile (${column}, ${row})`;
+        expect(image.entity[pixel], where).toBe(ids.get(open ? `maze-floor-${block}` : `maze-walls-${block}`));
+        expect(image.face[pixel], where).toBe(open ? 0 : RAY_CAST_FACE.posY);
+        const d = pixelRay(scene.camera, basis, WIDTH, HEIGHT, Math.floor(x), Math.floor(y));
+        const hitY = scene.camera.position[1] + image.depth[pixel]! * d[1];
+        expect(Math.abs(hitY - (open ? 0 : WALL_HEIGHT)), where).toBeLessThan(1e-12);
+      }
+    }
+    // North is up: the first grid row is at the top of the image.
+    expect(projectPoint(scene.camera, WIDTH, HEIGHT, [0, 0, tileCentreZ(grid, 0)]).y).toBeGreaterThan(HEIGHT / 2);
+  });
+
+  it('keeps the chunks’ materials, lists the pellets apart, and casts the rest as the description says', () => {
+    const { description, ids, scene, image } = origin;
+    const wallShapes = scene.shapes.filter((shape) => shape.kind === 'box');
+    expect(wallShapes.length).toBe(level.tiles.filter((tile) => tile === 'wall' || tile === 'lamp').length);
+    expect(scene.shapes.filter((shape) => shape.name?.startsWith('maze-floor')).length).toBe(level.tiles.filter((tile) => tile !== 'wall' && tile !== 'lamp').length);
+    expect(wallShapes[0]!.material).toEqual({ ...WALL_MATERIAL, ambient: WALL_MATERIAL.diffuse });
+    const pellets = description.entities.filter((entity) => typeof entity.mesh === 'object' && entity.mesh.name === 'pellet');
+    expect(pellets.length).toBe(level.pelletCount);
+    expect([...scene.pelletEntities].sort()).toEqual(pellets.map((entity) => ids.get(entity.name)!).sort());
+    const pellet = scene.shapes.find((shape) => shape.entity === ids.get(pellets[0]!.name))!;
+    expect([pellet.kind, pellet.scale]).toEqual(['sphere', [0.09, 0.09, 0.09]]);
+    // The power orbs are built-in spheres, the same on the GPU: not pellets.
+    const power = description.entities.find((entity) => entity.emissive && entity.name.startsWith('pickup-'))!;
+    expect(scene.pelletEntities.has(ids.get(power.name)!)).toBe(false);
+    for (const id of [...scene.pelletEntities, ids.get(power.name)!, ids.get('player')!, ids.get('ghost-1')!]) expect(count(image.entity, id)).toBeGreaterThan(0);
+    // The player's light and the lamp's; the ghost's starts disabled.
+    expect(scene.lights.length).toBe(2);
+  });
+
+  it('passes a floor’s reflectance to its tiles, which then mirror the maze', () => {
+    const grid = createMazeGrid(level);
+    const description = mazeScene(level, grid);
+    const shiny = { ...description, entities: description.entities.map((entity) => (entity.name.startsWith('maze-floor') ? { ...entity, material: { ...entity.material!, reflectance: 0.3 } as EntityDescription['material'] } : entity)) };
+    const scene = mazeRayCastScene(shiny, grid, WIDTH, HEIGHT);
+    expect(scene.shapes.filter((shape) => shape.material?.reflectance === 0.3).length).toBe(level.tiles.filter((tile) => tile !== 'wall' && tile !== 'lamp').length);
+    // From the follow camera, low enough to see walls in the floor.
+    const image = rayCast({ ...scene, camera: { ...scene.camera, position: [0, 2, 3.5], lookAt: [0, 0, -1] } });
+    const wallIds = new Set(scene.shapes.filter((shape) => shape.kind === 'box').map((shape) => shape.entity));
+    expect(Array.from(image.reflectedEntity).filter((id) => wallIds.has(id)).length).toBeGreaterThan(100);
+  });
+
+  it('gives the same image with the maze laid at (5e5, −2.5e5)', () => {
+    const far = castAt({ x: 5e5, z: -2.5e5 });
+    expect(imageDifferences(far.image, origin.image, ['entity', 'face', 'kind', 'mirror'])).toEqual([]);
+    let worst = 0;
+    for (let k = 0; k < origin.image.rgb.length; k++) worst = Math.max(worst, Math.abs(far.image.rgb[k]! - origin.image.rgb[k]!));
+    // Only the lamp's position rounds there (wall + 0.58 · (open − wall), ulp 6e-11).
+    expect(worst).toBeLessThan(1e-9);
+  });
+
+  it('builds a bundled level as the game shows it, from its follow camera', () => {
+    const bundled = parseLevel(readFileSync(new URL('../../public/levels/level1.txt', import.meta.url), 'utf8'), 'levels/level1.txt');
+    const grid = createMazeGrid(bundled);
+    const description = mazeScene(bundled, grid);
+    const scene = mazeRayCastScene(description, grid, 64, 48);
+    expect(scene.shapes.length).toBe(bundled.width * bundled.height + description.entities.filter((entity) => !/^maze-/.test(entity.name) && entity.mesh !== undefined).length);
+    const image = rayCast(scene);
+    const chunkIds = new Set(description.entities.flatMap((entity, index) => (/^maze-/.test(entity.name) ? [index] : [])));
+    expect(Array.from(image.entity).filter((id) => chunkIds.has(id)).length).toBeGreaterThan(64 * 48 * 0.5);
+    expect(Array.from(image.entity).some((id) => scene.pelletEntities.has(id))).toBe(true);
+    for (const value of image.rgb) expect(Number.isFinite(value)).toBe(true);
+  });
+
+  it('refuses a grid the description was not built from, and a description that is no maze', () => {
+    const description = mazeScene(level);
+    const shifted = createMazeGrid(level, { x: 2, z: 0 });
+    expect(() => mazeRayCastScene(description, shifted, 8, 8)).toThrow('"maze-walls-0-0" is at (-2.5, 0, -1) where this grid puts its block at (-0.5, 0, -1)');
+    const other = createMazeGrid(parseLevel(['#####', '#P.G#', '#####'].join('\n'), 'levels/other.txt'));
+    expect(() => mazeRayCastScene(description, other, 8, 8)).toThrow('was the description built from it?');
+    expect(() => mazeRayCastScene(roomScene(), createMazeGrid(level), 8, 8)).toThrow('no maze-walls');
   });
 });
