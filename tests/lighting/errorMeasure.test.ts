@@ -106,6 +106,7 @@ describe('referenceImage', () => {
     globalAmbient: [0.1, 0.1, 0.1],
     lights: [{ position: [0, 0, 2], color: [1, 1, 1], attenuation: [1, 0, 1] }],
     materials: { 5: material },
+    emitterTransformations: {},
     names: { 5: 'surface', 6: 'lamp' },
     emissive: { 6: [0.9, 0.8, 0.7] },
     clearColor: [0.01, 0.02, 0.03],

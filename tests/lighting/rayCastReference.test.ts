@@ -624,6 +624,7 @@ describe('rayCastSceneFromInputs', () => {
     names: { 5: 'ball', 6: 'lamp' },
     emissive: { 6: [0.9, 0.8, 0.7] },
     clearColor: [0.01, 0.02, 0.03],
+    emitterTransformations: {},
     transformations: { 5: { position: [0, 0, 0], rotation: [0, 0, 0, 1], scale: [1, 1, 1] } },
     droppedLights: 0,
     selections: { 5: [0] },

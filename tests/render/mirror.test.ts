@@ -55,7 +55,7 @@ describe('worldPlaneOf: the plane an object lies in', () => {
     const expectedNormal = [r[4]!, r[5]!, r[6]!];
     for (let k = 0; k < 3; k++) expect(plane[k]).toBeCloseTo(expectedNormal[k]!, 6);
     // Every corner of the scaled, turned square lies in the plane.
-    for (const [x, z] of [[-0.5, -0.5], [0.5, 0.5], [0.5, -0.5]]) {
+    for (const [x, z] of [[-0.5, -0.5], [0.5, 0.5], [0.5, -0.5]] as const) {
       const p = [0, 1, 2].map((k) => model[k]! * x + model[8 + k]! * z + model[12 + k]!);
       expect(Math.abs(planeDistance(plane, p[0]!, p[1]!, p[2]!))).toBeLessThan(1e-6);
     }
