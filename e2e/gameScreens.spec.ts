@@ -3,16 +3,65 @@
 // it shows, and, where the maze is in view, every pixel of the 3D frame against the float64
 // reference (as in screenshots.spec.ts), so a golden never freezes a wrong picture.
 
+import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
+import { parseLevel, type Level } from '../src/maze/level';
 import { expectWholeFrameMatches } from './support/referenceComparison';
+import { compareToRayCast, describeRayCastComparison, rayCast, type RayCastImage } from './support/rayCastReference';
+import { toDisplayByte } from '../src/lighting/model';
+import type { PixelReadback } from '../src/testing/instruments';
+import { liveMazeRayCast } from './support/liveMazeRayCast';
 import { openGame, type GamePage } from './support/gamePage';
 
-async function expectMazeMatchesReference(game: GamePage, label: string): Promise<void> {
+/** The issue's bound for the default preset: 2/255 from the reference, the mirror's interior included. */
+const WORST_ALLOWED = 2;
+
+/** Reflected pellets, apart: their facets against the ray cast's exact spheres, scaled by the floor's reflectance. */
+const PELLET_ALLOWED = 6;
+
+/** The mirror's interior pixels grouped by what they show (the ray cast's reflected entity, named by `group`): count and worst channel error. */
+function mirrorErrorByReflected(frame: PixelReadback, image: RayCastImage, mask: Uint8Array, group: (entity: number) => string): Map<string, { pixels: number; worst: number }> {
+  const groups = new Map<string, { pixels: number; worst: number }>();
+  for (let pixel = 0; pixel < frame.width * frame.height; pixel++) {
+    if (!image.mirror[pixel] || mask[pixel]) continue;
+    let worst = 0;
+    for (let channel = 0; channel < 3; channel++) worst = Math.max(worst, Math.abs(frame.rgba[pixel * 4 + channel]! - toDisplayByte(image.rgb[pixel * 3 + channel]!)));
+    const name = group(image.reflectedEntity[pixel]!);
+    const entry = groups.get(name) ?? { pixels: 0, worst: 0 };
+    entry.pixels++;
+    entry.worst = Math.max(entry.worst, worst);
+    groups.set(name, entry);
+  }
+  return groups;
+}
+
+const LEVEL1 = parseLevel(readFileSync(new URL('../public/levels/level1.txt', import.meta.url), 'utf8'), 'level1.txt');
+
+/**
+ * Every pixel of the 3D frame but the reflective floor against the float64 reference at the point
+ * the GPU shaded, and the floor (which mirrors the maze) against the ray cast of the maze as it
+ * stands, with one mirror bounce: its interior within 2/255, pellets' reflections and edges apart.
+ */
+async function expectMazeMatchesReference(game: GamePage, label: string, level: Level): Promise<void> {
   const readbacks = await game.page.evaluate(() => {
     const instruments = window.ghostlightInstruments!;
     return { inputs: instruments.shadingInputs(), probe: instruments.probeSurface(), frame: instruments.readFrame() };
   });
-  expectWholeFrameMatches(readbacks, label, 5_000);
+  const probed = expectWholeFrameMatches(readbacks, label, 5_000, { reflectiveApart: true });
+  expect(probed.reflective, 'the floor is reflective').toBeGreaterThan(1_000);
+  const { frame, inputs } = readbacks;
+  const scene = liveMazeRayCast(level, inputs, frame.width, frame.height);
+  const image = rayCast(scene);
+  const result = compareToRayCast(frame, image);
+  console.log(describeRayCastComparison(`${label}, the maze's ray cast with its mirror floor`, result));
+  const byReflected = mirrorErrorByReflected(frame, image, result.mask, (eid) =>
+    eid < 0 ? 'nothing' : scene.pelletEntities.has(eid) ? 'pellets' : (inputs.names[eid] ?? String(eid)).replace(/-\d+(-\d+)?$/, ''));
+  console.log(`  the mirror's interior by what it shows: ${[...byReflected].map(([name, { pixels, worst }]) => `${name} ${pixels} px, worst ${worst}/255`).join('; ')}`);
+  for (const [name, { worst }] of byReflected) {
+    // A pellet is a 6×8 facet mesh (a tenth of a sphere's vertices), the ray cast's an exact sphere.
+    expect(worst, `the mirror's interior where it shows ${name}`).toBeLessThanOrEqual(name === 'pellets' ? PELLET_ALLOWED : WORST_ALLOWED);
+  }
+  expect(result.mirror.pixels, 'mirror pixels away from every edge').toBeGreaterThan(1_000);
 }
 
 const screen = (page: Page) => page.locator('#app');
@@ -21,7 +70,7 @@ test('title screen', async ({ page }) => {
   const game = await openGame(page, { level: 'level1' });
   expect(await game.menu()).toBe('title');
   expect(await page.textContent('.ghostlight-menu h1, .ghostlight-menu [class*="title"]')).toContain('Ghostlight');
-  await expectMazeMatchesReference(game, 'title');
+  await expectMazeMatchesReference(game, 'title', LEVEL1);
   await expect(screen(page)).toHaveScreenshot('game-title.png');
   await game.expectClean();
 });
@@ -40,7 +89,7 @@ test('gameplay with the HUD', async ({ page }) => {
   expect(state.score).toBeGreaterThan(0);
   expect(await game.hud('pellets')).toBe(String(state.pelletsLeft));
   expect(await game.hud('level')).toBe('1 / 3 · First Light');
-  await expectMazeMatchesReference(game, 'gameplay');
+  await expectMazeMatchesReference(game, 'gameplay', LEVEL1);
   await expect(screen(page)).toHaveScreenshot('game-play.png');
   await game.expectClean();
 });

@@ -31,6 +31,15 @@ export interface PixelComparison {
   /** Emitter and background pixels, held to their own colour and the clear colour. */
   unlitCompared: number;
   unlitWorst: number;
+  /**
+   * With `reflectiveApart`, the pixels of reflective surfaces, left uncompared: what they mirror
+   * is not in the probe (it shades the surface only); a ray cast with the mirror bounce holds them.
+   */
+  reflective: number;
+}
+
+export interface ComparisonOptions extends ReferenceOptions {
+  reflectiveApart?: boolean;
 }
 
 /**
@@ -56,7 +65,7 @@ export function worstVertexStageError(probe: SurfaceProbeReadback, inputs: Shadi
 }
 
 export function compareToReference(
-  frame: PixelReadback, probe: SurfaceProbeReadback, inputs: ShadingInputsReadback, options: ReferenceOptions = {},
+  frame: PixelReadback, probe: SurfaceProbeReadback, inputs: ShadingInputsReadback, options: ComparisonOptions = {},
 ): PixelComparison {
   if (frame.width !== probe.width || frame.height !== probe.height) {
     throw new Error(`frame ${frame.width}×${frame.height} and probe ${probe.width}×${probe.height} differ in size`);
@@ -70,7 +79,12 @@ export function compareToReference(
   let worstAt: PixelComparison['worstAt'] = null;
   let unlitCompared = 0;
   let unlitWorst = 0;
+  let reflective = 0;
   for (let pixel = 0; pixel < pixels; pixel++) {
+    if (options.reflectiveApart && kindAt(probe, pixel) === PROBE_KIND.lit && (inputs.materials[entityAt(probe, pixel)]?.reflectance ?? 0) > 0) {
+      reflective++;
+      continue;
+    }
     const intensity = referenceAt(probe, inputs, pixel, options);
     if (!intensity) {
       const expected = unlitColorAt(probe, inputs, pixel);
@@ -97,7 +111,7 @@ export function compareToReference(
   }
   return {
     compared, worst, worstAt, histogram, referenceIntensity, referenceBytes,
-    vertexStageError: worstVertexStageError(probe, inputs), unlitCompared, unlitWorst,
+    vertexStageError: worstVertexStageError(probe, inputs), unlitCompared, unlitWorst, reflective,
   };
 }
 
@@ -156,24 +170,28 @@ export function describeComparison(label: string, result: PixelComparison): stri
   const at = result.worstAt;
   const where = at ? ` at (${at.x}, ${at.y}) channel ${'RGB'[at.channel]} on "${at.entity}": GPU ${at.gpu}, reference ${at.reference}` : '';
   const [exact, one, two, more] = result.histogram;
-  return `${label}: ${result.compared} pixels compared, worst error ${result.worst}/255${where}; channel errors 0: ${exact}, 1: ${one}, 2: ${two}, >2: ${more}; vertex stage within ${result.vertexStageError.toExponential(1)}; ${result.unlitCompared} emitter/background pixels, worst ${result.unlitWorst}/255`;
+  const reflective = result.reflective > 0 ? `; ${result.reflective} reflective pixels apart` : '';
+  return `${label}: ${result.compared} pixels compared, worst error ${result.worst}/255${where}; channel errors 0: ${exact}, 1: ${one}, 2: ${two}, >2: ${more}; vertex stage within ${result.vertexStageError.toExponential(1)}; ${result.unlitCompared} emitter/background pixels, worst ${result.unlitWorst}/255${reflective}`;
 }
 
 /**
  * The check a golden frame passes first: at least `minimumLit` lit pixels, each within 2/255 of the
- * reference, and every other pixel (emitters, background) within 2/255 of its expected colour.
+ * reference, and every other pixel (emitters, background) within 2/255 of its expected colour;
+ * with `reflectiveApart`, reflective surfaces are left to a mirror-bounce ray cast (their count returned).
  */
 export function expectWholeFrameMatches(
   readbacks: { frame: PixelReadback; probe: SurfaceProbeReadback; inputs: ShadingInputsReadback },
   label: string,
   minimumLit: number,
-): void {
+  options: ComparisonOptions = {},
+): PixelComparison {
   const { frame, probe, inputs } = readbacks;
-  const result = compareToReference(frame, probe, inputs);
+  const result = compareToReference(frame, probe, inputs, options);
   const summary = describeComparison(label, result);
   console.log(summary);
   expect(result.compared).toBeGreaterThan(minimumLit);
   expect(result.worst, summary).toBeLessThanOrEqual(2);
-  expect(result.compared + result.unlitCompared).toBe(frame.width * frame.height);
+  expect(result.compared + result.unlitCompared + result.reflective).toBe(frame.width * frame.height);
   expect(result.unlitWorst, summary).toBeLessThanOrEqual(2);
+  return result;
 }

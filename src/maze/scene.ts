@@ -19,7 +19,9 @@ const PELLET_HEIGHT = 0.3;
 const LAMP_HEIGHT = 0.45;
 
 export const WALL_MATERIAL = { diffuse: [0.5, 0.47, 0.58] as Vec3, specular: [0.1, 0.1, 0.12] as Vec3, shininess: 12 };
-const FLOOR_MATERIAL = { diffuse: [0.36, 0.34, 0.4] as Vec3, specular: [0.05, 0.05, 0.06] as Vec3, shininess: 8 };
+/** Polished dark stone: it mirrors the ghosts' glow and the lamps (the presets choose how finely: settings/quality.ts). */
+export const FLOOR_REFLECTANCE = 0.3;
+const FLOOR_MATERIAL = { diffuse: [0.36, 0.34, 0.4] as Vec3, specular: [0.05, 0.05, 0.06] as Vec3, shininess: 8, reflectance: FLOOR_REFLECTANCE };
 export const GHOST_MATERIAL = { diffuse: [0.72, 0.76, 0.82] as Vec3, specular: [0.3, 0.3, 0.35] as Vec3, shininess: 16 };
 const PELLET_MATERIAL = { diffuse: [0.95, 0.85, 0.55] as Vec3, specular: [0.6, 0.55, 0.4] as Vec3, shininess: 24 };
 const POWER_EMISSION: Vec3 = [0.55, 0.95, 1];
