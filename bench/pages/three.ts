@@ -120,7 +120,9 @@ function load(description: BenchScene, size: BenchSize, options: BenchLoadOption
   // In place of three's console.error: the reason goes into load's exception.
   const shaderErrors: string[] = [];
   renderer.debug.onShaderError = (gl, program, vertexShader, fragmentShader) => {
-    const logs = [gl.getProgramInfoLog(program), gl.getShaderInfoLog(vertexShader), gl.getShaderInfoLog(fragmentShader)];
+    // three passes the GL program; @types/three calls it its own WebGLProgram class, which stopped
+    // passing for the DOM one once @babylonjs/core gave that interface (optional) members.
+    const logs = [gl.getProgramInfoLog(program as unknown as globalThis.WebGLProgram), gl.getShaderInfoLog(vertexShader), gl.getShaderInfoLog(fragmentShader)];
     shaderErrors.push(logs.map((log) => (log ?? '').trim()).filter((log) => log !== '').join(' / ') || 'link failed with an empty log');
   };
 

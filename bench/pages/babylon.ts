@@ -1,0 +1,191 @@
+// The Babylon.js peer of the side-by-side benchmark: the BenchScene drawn by Babylon's Engine with
+// StandardMaterial and one PointLight per light (the mapping and what differs:
+// bench/scenes/babylonMapping.ts). Served at /bench/pages/babylon.html, driven through
+// window.peerBench (bench/pages/peerDriver.ts). Two configurations (`?config=`):
+//   default  as a Babylon user leaves it, apart from what the comparison needs: linear output, no
+//            antialiasing, hardware scaling 1, maxSimultaneousLights = the scene's lights, the
+//            right-handed system; ghosts switched by light.setEnabled (as three.js's light.visible:
+//            the light count changes, so the materials rebuild their programs).
+//   frozen   what a Babylon user tunes for a scene whose meshes never move (none does here: only
+//            lights switch, and the camera is fixed): material.freeze(), scene.freezeActiveMeshes()
+//            (no culling or world matrices per frame), skipPointerMovePicking; ghosts switched by
+//            intensity 0 / 1, since a frozen material does not rebuild for a new light count.
+
+import {
+  Color3, Color4, Engine, FreeCamera, Material, MaterialPluginBase, Mesh, PointLight, Scene, SceneInstrumentation, StandardMaterial, Vector3, VertexData,
+  type AbstractMesh, type MaterialDefines,
+} from '@babylonjs/core';
+import { boxGeometry, sphereGeometry, type Geometry } from '../../src/render/geometry';
+import type { BenchScene, Vec3 } from '../scenes/benchScene';
+import { babylonAmbient, babylonFalloffZ, babylonLight, babylonMaterial } from '../scenes/babylonMapping';
+import { exposePeerBench, pageConfig, type EngineScene } from './peerPage';
+
+const config = pageConfig(['default', 'frozen'], 'default');
+
+/** StandardMaterial's linear falloff, as it reads in Babylon 9's lightsFragmentFunctions. */
+const LINEAR_FALLOFF = 'attenuation=max\\(0\\.,1\\.0-length\\(direction\\)/range\\);';
+
+/** Replaces StandardMaterial's linear falloff by the seed's 1/(x·d² + z), range = 1/x (babylonMapping.ts). */
+class SeedFalloffPlugin extends MaterialPluginBase {
+  constructor(material: Material, private readonly z: number) {
+    super(material, 'SeedFalloff', 200, { SEED_FALLOFF: false }, true, true);
+  }
+
+  override prepareDefines(defines: MaterialDefines): void {
+    defines.SEED_FALLOFF = true;
+  }
+
+  override getClassName(): string {
+    return 'SeedFalloffPlugin';
+  }
+
+  override getCustomCode(shaderType: string): { [pointName: string]: string } | null {
+    if (shaderType !== 'fragment') return null;
+    // A "!" key is a regular expression replaced in the shader after its includes are resolved.
+    // The base constructor asks for the keys alone, before this.z is set: hence the `?? 0`.
+    return { [`!${LINEAR_FALLOFF}`]: `attenuation=1.0/(dot(direction,direction)/range+${(this.z ?? 0).toExponential()});` };
+  }
+}
+
+const color3 = (value: Vec3): Color3 => new Color3(value[0], value[1], value[2]);
+
+function meshOf(geometry: Geometry, name: string, scene: Scene): Mesh {
+  const mesh = new Mesh(name, scene);
+  const data = new VertexData();
+  data.positions = geometry.positions;
+  data.normals = geometry.normals;
+  data.indices = geometry.indices;
+  data.applyToMesh(mesh, false);
+  return mesh;
+}
+
+function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene {
+  const engine = new Engine(canvas, false, { preserveDrawingBuffer: false, stencil: false, antialias: false, doNotHandleContextLost: true }, false);
+  engine.setHardwareScalingLevel(1);
+  const gl = engine._gl as WebGL2RenderingContext;
+  const scene = new Scene(engine);
+  scene.useRightHandedSystem = true;
+  scene.imageProcessingConfiguration.isEnabled = false;
+  scene.clearColor = new Color4(...description.clearColor, 1);
+  scene.ambientColor = color3(babylonAmbient(description.globalAmbient));
+  const instrumentation = new SceneInstrumentation(scene);
+  if (config === 'frozen') scene.skipPointerMovePicking = true;
+
+  const lightCount = description.lights.length;
+  const z = babylonFalloffZ(description.lights);
+  const materials = new Map<string, StandardMaterial>();
+  const materialOf = (key: string, values: ReturnType<typeof babylonMaterial>): StandardMaterial => {
+    let material = materials.get(key);
+    if (material) return material;
+    material = new StandardMaterial(`material-${materials.size}`, scene);
+    material.diffuseColor = color3(values.diffuse);
+    material.specularColor = color3(values.specular);
+    material.ambientColor = color3(values.ambient);
+    material.specularPower = values.specularPower;
+    material.maxSimultaneousLights = lightCount;
+    // Ghostlight's triangles are counter-clockwise from the front; Babylon's default is clockwise
+    // (it culled the front faces, showing the boxes' insides).
+    material.sideOrientation = Material.CounterClockWiseSideOrientation;
+    new SeedFalloffPlugin(material, z);
+    if (config === 'frozen') material.freeze();
+    materials.set(key, material);
+    return material;
+  };
+
+  // Ghostlight's own meshes; the sources stay disabled, their clones share the vertex buffers.
+  const sources = { box: meshOf(boxGeometry(), 'box', scene), sphere: meshOf(sphereGeometry(16, 24), 'sphere', scene) };
+  for (const source of Object.values(sources)) source.setEnabled(false);
+  const meshes: AbstractMesh[] = description.objects.map((object, i) => {
+    const mesh = sources[object.kind].clone(`object-${i}`);
+    mesh.setEnabled(true);
+    mesh.position.set(...object.position);
+    mesh.rotation.y = (object.rotationY * Math.PI) / 180;
+    mesh.scaling.setAll(object.scale);
+    mesh.material = materialOf(JSON.stringify(object.material), babylonMaterial(object.material));
+    return mesh;
+  });
+
+  const ghostIndices = description.flicker?.lights ?? [];
+  const lights = description.lights.map((light, i) => {
+    const values = babylonLight(light);
+    const point = new PointLight(`light-${i}`, new Vector3(...light.position), scene);
+    point.diffuse = color3(values.diffuse);
+    point.specular = color3(values.specular);
+    point.intensity = values.intensity;
+    point.range = values.range;
+    return point;
+  });
+  const ghosts = ghostIndices.map((i) => lights[i]!);
+
+  const { position, lookAt, fovY, near, far } = description.camera;
+  const camera = new FreeCamera('camera', new Vector3(...position), scene);
+  camera.setTarget(new Vector3(...lookAt));
+  camera.fov = (fovY * Math.PI) / 180;
+  camera.minZ = near;
+  camera.maxZ = far;
+  scene.activeCamera = camera;
+
+  return {
+    gl,
+    ghostCount: ghosts.length,
+    setGhost(k, shining) {
+      const light = ghosts[k]!;
+      if (config === 'frozen') light.intensity = shining ? 1 : 0;
+      else if (light.isEnabled() !== shining) light.setEnabled(shining);
+    },
+    render() {
+      scene.render();
+    },
+    counts() {
+      const drawCalls = instrumentation.drawCallsCounter.current;
+      // Each draw evaluates the lights its mesh holds (up to maxSimultaneousLights), a dark one too.
+      let lightsEvaluated = 0;
+      for (const mesh of scene.getActiveMeshes().data.slice(0, scene.getActiveMeshes().length)) {
+        lightsEvaluated += Math.min(mesh.lightSources.length, lightCount);
+      }
+      return { drawCalls, lightsEvaluated };
+    },
+    async prepare() {
+      // Babylon compiles in the background and skips a mesh whose program is not ready: without
+      // this the warm-up frame would draw nothing and the first timed frames would build programs.
+      await scene.whenReadyAsync();
+    },
+    async settle() {
+      checkCompiled(meshes, lightCount);
+      if (config !== 'frozen') return;
+      await new Promise<void>((resolve, reject) => {
+        scene.freezeActiveMeshes(false, resolve, (message) => reject(new Error(`Babylon.js freezeActiveMeshes: ${message}`)));
+      });
+    },
+    dispose() {
+      instrumentation.dispose();
+      scene.dispose();
+      engine.dispose();
+    },
+  };
+}
+
+/**
+ * Fails loudly where Babylon would draw something else than the mapping says: a program that did
+ * not link, one that fell back to fewer lights (Babylon's EffectFallbacks drop lights one by one
+ * when a program fails), or a shader without the seed's falloff.
+ */
+function checkCompiled(meshes: readonly AbstractMesh[], lightCount: number): void {
+  const checked = new Set<Material>();
+  for (const mesh of meshes) {
+    const material = mesh.material;
+    if (!material || checked.has(material)) continue;
+    checked.add(material);
+    const effect = mesh.subMeshes[0]?.effect;
+    if (!effect || !effect.isReady()) {
+      throw new Error(`Babylon.js could not build its program for ${lightCount} point lights: ${effect?.getCompilationError() || 'not ready after the warm-up frame'}`);
+    }
+    const lastLight = `#define LIGHT${lightCount - 1}\n`;
+    if (!effect.defines.includes(lastLight)) throw new Error(`Babylon.js fell back to fewer than ${lightCount} lights (no ${lastLight.trim()} in its program)`);
+    if (!effect.fragmentSourceCode.includes('attenuation=1.0/(dot(direction,direction)/range+')) {
+      throw new Error('Babylon.js: the seed-falloff plugin found no linear falloff to replace; Babylon\'s lightsFragmentFunctions changed (see bench/scenes/babylonMapping.ts)');
+    }
+  }
+}
+
+exposePeerBench(config === 'frozen' ? 'Babylon.js (frozen)' : 'Babylon.js', build);
