@@ -151,7 +151,8 @@ function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene 
       await scene.whenReadyAsync();
     },
     async settle() {
-      checkCompiled(meshes, lightCount);
+      // The lights shining after the warm-up frame (its flicker step may have switched ghosts off).
+      checkCompiled(meshes, lights.filter((light) => light.isEnabled()).length);
       if (config !== 'frozen') return;
       await new Promise<void>((resolve, reject) => {
         scene.freezeActiveMeshes(false, resolve, (message) => reject(new Error(`Babylon.js freezeActiveMeshes: ${message}`)));
