@@ -1,15 +1,25 @@
-// Ghostlight's default quality against three.js on the same scene, interleaved: both pages stay
-// loaded, and ROUNDS rounds each time FRAMES_PER_ROUND frames of one, then of the other, so that a
-// slow spell of this shared machine falls on both alike. Per workload it prints each renderer's
-// median frame and the median of the per-round ratios (Ghostlight / three.js), and writes
-// bench/results/head-to-head.json. Part of `npm run bench`; asserts nothing about time.
+// Ghostlight's default quality against every peer configuration (three.js, Babylon.js, Babylon.js
+// frozen, PlayCanvas, PlayCanvas clustered) on the same scene, interleaved: all pages stay loaded,
+// and ROUNDS rounds each time FRAMES_PER_ROUND frames of every renderer in turn (the order rotated
+// every round, bench/interleave.ts interleaveAll), so that a slow spell of this shared machine
+// falls on all alike. Each page's frame is held to the lit-pixel check first (bench/litPixels.ts),
+// so a peer drawing nothing fails the run instead of looking fast. Per workload it prints each
+// renderer's median frame and the median of the per-round ratios (Ghostlight / peer), and writes
+// bench/results/head-to-head.json: the three.js fields as before (ghostlightMedian, threeMedian,
+// ratioMedian, ratioRange) and every peer under `peers`. Part of `npm run bench`; asserts nothing
+// about time.
+//
+//   npx playwright test -c bench/playwright.config.ts headToHead
+//   GHOSTLIGHT_BENCH_ROUNDS=20 (rounds), GHOSTLIGHT_BENCH_PEERS=three.js,Babylon.js (peers by name)
 
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { test } from '@playwright/test';
 import { DEFAULT_QUALITY, QUALITY_PRESETS } from '../src/settings/quality';
 import { benchScene } from './scenes/benchScene';
 import { ghostlightBench } from './ghostlightBench';
-import { threeBench } from './pages/threeDriver';
+import { interleaveAll, median, roundRatios } from './interleave';
+import { requireLit } from './litPixels';
+import { peerBench, primePeerPages, selectedPeers, THREE } from './pages/peerDriver';
 
 const ROUNDS = Number(process.env.GHOSTLIGHT_BENCH_ROUNDS ?? 20);
 const FRAMES_PER_ROUND = 5;
@@ -22,7 +32,16 @@ const WORKLOADS = [
   { width: 128, height: 128, objects: 5_000 },
 ];
 
-const median = (values: readonly number[]): number => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
+interface PeerFigures {
+  name: string;
+  median: number;
+  /** Median over rounds of (Ghostlight's median frame in the round / this peer's). */
+  ratioMedian: number;
+  ratioRange: [number, number];
+  /** Share of the frame's pixels lit (bench/litPixels.ts), and the last frame's draw calls. */
+  litShare: number;
+  drawCalls: number;
+}
 
 interface Row {
   width: number;
@@ -31,44 +50,59 @@ interface Row {
   rounds: number;
   framesPerRound: number;
   ghostlightMedian: number;
-  threeMedian: number;
-  /** Median over rounds of (Ghostlight's median frame in the round / three.js's). */
-  ratioMedian: number;
-  ratioRange: [number, number];
+  ghostlightLitShare: number;
+  /** three.js's figures, as the rows held them before the other peers (null when three.js was left out). */
+  threeMedian: number | null;
+  ratioMedian: number | null;
+  ratioRange: [number, number] | null;
+  peers: PeerFigures[];
 }
 
-test(`Ghostlight (${DEFAULT_QUALITY}) against three.js, interleaved`, async ({ browser }) => {
-  test.setTimeout(1_800_000);
+test(`Ghostlight (${DEFAULT_QUALITY}) against every peer, interleaved`, async ({ browser }) => {
+  test.setTimeout(4 * 3_600_000);
+  const peers = selectedPeers();
+  await primePeerPages(browser, peers);
   const rows: Row[] = [];
   for (const { width, height, objects } of WORKLOADS) {
+    const size = { width, height };
     const scene = benchScene({ objects, lights: LIGHTS, seed: 1 });
     const ghostlightPage = await browser.newPage();
-    const threePage = await browser.newPage();
     const ghostlight = ghostlightBench(ghostlightPage);
-    const three = threeBench(threePage);
-    await ghostlight.load(scene, { width, height }, { quality: QUALITY_PRESETS[DEFAULT_QUALITY] });
-    await three.load(scene, { width, height });
-    const ghostlightTimes: number[] = [];
-    const threeTimes: number[] = [];
-    const ratios: number[] = [];
-    for (let round = 0; round < ROUNDS; round++) {
-      const g = (await ghostlight.run(FRAMES_PER_ROUND, { glErrorCheck: false })).times;
-      const t = (await three.run(FRAMES_PER_ROUND)).times;
-      ghostlightTimes.push(...g);
-      threeTimes.push(...t);
-      ratios.push(median(g) / median(t));
+    await ghostlight.load(scene, size, { quality: QUALITY_PRESETS[DEFAULT_QUALITY] });
+    const ghostlightLitShare = requireLit('Ghostlight', await ghostlight.readPixels(), scene.clearColor);
+    const sides = [];
+    for (const peer of peers) {
+      const page = await browser.newPage();
+      const bench = peerBench(page, peer);
+      await bench.load(scene, size);
+      const litShare = requireLit(peer.name, await bench.readPixels(), scene.clearColor, ghostlightLitShare);
+      sides.push({ peer, page, bench, litShare });
+    }
+    const measured = await interleaveAll(
+      [(frames: number) => ghostlight.run(frames, { glErrorCheck: false }).then((r) => r.times), ...sides.map((side) => (frames: number) => side.bench.run(frames).then((r) => r.times))],
+      { rounds: ROUNDS, framesPerRound: FRAMES_PER_ROUND },
+    );
+    const figures: PeerFigures[] = [];
+    for (const [i, side] of sides.entries()) {
+      const ratios = roundRatios(measured, 0, i + 1);
+      figures.push({
+        name: side.peer.name, median: median(measured.times[i + 1]!), ratioMedian: median(ratios), ratioRange: [Math.min(...ratios), Math.max(...ratios)],
+        litShare: side.litShare, drawCalls: (await side.bench.frameStats()).drawCalls,
+      });
+      await side.page.close();
     }
     await ghostlightPage.close();
-    await threePage.close();
+    const three = figures.find((f) => f.name === THREE.name);
     const row: Row = {
-      width, height, objects, rounds: ROUNDS, framesPerRound: FRAMES_PER_ROUND,
-      ghostlightMedian: median(ghostlightTimes), threeMedian: median(threeTimes),
-      ratioMedian: median(ratios), ratioRange: [Math.min(...ratios), Math.max(...ratios)],
+      width, height, objects, rounds: measured.rounds, framesPerRound: FRAMES_PER_ROUND,
+      ghostlightMedian: median(measured.times[0]!), ghostlightLitShare,
+      threeMedian: three?.median ?? null, ratioMedian: three?.ratioMedian ?? null, ratioRange: three?.ratioRange ?? null,
+      peers: figures,
     };
     rows.push(row);
     console.log(
-      `${width}×${height}, ${objects} objects: Ghostlight ${row.ghostlightMedian.toFixed(1)} ms, three.js ${row.threeMedian.toFixed(1)} ms; ` +
-        `ratio ${row.ratioMedian.toFixed(2)} (rounds from ${row.ratioRange[0].toFixed(2)} to ${row.ratioRange[1].toFixed(2)})`,
+      `${width}×${height}, ${objects} objects: Ghostlight ${row.ghostlightMedian.toFixed(1)} ms; ` +
+        figures.map((f) => `${f.name} ${f.median.toFixed(1)} ms (ratio ${f.ratioMedian.toFixed(2)}, rounds ${f.ratioRange[0].toFixed(2)} to ${f.ratioRange[1].toFixed(2)})`).join('; '),
     );
   }
   mkdirSync('bench/results', { recursive: true });

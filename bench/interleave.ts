@@ -81,3 +81,41 @@ export function ratioText(ratios: readonly number[]): string {
   if (ratios.length === 0) return '–';
   return `${median(ratios).toFixed(2)} (${Math.min(...ratios).toFixed(2)} to ${Math.max(...ratios).toFixed(2)})`;
 }
+
+export interface InterleavedAll {
+  rounds: number;
+  framesPerRound: number;
+  /** Per side, every frame's time. */
+  times: number[][];
+  /** Per side, per round: the median of its frames in that round. */
+  roundMedians: number[][];
+  seconds: number;
+}
+
+/**
+ * Any number of sides timed in rounds: each round runs `framesPerRound` frames of every side in
+ * turn, the order rotated by one every round, so that no side always runs first or after the same
+ * neighbour. interleave() is the two-sided case.
+ */
+export async function interleaveAll(sides: readonly ((frames: number) => Promise<number[]>)[], options: InterleaveOptions): Promise<InterleavedAll> {
+  const { rounds, framesPerRound, maxSeconds = Infinity, minRounds = 3 } = options;
+  const start = Date.now();
+  const result: InterleavedAll = { rounds: 0, framesPerRound, times: sides.map(() => []), roundMedians: sides.map(() => []), seconds: 0 };
+  for (let round = 0; round < rounds; round++) {
+    for (let turn = 0; turn < sides.length; turn++) {
+      const side = (round + turn) % sides.length;
+      const times = await sides[side]!(framesPerRound);
+      result.times[side]!.push(...times);
+      result.roundMedians[side]!.push(median(times));
+    }
+    result.rounds = round + 1;
+    result.seconds = (Date.now() - start) / 1000;
+    if (result.seconds > maxSeconds && result.rounds >= minRounds) break;
+  }
+  return result;
+}
+
+/** Per round, side a's median over side b's (NaN where either did not run). */
+export function roundRatios(all: InterleavedAll, a: number, b: number): number[] {
+  return all.roundMedians[a]!.map((value, round) => value / all.roundMedians[b]![round]!);
+}

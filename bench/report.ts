@@ -423,6 +423,11 @@ const px = (v: number): string => String(Number(v.toFixed(2)));
 const STYLE: Record<string, { colour: string; shape: 'circle' | 'square' | 'triangle' }> = {
   ghostlight: { colour: '#2f6fd0', shape: 'circle' },
   [PEER]: { colour: '#e07a1f', shape: 'square' },
+  // The other peers (bench/pages/peerDriver.ts), each engine a colour, its tuned configuration a triangle.
+  'Babylon.js': { colour: '#b8336a', shape: 'square' },
+  'Babylon.js (frozen)': { colour: '#b8336a', shape: 'triangle' },
+  PlayCanvas: { colour: '#2e9e5b', shape: 'square' },
+  'PlayCanvas (clustered)': { colour: '#2e9e5b', shape: 'triangle' },
 };
 const OTHER_STYLE = { colour: '#6b6b6b', shape: 'triangle' as const };
 const styleOf = (renderer: string): { colour: string; shape: 'circle' | 'square' | 'triangle' } => STYLE[renderer] ?? OTHER_STYLE;

@@ -1,9 +1,12 @@
 // Issue 6's scaling curves: frame time against the number of objects (8 lights) and against the
 // number of lights in the scene (1,000 objects), at 128×128 and 640×480, Ghostlight at its default
-// quality and three.js on the same benchScene in the same run. Per point both pages stay loaded and
-// the two are timed in alternating rounds (bench/interleave.ts), so the ratio is measured side by
-// side; each timed frame ends with a 1-pixel gl.readPixels (the GPU has finished it). After the
-// rounds each page reports what its last frame drew: draw calls and lights evaluated.
+// quality and every peer configuration (three.js, Babylon.js, Babylon.js frozen, PlayCanvas,
+// PlayCanvas clustered; GHOSTLIGHT_BENCH_PEERS picks some by name) on the same benchScene in the
+// same run. Per point all pages stay loaded and are timed in rotating rounds (bench/interleave.ts
+// interleaveAll), so the ratios are measured side by side; each timed frame ends with a 1-pixel
+// gl.readPixels (the GPU has finished it). Every page's first frame is held to the lit-pixel check
+// (bench/litPixels.ts) before it is timed. After the rounds each page reports what its last frame
+// drew: draw calls and lights evaluated.
 //
 // A renderer that cannot load a point (three.js may fail to link a program for 64 or 256 point
 // lights on SwiftShader, or take longer than GHOSTLIGHT_SCALING_LOAD_SECONDS to) is recorded as
@@ -30,8 +33,10 @@ import { test, type Browser, type Page } from '@playwright/test';
 import { DEFAULT_QUALITY, QUALITY_PRESETS } from '../src/settings/quality';
 import { SCENE_LIGHT_LIMIT } from '../src/lighting/limits';
 import { ghostlightBench } from './ghostlightBench';
-import { envInteger, interleave, median, ratioText, summarise, type TimeSummary } from './interleave';
-import { threeBench, type FrameCounts, type RendererBench } from './pages/threeDriver';
+import { envInteger, interleaveAll, median, roundRatios, summarise, type TimeSummary } from './interleave';
+import { requireLit } from './litPixels';
+import { peerBench, primePeerPages, selectedPeers, THREE, type PeerPage } from './pages/peerDriver';
+import type { FrameCounts, RendererBench } from './pages/threeDriver';
 import { escapeXml, PEER, svgLinePlot, type LineSeries } from './report';
 import { benchScene, MAX_OBJECTS } from './scenes/benchScene';
 
@@ -81,6 +86,8 @@ interface ScalingPoint {
   /** Median over rounds of (Ghostlight's median frame in the round / three.js's); null unless both ran. */
   ratioMedian: number | null;
   ratioRange: [number, number] | null;
+  /** Every peer configuration timed in the same rounds (three.js too), by name, with Ghostlight's ratio to it. */
+  peers: Record<string, { outcome: Outcome; ratioMedian: number | null; ratioRange: [number, number] | null }>;
 }
 
 function points(): { size: { width: number; height: number }; objects: number; lights: number; sweeps: Sweep[] }[] {
@@ -119,13 +126,18 @@ interface Side<B extends RendererBench = RendererBench> {
   failed: string | null;
 }
 
-async function openSide<B extends RendererBench>(browser: Browser, make: (page: Page) => B, load: (bench: B) => Promise<void>): Promise<Side<B>> {
+async function openSide<B extends RendererBench>(
+  browser: Browser, make: (page: Page) => B, load: (bench: B) => Promise<void>, checkFrame: (bench: B) => Promise<void>,
+): Promise<Side<B>> {
   const page = await browser.newPage();
   const bench = make(page);
   const start = Date.now();
   try {
     await withTimeout(load(bench), LOAD_SECONDS, `${bench.name}'s load`);
-    return { bench, page, loadSeconds: (Date.now() - start) / 1000, failed: null };
+    const loadSeconds = (Date.now() - start) / 1000;
+    // A renderer that draws nothing fails here, loudly, rather than being timed.
+    await checkFrame(bench);
+    return { bench, page, loadSeconds, failed: null };
   } catch (error) {
     const side = { bench, page, loadSeconds: (Date.now() - start) / 1000, failed: `load: ${message(error)}` };
     // At once: a load still compiling would otherwise take the CPU from the other renderer's frames.
@@ -157,6 +169,26 @@ function cells(outcome: Outcome): string[] {
   if (!outcome.ok) return [`failed: ${outcome.failed.replace(/\|/g, '\\|')}`, '', '', ''];
   const f = outcome.figures;
   return [`${ms(f.median)} (${ms(f.worst)})`, String(f.frames), String(f.drawCalls), String(f.lightsEvaluated)];
+}
+
+/** Every peer configuration at every point: its median (worst) frame, draws, and Ghostlight's ratio to it. */
+function peersTable(rows: readonly ScalingPoint[]): string {
+  const names = [...new Set(rows.flatMap((p) => Object.keys(p.peers)))];
+  const lines = [
+    `| size | objects | lights | ${names.map((name) => `${name} ms, median (worst) · draws · ratio G / it`).join(' | ')} |`,
+    `| --- | ---: | ---: | ${names.map(() => '---').join(' | ')} |`,
+  ];
+  for (const p of rows) {
+    const cellOf = (name: string): string => {
+      const peer = p.peers[name];
+      if (!peer) return '–';
+      if (!peer.outcome.ok) return `failed: ${peer.outcome.failed.replace(/\|/g, '\\|')}`;
+      const f = peer.outcome.figures;
+      return `${ms(f.median)} (${ms(f.worst)}) · ${f.drawCalls} · ${peer.ratioMedian === null ? '–' : peer.ratioMedian.toFixed(2)}`;
+    };
+    lines.push(`| ${p.size.width}×${p.size.height} | ${p.objects} | ${p.lights} | ${names.map(cellOf).join(' | ')} |`);
+  }
+  return lines.join('\n');
 }
 
 function table(rows: readonly ScalingPoint[], sweep: Sweep): string {
@@ -241,21 +273,38 @@ function writeResults(rows: readonly ScalingPoint[], machine: string, date: stri
     '',
     table(rows, 'lights'),
     '',
+    '## Every peer (the same rounds)',
+    '',
+    'Each configuration is timed in the same rounds as Ghostlight and three.js (bench/interleave.ts interleaveAll: every renderer in turn, the order rotated each round); the plots show Ghostlight and three.js only.',
+    '',
+    peersTable(rows),
+    '',
   ];
   writeFileSync(join(OUT, 'scaling.md'), md.join('\n'));
 }
 
 // ---------------------------------------------------------------------------------------------
 
-test(`scaling: Ghostlight (${DEFAULT_QUALITY}) and three.js against objects and lights`, async ({ browser }) => {
+test(`scaling: Ghostlight (${DEFAULT_QUALITY}) and every peer against objects and lights`, async ({ browser }) => {
   test.setTimeout(4 * 3_600_000);
   const date = new Date().toISOString();
   const machine = describeMachine(browser);
   const rows: ScalingPoint[] = [];
+  const peers = selectedPeers();
+  await primePeerPages(browser, peers);
   for (const { size, objects, lights, sweeps } of points()) {
     const scene = benchScene({ objects, lights, seed: SCENE_SEED });
-    const g = await openSide(browser, ghostlightBench, (bench) => bench.load(scene, size, { quality: QUALITY_PRESETS[DEFAULT_QUALITY] }));
-    const t = await openSide(browser, threeBench, (bench) => bench.load(scene, size));
+    let ghostlightShare: number | undefined;
+    const g = await openSide(browser, ghostlightBench, (bench) => bench.load(scene, size, { quality: QUALITY_PRESETS[DEFAULT_QUALITY] }), async (bench) => {
+      ghostlightShare = requireLit(bench.name, await bench.readPixels(), scene.clearColor);
+    });
+    const peerSides: { peer: PeerPage; side: Side }[] = [];
+    for (const peer of peers) {
+      const side = await openSide(browser, (page) => peerBench(page, peer), (bench) => bench.load(scene, size), async (bench) => {
+        requireLit(bench.name, await bench.readPixels(), scene.clearColor, ghostlightShare);
+      });
+      peerSides.push({ peer, side });
+    }
     // A side that failed yields NaN, which the figures leave out; the other side is timed alone.
     const run = <B extends RendererBench>(side: Side<B>, timed: (bench: B, frames: number) => Promise<{ times: number[] }>) => async (frames: number): Promise<number[]> => {
       if (side.failed !== null) return [NaN];
@@ -266,21 +315,29 @@ test(`scaling: Ghostlight (${DEFAULT_QUALITY}) and three.js against objects and 
         return [NaN];
       }
     };
-    const measured = await interleave(run(g, (bench, frames) => bench.run(frames, { glErrorCheck: false })), run(t, (bench, frames) => bench.run(frames)), {
-      rounds: g.failed !== null && t.failed !== null ? 0 : ROUNDS,
-      framesPerRound: FRAMES_PER_ROUND,
-      maxSeconds: POINT_SECONDS,
-    });
+    const everyFailed = g.failed !== null && peerSides.every(({ side }) => side.failed !== null);
+    const measured = await interleaveAll(
+      [run(g, (bench, frames) => bench.run(frames, { glErrorCheck: false })), ...peerSides.map(({ side }) => run(side, (bench, frames) => bench.run(frames)))],
+      { rounds: everyFailed ? 0 : ROUNDS, framesPerRound: FRAMES_PER_ROUND, maxSeconds: POINT_SECONDS },
+    );
     const finite = (times: number[]): number[] => times.filter(Number.isFinite);
-    const ghostlight = await figuresOf(g, finite(measured.a));
-    const three = await figuresOf(t, finite(measured.b));
+    const ghostlight = await figuresOf(g, finite(measured.times[0]!));
+    const peerFigures: ScalingPoint['peers'] = {};
+    for (const [i, { peer, side }] of peerSides.entries()) {
+      const outcome = await figuresOf(side, finite(measured.times[i + 1]!));
+      const ratios = ghostlight.ok && outcome.ok ? roundRatios(measured, 0, i + 1).filter(Number.isFinite) : [];
+      peerFigures[peer.name] = {
+        outcome,
+        ratioMedian: ratios.length > 0 ? median(ratios) : null,
+        ratioRange: ratios.length > 0 ? [Math.min(...ratios), Math.max(...ratios)] : null,
+      };
+      await closeSide(side);
+    }
     await closeSide(g);
-    await closeSide(t);
-    const ratios = ghostlight.ok && three.ok ? measured.ratios : [];
+    const three = peerFigures[THREE.name] ?? { outcome: { ok: false, failed: 'not run (GHOSTLIGHT_BENCH_PEERS)' } as Outcome, ratioMedian: null, ratioRange: null };
     const row: ScalingPoint = {
-      size, objects, lights, sweeps, rounds: measured.rounds, framesPerRound: FRAMES_PER_ROUND, ghostlight, three,
-      ratioMedian: ratios.length > 0 ? median(ratios) : null,
-      ratioRange: ratios.length > 0 ? [Math.min(...ratios), Math.max(...ratios)] : null,
+      size, objects, lights, sweeps, rounds: measured.rounds, framesPerRound: FRAMES_PER_ROUND, ghostlight, three: three.outcome,
+      ratioMedian: three.ratioMedian, ratioRange: three.ratioRange, peers: peerFigures,
     };
     rows.push(row);
     writeResults(rows, machine, date);
@@ -289,8 +346,9 @@ test(`scaling: Ghostlight (${DEFAULT_QUALITY}) and three.js against objects and 
         ? `${name} ${ms(outcome.figures.median)} ms (worst ${ms(outcome.figures.worst)}, ${outcome.figures.frames} frames, ${outcome.figures.drawCalls} draws, ${outcome.figures.lightsEvaluated} lights evaluated, load ${outcome.figures.loadSeconds.toFixed(1)} s)`
         : `${name} FAILED (${outcome.failed})`;
     console.log(
-      `${size.width}×${size.height}, ${objects} objects, ${lights} light${lights === 1 ? '' : 's'} [${sweeps.join(', ')}]: ${text('Ghostlight', ghostlight)}; ${text(PEER, three)}; ` +
-        `ratio ${ratioText(ratios)} over ${measured.rounds} rounds of ${FRAMES_PER_ROUND} frames (${measured.seconds.toFixed(0)} s)`,
+      `${size.width}×${size.height}, ${objects} objects, ${lights} light${lights === 1 ? '' : 's'} [${sweeps.join(', ')}]: ${text('Ghostlight', ghostlight)}; ` +
+        Object.entries(peerFigures).map(([name, p]) => `${text(name, p.outcome)}, ratio ${p.ratioMedian === null ? '–' : p.ratioMedian.toFixed(2)}`).join('; ') +
+        ` over ${measured.rounds} rounds of ${FRAMES_PER_ROUND} frames (${measured.seconds.toFixed(0)} s)`,
     );
   }
   console.log(`scaling: wrote ${join(OUT, 'scaling.json')}, scaling.md, scaling-objects.svg, scaling-lights.svg`);

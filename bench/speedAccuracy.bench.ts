@@ -1,6 +1,7 @@
-// The speed/accuracy benchmark: every option set of bench/optionSets.ts, and three.js on the same
-// scene, as frame time (median and worst over FRAMES frames, each synchronised by a 1-pixel
-// readPixels) against error (a frame read back, held to the float64 reference of the same scene),
+// The speed/accuracy benchmark: every option set of bench/optionSets.ts, and every peer
+// configuration (three.js, Babylon.js, PlayCanvas: bench/pages/peerDriver.ts; each frame held to
+// the lit-pixel check first) on the same scene, as frame time (median and worst over FRAMES
+// frames, each synchronised by a 1-pixel readPixels) against error (a frame read back, held to the float64 reference of the same scene),
 // one Playwright test per size and object count, then a report with the Pareto front of each
 // (bench/results/speed-accuracy.{json,md} and one SVG per group). Plus the flicker case: ghost
 // lights switched by the GhostSystem (always `budget` on) and independently (how many are on
@@ -22,6 +23,8 @@ import type { PixelReadback } from '../src/testing/instruments';
 import { FEW_OPTION_SETS, OPTION_SETS, optionColumns, type OptionSet } from './optionSets';
 import { ghostlightBench, independentFlickerMask } from './ghostlightBench';
 import { threeBench, type BenchRunResult, type PixelFrame } from './pages/threeDriver';
+import { peerBench, selectedPeers } from './pages/peerDriver';
+import { litShare, requireLit } from './litPixels';
 import { flickerTable, markdownTable, parseResults, PEER, stringifyResults, writeReport, type BenchResults, type FlickerRow, type ResultPoint } from './report';
 import { benchScene, FLICKER_BUDGET, toSceneDescription, type BenchScene } from './scenes/benchScene';
 import { sphereMeshError } from '../src/render/sphereMeshError';
@@ -122,6 +125,15 @@ function rayCastErrorOf(frame: PixelReadback, image: RayCastImage): NonNullable<
   return { worst: interior.worst, mean: interior.mean, silhouetteMean: silhouette.mean, mismatches: mismatches.backgroundForSurface + mismatches.surfaceForBackground };
 }
 
+/** The label of each peer configuration's row: its material model and set-up. */
+const PEER_LABELS: Record<string, string> = {
+  [PEER]: 'three.js Phong',
+  'Babylon.js': 'Babylon.js StandardMaterial',
+  'Babylon.js (frozen)': 'Babylon.js StandardMaterial, frozen',
+  PlayCanvas: 'PlayCanvas StandardMaterial, forward',
+  'PlayCanvas (clustered)': 'PlayCanvas StandardMaterial, clustered',
+};
+
 const THREE_OPTIONS = {
   lighting: 'three.js Phong',
   scale: '100%',
@@ -138,7 +150,6 @@ for (const size of SIZES) {
       const scene = benchScene({ objects, lights: LIGHTS, seed: SCENE_SEED });
       const sets: readonly OptionSet[] = objects > ALL_SETS_UP_TO ? FEW_OPTION_SETS : OPTION_SETS;
       const ghostlight = ghostlightBench(page);
-      const three = threeBench(page);
       const points: ResultPoint[] = [];
       // three.js is held to the reference of the first set (split 100% b8, standard tessellation, every light).
       let standard: ReferenceImage | null = null;
@@ -186,16 +197,24 @@ for (const size of SIZES) {
         });
       }
 
-      await three.load(scene, size);
-      const threeResult = await three.run(FRAMES);
-      const threeFrame = await three.readPixels();
       if (!standard) throw new Error('no standard-tessellation reference: the option sets measured none');
-      // three.js's spheres have the standard sphere's vertices (the other diagonal of each quad, its mirror image: the same depth).
-      points.push({
-        ...point(PEER, 'three.js Phong', THREE_OPTIONS, size, objects, threeResult, errorOf(threeFrame, standard)),
-        meshError: meshErrorOf('standard'),
-        rayCast: rayCastErrorOf(threeFrame, ideal),
-      });
+      // The last option set's frame: the yardstick of the peers' lit-pixel check.
+      const ghostlightShare = litShare(await ghostlight.readPixels(), scene.clearColor);
+      for (const peer of selectedPeers()) {
+        const bench = peerBench(page, peer);
+        await bench.load(scene, size);
+        const peerFrame = await bench.readPixels();
+        requireLit(peer.name, peerFrame, scene.clearColor, ghostlightShare);
+        const result = await bench.run(FRAMES);
+        // Each peer is held to the standard set's reference and to the ray cast, as three.js is:
+        // three.js's spheres have the standard sphere's vertices (the other diagonal of each quad,
+        // its mirror image: the same depth); Babylon's and PlayCanvas's are Ghostlight's own mesh.
+        points.push({
+          ...point(peer.name, PEER_LABELS[peer.name] ?? peer.name, { ...THREE_OPTIONS, lighting: PEER_LABELS[peer.name] ?? peer.name }, size, objects, result, errorOf(peerFrame, standard)),
+          meshError: meshErrorOf('standard'),
+          rayCast: rayCastErrorOf(peerFrame, ideal),
+        });
+      }
 
       writePartial(groupKey(size, objects), { points }, machineText);
       console.log(`${size.width}×${size.height}, ${objects} objects, ${LIGHTS} lights, ${FRAMES} frames\n${markdownTable({ date: '', machine: '', points })}`);

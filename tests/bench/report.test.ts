@@ -312,6 +312,17 @@ describe('svgPlot', () => {
     expect(textOf(svg, 'label').sort()).toEqual(points.map((p) => p.label.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;')).sort());
   });
 
+  it('gives each peer engine a colour of its own and its tuned configuration a triangle', () => {
+    const peers = ['Babylon.js', 'Babylon.js (frozen)', 'PlayCanvas', 'PlayCanvas (clustered)'];
+    const withPeers = svgPlot(results(peers.map((renderer, i) => point(renderer, 2 + i, 1 + i, { renderer }))), { title: 'peers' });
+    const found = markers(withPeers);
+    expect(peers.map((renderer) => found.find((m) => m.renderer === renderer)?.element)).toEqual(['rect', 'path', 'rect', 'path']);
+    const fills = peers.map((renderer) => new RegExp(`data-renderer="${renderer.replace(/[().]/g, '\\$&')}"[^>]*fill="(#[0-9a-f]{6})"`).exec(withPeers)?.[1]);
+    expect(fills[0]).toBe(fills[1]);
+    expect(fills[2]).toBe(fills[3]);
+    expect(new Set([fills[0], fills[2], '#6b6b6b']).size).toBe(3);
+  });
+
   it('draws the front through exactly the front points, as a staircase', () => {
     const front = paretoFront(points);
     expect(labels(front)).toEqual(['fast', nasty, 'exact']);
