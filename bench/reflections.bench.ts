@@ -1,0 +1,193 @@
+// The reflection options' rows of the speed/accuracy trade: each option (no mirror, the mirror image
+// at full, half or quarter resolution, only light sources mirrored, a distance cut-off) on the
+// default preset, timed in interleaved rounds (every option's page in turn each round, the order
+// rotated), its cost as the per-round ratio to "off", and its error against the float64 ray cast
+// with one mirror bounce (e2e/support/rayCastReference.ts), the mirror's interior apart from the
+// rest. Workloads: the mirror scene of the reflection checks (e2e/support/mirrorScene.ts) at two
+// sizes, and level 1 as played. Writes bench/results/reflections.json and .md; asserts nothing
+// about time.
+
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { expect, test, type Browser, type Page } from '@playwright/test';
+import { parseLevel } from '../src/maze/level';
+import { QUALITY_PRESETS, type RenderQuality } from '../src/settings/quality';
+import type { PixelReadback, ShadingInputsReadback } from '../src/testing/instruments';
+import { compareToRayCast, rayCast, rayCastSceneFromDescription, type RayCastComparison } from '../e2e/support/rayCastReference';
+import { liveMazeRayCast } from '../e2e/support/liveMazeRayCast';
+import { mirrorScene } from '../e2e/support/mirrorScene';
+import { envInteger, median } from './interleave';
+
+const ROUNDS = envInteger('GHOSTLIGHT_BENCH_ROUNDS', 10);
+const FRAMES_PER_ROUND = 5;
+const LEVEL1 = parseLevel(readFileSync(new URL('../public/levels/level1.txt', import.meta.url), 'utf8'), 'level1.txt');
+
+interface Option {
+  label: string;
+  quality: RenderQuality;
+}
+
+const high = QUALITY_PRESETS.high;
+const OPTIONS: readonly Option[] = [
+  { label: 'off', quality: { ...high, reflection: 'off' } },
+  { label: 'full', quality: { ...high, reflection: 'full' } },
+  { label: 'half', quality: { ...high, reflection: 'half' } },
+  { label: 'quarter', quality: { ...high, reflection: 'quarter' } },
+  { label: 'full, light sources', quality: { ...high, reflectedObjects: 'light-sources' } },
+  { label: 'full, cut at 4', quality: { ...high, reflectionDistance: 4 } },
+  { label: 'preset medium', quality: { ...QUALITY_PRESETS.medium } },
+  { label: 'preset low', quality: { ...QUALITY_PRESETS.low } },
+];
+
+interface Workload {
+  name: string;
+  width: number;
+  height: number;
+  /** Opens the page drawing this workload at `quality`. */
+  open(browser: Browser, quality: RenderQuality): Promise<Page>;
+  /** The frame's error against the ray cast, in the page's present state. */
+  error(page: Page): Promise<RayCastComparison>;
+}
+
+/** The room page with a scene of its own, deterministic. */
+function sceneWorkload(width: number, height: number): Workload {
+  const scene = mirrorScene();
+  return {
+    name: `mirror scene ${width}×${height}`, width, height,
+    async open(browser, quality) {
+      const page = await browser.newPage({ viewport: { width: Math.max(width, 320), height: Math.max(height, 240) } });
+      await page.goto(`/?scene=room&deterministic&seed=1&size=${width}x${height}`);
+      await page.waitForFunction(() => document.body.dataset.ghostlight === 'ready');
+      await page.evaluate(({ scene, quality }) => {
+        window.ghostlight!.setQuality(quality);
+        window.ghostlight!.loadScene(scene);
+        window.ghostlight!.step(1);
+      }, { scene, quality });
+      return page;
+    },
+    async error(page) {
+      const frame: PixelReadback = await page.evaluate(() => window.ghostlightInstruments!.readFrame());
+      return compareToRayCast(frame, rayCast(rayCastSceneFromDescription(scene, width, height)));
+    },
+  };
+}
+
+/** Level 1 being played; every page steps the same frames, so all stand in the same state. */
+function levelWorkload(width: number, height: number): Workload {
+  return {
+    name: `level 1 ${width}×${height}`, width, height,
+    async open(browser, quality) {
+      const page = await browser.newPage({ viewport: { width, height } });
+      await page.goto(`/?deterministic&seed=7&size=${width}x${height}&level=level1&play`);
+      await page.waitForFunction(() => document.body.dataset.ghostlight === 'ready');
+      await page.evaluate((quality) => {
+        window.ghostlightGame!.instance.setQuality(quality);
+        window.ghostlightGame!.step(1);
+      }, quality);
+      return page;
+    },
+    async error(page) {
+      const { frame, inputs } = await page.evaluate(() => ({ frame: window.ghostlightInstruments!.readFrame(), inputs: window.ghostlightInstruments!.shadingInputs() as ShadingInputsReadback }));
+      return compareToRayCast(frame, rayCast(liveMazeRayCast(LEVEL1, inputs, width, height)));
+    },
+  };
+}
+
+/** Times `frames` frames of the page's world: a step and a 1-pixel readPixels, which waits for the GPU. */
+function timeFrames(page: Page, frames: number): Promise<number[]> {
+  return page.evaluate((frames) => {
+    const step = window.ghostlightGame ? (n: number) => window.ghostlightGame!.step(n) : (n: number) => window.ghostlight!.step(n);
+    const renderer = (window.ghostlightGame?.instance ?? window.ghostlight)!.world.renderer!;
+    renderer.checkErrors = false;
+    const gl = renderer.gl;
+    const pixel = new Uint8Array(4);
+    const times: number[] = [];
+    for (let i = 0; i < frames; i++) {
+      const start = performance.now();
+      step(1);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+      times.push(performance.now() - start);
+    }
+    return times;
+  }, frames);
+}
+
+interface Row {
+  workload: string;
+  option: string;
+  medianMs: number;
+  /** Median over rounds of (this option's median frame / "off"'s in the same round), and the range. */
+  costOverOff: number;
+  costRange: [number, number];
+  mirroredDrawCalls: number;
+  drawCalls: number;
+  interior: { worst: number; mean: number };
+  mirror: { worst: number; mean: number; pixels: number };
+}
+
+const WORKLOADS = [sceneWorkload(640, 480), sceneWorkload(160, 120), levelWorkload(640, 480)];
+const rows: Row[] = [];
+
+for (const workload of WORKLOADS) {
+  test(`reflection options, ${workload.name}`, async ({ browser }) => {
+    test.setTimeout(1_800_000);
+    const pages: Page[] = [];
+    for (const option of OPTIONS) pages.push(await workload.open(browser, option.quality));
+    const times: number[][] = OPTIONS.map(() => []);
+    const ratios: number[][] = OPTIONS.map(() => []);
+    for (let round = 0; round < ROUNDS; round++) {
+      const medians: number[] = new Array(OPTIONS.length).fill(0);
+      for (let k = 0; k < OPTIONS.length; k++) {
+        const index = (k + round) % OPTIONS.length;
+        const frames = await timeFrames(pages[index]!, FRAMES_PER_ROUND);
+        times[index]!.push(...frames);
+        medians[index] = median(frames);
+      }
+      medians.forEach((value, index) => ratios[index]!.push(value / medians[0]!));
+    }
+    for (let index = 0; index < OPTIONS.length; index++) {
+      const page = pages[index]!;
+      const stats = await page.evaluate(() => {
+        const { drawCalls, mirroredDrawCalls } = (window.ghostlightGame?.instance ?? window.ghostlight)!.world.renderer!.frameStats;
+        return { drawCalls, mirroredDrawCalls };
+      });
+      const error = await workload.error(page);
+      const row: Row = {
+        workload: workload.name, option: OPTIONS[index]!.label,
+        medianMs: median(times[index]!), costOverOff: median(ratios[index]!), costRange: [Math.min(...ratios[index]!), Math.max(...ratios[index]!)],
+        ...stats,
+        interior: { worst: error.interior.worst, mean: error.interior.mean },
+        mirror: { worst: error.mirror.worst, mean: error.mirror.mean, pixels: error.mirror.pixels },
+      };
+      rows.push(row);
+      console.log(
+        `${workload.name}, ${row.option}: ${row.medianMs.toFixed(1)} ms, ×${row.costOverOff.toFixed(2)} over off (${row.costRange.map((r) => r.toFixed(2)).join(' to ')}); ` +
+          `draws ${row.drawCalls} (${row.mirroredDrawCalls} mirrored); interior worst ${row.interior.worst}, mean ${row.interior.mean.toFixed(3)}; ` +
+          `mirror worst ${row.mirror.worst}, mean ${row.mirror.mean.toFixed(3)} over ${row.mirror.pixels} px`,
+      );
+      // A mirror option that drew no mirror would measure nothing.
+      if (OPTIONS[index]!.quality.reflection !== 'off') expect(row.mirroredDrawCalls, `${row.option} drew its mirror`).toBeGreaterThan(0);
+      await page.close();
+    }
+    writeResults();
+  });
+}
+
+function writeResults(): void {
+  mkdirSync('bench/results', { recursive: true });
+  writeFileSync('bench/results/reflections.json', `${JSON.stringify({ date: new Date().toISOString(), rounds: ROUNDS, framesPerRound: FRAMES_PER_ROUND, rows }, null, 2)}\n`);
+  const lines = [
+    '# Reflection options: cost and error',
+    '',
+    `Written by bench/reflections.bench.ts (${ROUNDS} interleaved rounds of ${FRAMES_PER_ROUND} frames per option; medians). The default preset (high) with one reflection option changed, and the medium and low presets as the player meets them. ` +
+      'Cost: the median over rounds of the option\'s median frame over "off"\'s in the same round. Error: against the float64 ray cast with one mirror bounce, in 1/255; "mirror" is the mirror\'s interior, "interior" the rest, edges left out. ' +
+      'On level 1 the ray cast\'s pellets are exact spheres (the GPU draws 6×8 facets): the mirror\'s worst there is a reflected pellet\'s.',
+    '',
+    '| workload | option | median ms | cost over off | draw calls (mirrored) | interior worst / mean | mirror worst / mean |',
+    '| --- | --- | ---: | ---: | ---: | ---: | ---: |',
+    ...rows.map((row) =>
+      `| ${row.workload} | ${row.option} | ${row.medianMs.toFixed(1)} | ${row.costOverOff.toFixed(2)} (${row.costRange.map((r) => r.toFixed(2)).join('–')}) | ${row.drawCalls} (${row.mirroredDrawCalls}) | ` +
+        `${row.interior.worst} / ${row.interior.mean.toFixed(3)} | ${row.mirror.worst} / ${row.mirror.mean.toFixed(3)} |`),
+    '',
+  ];
+  writeFileSync('bench/results/reflections.md', lines.join('\n'));
+}
