@@ -76,6 +76,8 @@ const ROOM_CORRUPTIONS: Corruption[] = [
   { what: 'an attenuation that reaches 0, on the lamp', entity: 'lamp', write: (w, e) => vec3.set(w.components.Light.attenuation[e]!, 0, -1, 1), component: 'Light', field: 'attenuation' },
   { what: 'a NaN diffuse colour of a crate', entity: 'crate-wood', write: (w, e) => (w.components.ObjectMaterial.diffuse[e]![0] = NaN), component: 'ObjectMaterial', field: 'diffuse[0]' },
   { what: 'a shininess of 0.5 on a sphere', entity: 'sphere-metal', write: (w, e) => (w.components.ObjectMaterial.shininess[e] = 0.5), component: 'ObjectMaterial', field: 'shininess' },
+  { what: 'a reflectance of 2', entity: 'sphere-metal', write: (w, e) => (w.components.ObjectMaterial.reflectance[e] = 2), component: 'ObjectMaterial', field: 'reflectance' },
+  { what: 'a NaN reflectance', entity: 'sphere-metal', write: (w, e) => (w.components.ObjectMaterial.reflectance[e] = Number.NaN), component: 'ObjectMaterial', field: 'reflectance' },
   { what: 'a scale of 0 on the pillar', entity: 'pillar', write: (w, e) => (w.components.Transformation.scale[e]![1] = 0), component: 'Transformation', field: 'scale[1]' },
   { what: 'a zero rotation quaternion on a crate', entity: 'crate-lacquer', write: (w, e) => quat.set(w.components.Transformation.rotation[e]!, 0, 0, 0, 0), component: 'Transformation', field: 'rotation' },
   { what: 'a position beyond MAX_COORDINATE on a sphere', entity: 'sphere-gold', write: (w, e) => (w.components.Transformation.position[e]![1] = 2e12), component: 'Transformation', field: 'position[1]' },

@@ -89,7 +89,7 @@ function checkDrawables(world: GhostlightWorld): void {
     else if (!(Number.isInteger(shininess) && shininess >= 0 && shininess <= UINT32_MAX)) {
       isolate(world, eid, 'ObjectMaterial', 'shininess', shininess, shininessRule);
     } else if (!(Number.isInteger(mesh) && mesh >= 0 && mesh < meshCount)) isolate(world, eid, 'MeshRef', 'mesh', mesh, meshRule);
-    else if (!((m.reflectance[eid] ?? 0) >= 0 && (m.reflectance[eid] ?? 0) <= 1)) isolate(world, eid, 'ObjectMaterial', 'reflectance', m.reflectance[eid], reflectanceRule);
+    else if (!reflectanceInRange(m.reflectance, eid)) isolate(world, eid, 'ObjectMaterial', 'reflectance', m.reflectance[eid], reflectanceRule);
   }
   const emitters = world.queries.emissiveDrawables();
   for (let i = 0; i < emitters.length; i++) {
@@ -98,6 +98,15 @@ function checkDrawables(world: GhostlightWorld): void {
     if (!isColorSafe(Emissive.color[eid])) isolate(world, eid, 'Emissive', 'color', Emissive.color[eid], checkColor);
     else if (!(Number.isInteger(mesh) && mesh >= 0 && mesh < meshCount)) isolate(world, eid, 'MeshRef', 'mesh', mesh, meshRule);
   }
+}
+
+/**
+ * Whether entity `eid`'s reflectance (setMaterial always writes one) is 0 to 1. Read in here, so no
+ * fractional number crosses a call; and never compared with undefined, which makes V8 box it.
+ */
+function reflectanceInRange(reflectance: readonly number[], eid: number): boolean {
+  const value = reflectance[eid]!;
+  return value >= 0 && value <= 1;
 }
 
 // The checks whose arguments differ from (where, field, value), adapted once here.
