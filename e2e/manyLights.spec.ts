@@ -12,8 +12,10 @@ const CUTOFF = 0.05;
 test('64 lamps, 8 ghosts and the player: each object gets the lights that reach it, and matches the reference of them', async ({ page }, testInfo) => {
   test.setTimeout(240_000);
   const game = await openGame(page, { level: 'sixtyFourLamps', play: true, width: 240, height: 160 });
+  // The floor's mirror off: this reference shades the point the GPU drew, which knows nothing of
+  // what a mirror shows (reflections.spec.ts and gameScreens.spec.ts hold the mirror).
   await page.evaluate((lightCutoff) => {
-    window.ghostlightGame!.instance.setQuality({ resolutionScale: 1, lighting: 'fragment', lightBudget: 8, lightCutoff });
+    window.ghostlightGame!.instance.setQuality({ resolutionScale: 1, lighting: 'fragment', lightBudget: 8, lightCutoff, reflection: 'off' });
   }, CUTOFF);
   await game.press('ArrowUp');
   await game.step(30);
