@@ -12,8 +12,10 @@ import { expect, test, type Browser, type Page } from '@playwright/test';
 import { parseLevel } from '../src/maze/level';
 import { QUALITY_PRESETS, type RenderQuality } from '../src/settings/quality';
 import type { PixelReadback, ShadingInputsReadback } from '../src/testing/instruments';
-import { compareToRayCast, rayCast, rayCastSceneFromDescription, type RayCastComparison } from '../e2e/support/rayCastReference';
+import { compareToRayCast, rayCast, rayCastSceneFromDescription, type RayCastImage } from '../e2e/support/rayCastReference';
 import { liveMazeRayCast } from '../e2e/support/liveMazeRayCast';
+import { mirrorErrorByReflected } from '../e2e/support/mirrorErrors';
+import { upscaleBilinear } from '../e2e/support/errorMeasure';
 import { mirrorScene } from '../e2e/support/mirrorScene';
 import { envInteger, median } from './interleave';
 
@@ -27,32 +29,53 @@ interface Option {
 }
 
 const high = QUALITY_PRESETS.high;
-const OPTIONS: readonly Option[] = [
+/** `cut`: the workload's distance cut-off, shorter than its farthest reflected paths. */
+const optionsFor = (cut: number): readonly Option[] => [
   { label: 'off', quality: { ...high, reflection: 'off' } },
   { label: 'full', quality: { ...high, reflection: 'full' } },
   { label: 'half', quality: { ...high, reflection: 'half' } },
   { label: 'quarter', quality: { ...high, reflection: 'quarter' } },
   { label: 'full, light sources', quality: { ...high, reflectedObjects: 'light-sources' } },
-  { label: 'full, cut at 4', quality: { ...high, reflectionDistance: 4 } },
+  { label: `full, cut at ${cut}`, quality: { ...high, reflectionDistance: cut } },
   { label: 'preset medium', quality: { ...QUALITY_PRESETS.medium } },
   { label: 'preset low', quality: { ...QUALITY_PRESETS.low } },
 ];
+
+/** A frame's error against the ray cast: off the mirror, on its interior (but what `apart` names), and that apart. */
+interface FrameError {
+  interior: { worst: number; mean: number };
+  mirror: { worst: number; mean: number; pixels: number };
+  apart: { label: string; worst: number; pixels: number } | null;
+}
+
+/** The frame (upscaled to the ray cast's size where a preset draws smaller, as the browser shows it) against the ray cast. */
+function errorOf(frame: PixelReadback, image: RayCastImage, apart?: { label: string; entities: ReadonlySet<number> }): FrameError {
+  const shown = frame.width === image.width ? frame : upscaleBilinear(frame, image.width, image.height);
+  const result = compareToRayCast(shown, image);
+  const interior = { worst: result.interior.worst, mean: result.interior.mean };
+  if (!apart) return { interior, mirror: { worst: result.mirror.worst, mean: result.mirror.mean, pixels: result.mirror.pixels }, apart: null };
+  const groups = mirrorErrorByReflected(shown, image, result.mask, (entity) => (apart.entities.has(entity) ? 'apart' : 'rest'));
+  const rest = groups.get('rest') ?? { pixels: 0, worst: 0 };
+  const set = groups.get('apart') ?? { pixels: 0, worst: 0 };
+  return { interior, mirror: { worst: rest.worst, mean: result.mirror.mean, pixels: rest.pixels }, apart: { label: apart.label, worst: set.worst, pixels: set.pixels } };
+}
 
 interface Workload {
   name: string;
   width: number;
   height: number;
+  options: readonly Option[];
   /** Opens the page drawing this workload at `quality`. */
   open(browser: Browser, quality: RenderQuality): Promise<Page>;
   /** The frame's error against the ray cast, in the page's present state. */
-  error(page: Page): Promise<RayCastComparison>;
+  error(page: Page): Promise<FrameError>;
 }
 
 /** The room page with a scene of its own, deterministic. */
 function sceneWorkload(width: number, height: number): Workload {
   const scene = mirrorScene();
   return {
-    name: `mirror scene ${width}×${height}`, width, height,
+    name: `mirror scene ${width}×${height}`, width, height, options: optionsFor(4),
     async open(browser, quality) {
       const page = await browser.newPage({ viewport: { width: Math.max(width, 320), height: Math.max(height, 240) } });
       await page.goto(`/?scene=room&deterministic&seed=1&size=${width}x${height}`);
@@ -66,7 +89,7 @@ function sceneWorkload(width: number, height: number): Workload {
     },
     async error(page) {
       const frame: PixelReadback = await page.evaluate(() => window.ghostlightInstruments!.readFrame());
-      return compareToRayCast(frame, rayCast(rayCastSceneFromDescription(scene, width, height)));
+      return errorOf(frame, rayCast(rayCastSceneFromDescription(scene, width, height)));
     },
   };
 }
@@ -74,7 +97,7 @@ function sceneWorkload(width: number, height: number): Workload {
 /** Level 1 being played; every page steps the same frames, so all stand in the same state. */
 function levelWorkload(width: number, height: number): Workload {
   return {
-    name: `level 1 ${width}×${height}`, width, height,
+    name: `level 1 ${width}×${height}`, width, height, options: optionsFor(12),
     async open(browser, quality) {
       const page = await browser.newPage({ viewport: { width, height } });
       await page.goto(`/?deterministic&seed=7&size=${width}x${height}&level=level1&play`);
@@ -87,7 +110,9 @@ function levelWorkload(width: number, height: number): Workload {
     },
     async error(page) {
       const { frame, inputs } = await page.evaluate(() => ({ frame: window.ghostlightInstruments!.readFrame(), inputs: window.ghostlightInstruments!.shadingInputs() as ShadingInputsReadback }));
-      return compareToRayCast(frame, rayCast(liveMazeRayCast(LEVEL1, inputs, width, height)));
+      const scene = liveMazeRayCast(LEVEL1, inputs, width, height);
+      // Pellets are 6×8 facets on the GPU, exact spheres in the ray cast: their reflections apart.
+      return errorOf(frame, rayCast(scene), { label: 'pellets', entities: scene.pelletEntities });
     },
   };
 }
@@ -120,8 +145,9 @@ interface Row {
   costRange: [number, number];
   mirroredDrawCalls: number;
   drawCalls: number;
-  interior: { worst: number; mean: number };
-  mirror: { worst: number; mean: number; pixels: number };
+  interior: FrameError['interior'];
+  mirror: FrameError['mirror'];
+  apart: FrameError['apart'];
 }
 
 const WORKLOADS = [sceneWorkload(640, 480), sceneWorkload(160, 120), levelWorkload(640, 480)];
@@ -131,20 +157,20 @@ for (const workload of WORKLOADS) {
   test(`reflection options, ${workload.name}`, async ({ browser }) => {
     test.setTimeout(1_800_000);
     const pages: Page[] = [];
-    for (const option of OPTIONS) pages.push(await workload.open(browser, option.quality));
-    const times: number[][] = OPTIONS.map(() => []);
-    const ratios: number[][] = OPTIONS.map(() => []);
+    for (const option of workload.options) pages.push(await workload.open(browser, option.quality));
+    const times: number[][] = workload.options.map(() => []);
+    const ratios: number[][] = workload.options.map(() => []);
     for (let round = 0; round < ROUNDS; round++) {
-      const medians: number[] = new Array(OPTIONS.length).fill(0);
-      for (let k = 0; k < OPTIONS.length; k++) {
-        const index = (k + round) % OPTIONS.length;
+      const medians: number[] = new Array(workload.options.length).fill(0);
+      for (let k = 0; k < workload.options.length; k++) {
+        const index = (k + round) % workload.options.length;
         const frames = await timeFrames(pages[index]!, FRAMES_PER_ROUND);
         times[index]!.push(...frames);
         medians[index] = median(frames);
       }
       medians.forEach((value, index) => ratios[index]!.push(value / medians[0]!));
     }
-    for (let index = 0; index < OPTIONS.length; index++) {
+    for (let index = 0; index < workload.options.length; index++) {
       const page = pages[index]!;
       const stats = await page.evaluate(() => {
         const { drawCalls, mirroredDrawCalls } = (window.ghostlightGame?.instance ?? window.ghostlight)!.world.renderer!.frameStats;
@@ -152,20 +178,20 @@ for (const workload of WORKLOADS) {
       });
       const error = await workload.error(page);
       const row: Row = {
-        workload: workload.name, option: OPTIONS[index]!.label,
+        workload: workload.name, option: workload.options[index]!.label,
         medianMs: median(times[index]!), costOverOff: median(ratios[index]!), costRange: [Math.min(...ratios[index]!), Math.max(...ratios[index]!)],
         ...stats,
-        interior: { worst: error.interior.worst, mean: error.interior.mean },
-        mirror: { worst: error.mirror.worst, mean: error.mirror.mean, pixels: error.mirror.pixels },
+        ...error,
       };
       rows.push(row);
       console.log(
         `${workload.name}, ${row.option}: ${row.medianMs.toFixed(1)} ms, ×${row.costOverOff.toFixed(2)} over off (${row.costRange.map((r) => r.toFixed(2)).join(' to ')}); ` +
           `draws ${row.drawCalls} (${row.mirroredDrawCalls} mirrored); interior worst ${row.interior.worst}, mean ${row.interior.mean.toFixed(3)}; ` +
-          `mirror worst ${row.mirror.worst}, mean ${row.mirror.mean.toFixed(3)} over ${row.mirror.pixels} px`,
+          `mirror worst ${row.mirror.worst}, mean ${row.mirror.mean.toFixed(3)} over ${row.mirror.pixels} px` +
+          (row.apart ? `; ${row.apart.label} in the mirror worst ${row.apart.worst} over ${row.apart.pixels} px` : ''),
       );
       // A mirror option that drew no mirror would measure nothing.
-      if (OPTIONS[index]!.quality.reflection !== 'off') expect(row.mirroredDrawCalls, `${row.option} drew its mirror`).toBeGreaterThan(0);
+      if (workload.options[index]!.quality.reflection !== 'off') expect(row.mirroredDrawCalls, `${row.option} drew its mirror`).toBeGreaterThan(0);
       await page.close();
     }
     writeResults();
@@ -180,13 +206,13 @@ function writeResults(): void {
     '',
     `Written by bench/reflections.bench.ts (${ROUNDS} interleaved rounds of ${FRAMES_PER_ROUND} frames per option; medians). The default preset (high) with one reflection option changed, and the medium and low presets as the player meets them. ` +
       'Cost: the median over rounds of the option\'s median frame over "off"\'s in the same round. Error: against the float64 ray cast with one mirror bounce, in 1/255; "mirror" is the mirror\'s interior, "interior" the rest, edges left out. ' +
-      'On level 1 the ray cast\'s pellets are exact spheres (the GPU draws 6×8 facets): the mirror\'s worst there is a reflected pellet\'s.',
+      'On level 1 the ray cast\'s pellets are exact spheres (the GPU draws 6×8 facets): the mirror\'s worst leaves their reflections out, given apart. A preset drawing at less than full resolution is upscaled bilinearly first, as the browser shows it.',
     '',
-    '| workload | option | median ms | cost over off | draw calls (mirrored) | interior worst / mean | mirror worst / mean |',
-    '| --- | --- | ---: | ---: | ---: | ---: | ---: |',
+    '| workload | option | median ms | cost over off | draw calls (mirrored) | interior worst / mean | mirror worst / mean | reflected pellets worst |',
+    '| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |',
     ...rows.map((row) =>
       `| ${row.workload} | ${row.option} | ${row.medianMs.toFixed(1)} | ${row.costOverOff.toFixed(2)} (${row.costRange.map((r) => r.toFixed(2)).join('–')}) | ${row.drawCalls} (${row.mirroredDrawCalls}) | ` +
-        `${row.interior.worst} / ${row.interior.mean.toFixed(3)} | ${row.mirror.worst} / ${row.mirror.mean.toFixed(3)} |`),
+        `${row.interior.worst} / ${row.interior.mean.toFixed(3)} | ${row.mirror.worst} / ${row.mirror.mean.toFixed(3)} | ${row.apart ? row.apart.worst : '–'} |`),
     '',
   ];
   writeFileSync('bench/results/reflections.md', lines.join('\n'));

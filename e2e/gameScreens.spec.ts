@@ -7,9 +7,8 @@ import { readFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { parseLevel, type Level } from '../src/maze/level';
 import { expectWholeFrameMatches } from './support/referenceComparison';
-import { compareToRayCast, describeRayCastComparison, rayCast, type RayCastImage } from './support/rayCastReference';
-import { toDisplayByte } from '../src/lighting/model';
-import type { PixelReadback } from '../src/testing/instruments';
+import { compareToRayCast, describeRayCastComparison, rayCast } from './support/rayCastReference';
+import { mirrorErrorByReflected } from './support/mirrorErrors';
 import { liveMazeRayCast } from './support/liveMazeRayCast';
 import { openGame, type GamePage } from './support/gamePage';
 
@@ -18,22 +17,6 @@ const WORST_ALLOWED = 2;
 
 /** Reflected pellets, apart: their facets against the ray cast's exact spheres, scaled by the floor's reflectance. */
 const PELLET_ALLOWED = 6;
-
-/** The mirror's interior pixels grouped by what they show (the ray cast's reflected entity, named by `group`): count and worst channel error. */
-function mirrorErrorByReflected(frame: PixelReadback, image: RayCastImage, mask: Uint8Array, group: (entity: number) => string): Map<string, { pixels: number; worst: number }> {
-  const groups = new Map<string, { pixels: number; worst: number }>();
-  for (let pixel = 0; pixel < frame.width * frame.height; pixel++) {
-    if (!image.mirror[pixel] || mask[pixel]) continue;
-    let worst = 0;
-    for (let channel = 0; channel < 3; channel++) worst = Math.max(worst, Math.abs(frame.rgba[pixel * 4 + channel]! - toDisplayByte(image.rgb[pixel * 3 + channel]!)));
-    const name = group(image.reflectedEntity[pixel]!);
-    const entry = groups.get(name) ?? { pixels: 0, worst: 0 };
-    entry.pixels++;
-    entry.worst = Math.max(entry.worst, worst);
-    groups.set(name, entry);
-  }
-  return groups;
-}
 
 const LEVEL1 = parseLevel(readFileSync(new URL('../public/levels/level1.txt', import.meta.url), 'utf8'), 'level1.txt');
 

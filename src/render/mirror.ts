@@ -30,13 +30,14 @@ interface MirroredView extends FrameView {
 const matrix64 = (): mat4 => new Float64Array(16) as unknown as mat4;
 
 export interface MirrorPass {
-  /** The mirror image, RGBA8 and linearly filtered (a half or quarter image is upscaled), and its depth. */
+  /** The mirror image, RGBA8, and its depth; filtered linearly when it is smaller than the frame (upscaled), else read as it is. */
   readonly framebuffer: WebGLFramebuffer;
   texture: WebGLTexture;
   readonly depth: WebGLRenderbuffer;
   width: number;
   height: number;
   depthFormat: number;
+  linear: boolean;
   /** The pass's own records, light sets and Frame block, so that a still scene uploads none (as the main pass). */
   readonly instances: InstanceStream;
   readonly lightSets: LightSets;
@@ -57,7 +58,7 @@ export function createMirrorPass(gl: WebGL2RenderingContext): MirrorPass {
   if (!framebuffer || !texture || !depth) throw new Error('the GL context could not create the mirror image (context lost?)');
   const view: MirroredView = { view: matrix64(), projection: matrix64(), viewProjection: matrix64(), cameraPosition: new Float64Array(3) as unknown as vec3, near: 0.05, far: 200 };
   return {
-    framebuffer, texture, depth, width: 0, height: 0, depthFormat: 0,
+    framebuffer, texture, depth, width: 0, height: 0, depthFormat: 0, linear: false,
     instances: createInstanceStream(gl), lightSets: createLightSets(gl), frameBlock: createFrameBlock(gl),
     plane: new Float64Array(4), view,
     frame: { view, globalAmbient: undefined as never, meshes: undefined as never, components: undefined as never },
@@ -65,16 +66,20 @@ export function createMirrorPass(gl: WebGL2RenderingContext): MirrorPass {
   };
 }
 
-/** Gives the mirror image this size and depth format (a no-op when it has them), leaving its framebuffer bound. */
-export function sizeMirrorImage(gl: WebGL2RenderingContext, pass: MirrorPass, width: number, height: number, depthFormat: number): void {
-  if (pass.width !== width || pass.height !== height || pass.depthFormat !== depthFormat) {
+/**
+ * Gives the mirror image this size, depth format and filter (a no-op when it has them), leaving its
+ * framebuffer bound. At the frame's own size every lookup falls on a texel's centre, where nearest
+ * and linear filtering read the same value, and nearest costs less.
+ */
+export function sizeMirrorImage(gl: WebGL2RenderingContext, pass: MirrorPass, width: number, height: number, depthFormat: number, linear: boolean): void {
+  if (pass.width !== width || pass.height !== height || pass.depthFormat !== depthFormat || pass.linear !== linear) {
     // A texture's storage is immutable: a new size takes a new texture.
     gl.deleteTexture(pass.texture);
     pass.texture = gl.createTexture()!;
     gl.bindTexture(gl.TEXTURE_2D, pass.texture);
     gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, width, height);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, linear ? gl.LINEAR : gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, linear ? gl.LINEAR : gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
     gl.bindTexture(gl.TEXTURE_2D, null);
@@ -91,6 +96,7 @@ export function sizeMirrorImage(gl: WebGL2RenderingContext, pass: MirrorPass, wi
     pass.width = width;
     pass.height = height;
     pass.depthFormat = depthFormat;
+    pass.linear = linear;
   }
   gl.bindFramebuffer(gl.FRAMEBUFFER, pass.framebuffer);
 }

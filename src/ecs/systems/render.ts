@@ -338,7 +338,7 @@ function drawMirrorImage(world: GhostlightWorld, renderer: Renderer, mirror: Mir
   const scale = REFLECTION_SCALES[renderer.reflection];
   const width = Math.max(1, Math.ceil(targetWidth(renderer) * scale));
   const height = Math.max(1, Math.ceil(targetHeight(renderer) * scale));
-  sizeMirrorImage(gl, mirror, width, height, depthFormatFor(gl, world.view.near, world.view.far));
+  sizeMirrorImage(gl, mirror, width, height, depthFormatFor(gl, world.view.near, world.view.far), scale < 1);
   gl.viewport(0, 0, width, height);
   const clear = world.clearColor;
   gl.clearColor(clear[0]!, clear[1]!, clear[2]!, 1);
