@@ -60,6 +60,7 @@ import { createRandom } from '../../src/core/random';
 import type { Vec3 } from '../../src/lighting/model';
 import { MIN_ATT_FACTOR } from '../../src/lighting/limits';
 import type { EntityDescription, SceneDescription } from '../../src/scene/description';
+import { mirrorFloor, type BenchMirrorFloor, type BenchMirrorFloorOptions } from './mirrorFloor';
 
 export type { Vec3 };
 
@@ -103,6 +104,8 @@ export interface BenchScene {
   clearColor: Vec3;
   /** Ghost lights that the GhostSystem (and its mirror for three.js) switches; null without flicker. */
   flicker: BenchFlicker | null;
+  /** A reflective plane under the objects (bench/scenes/mirrorFloor.ts); absent: no floor at all. */
+  mirrorFloor?: BenchMirrorFloor;
 }
 
 export interface BenchSceneOptions {
@@ -116,6 +119,8 @@ export interface BenchSceneOptions {
   flicker?: boolean;
   /** Ghost lights shining at once; default FLICKER_BUDGET. */
   flickerBudget?: number;
+  /** A mirror floor under the objects, of this reflectance. */
+  mirrorFloor?: BenchMirrorFloorOptions;
 }
 
 export const MAX_OBJECTS = 20_000;
@@ -219,14 +224,18 @@ export function benchScene(options: BenchSceneOptions): BenchScene {
     ? Array.from({ length: FLICKER_GHOSTS }, (_, k) => Math.floor(((k + 0.5) * lightCount) / FLICKER_GHOSTS))
     : [];
 
+  // 63° down onto the field: its four view corners land inside the footprint at aspect 1 to 4:3.
+  const camera: BenchScene['camera'] = { position: [0, 18, 9], lookAt: [0, 0, 0], fovY: 50, near: 0.5, far: 100 };
+  // Boxes stand on their centre − scale/2, spheres on centre − radius: all on y = 0 today.
+  const lowest = objects.reduce((low, object) => Math.min(low, object.position[1] - (object.kind === 'box' ? object.scale / 2 : object.scale)), Infinity);
   return {
-    // 63° down onto the field: its four view corners land inside the footprint at aspect 1 to 4:3.
-    camera: { position: [0, 18, 9], lookAt: [0, 0, 0], fovY: 50, near: 0.5, far: 100 },
+    camera,
     objects,
     lights,
     globalAmbient: [0.04, 0.04, 0.05],
     clearColor: [0, 0, 0],
     flicker: flicker ? { lights: ghostLights, budget: flickerBudget } : null,
+    ...(options.mirrorFloor ? { mirrorFloor: mirrorFloor(options.mirrorFloor, lowest, camera.lookAt) } : {}),
   };
 }
 
@@ -242,6 +251,17 @@ export function toSceneDescription(scene: BenchScene, options: { fixedStep?: num
     // ambient = diffuse: three.js's Phong reflects the ambient light by the diffuse colour.
     material: { diffuse: object.material.diffuse, specular: object.material.specular, ambient: object.material.diffuse, shininess: object.material.shininess },
   }));
+  const floor = scene.mirrorFloor;
+  if (floor) {
+    const { diffuse, specular, shininess } = floor.material;
+    entities.push({
+      name: 'mirror-floor',
+      mesh: 'plane',
+      position: floor.position,
+      scale: [floor.size[0], 1, floor.size[1]],
+      material: { diffuse, specular, ambient: diffuse, shininess, reflectance: floor.reflectance },
+    });
+  }
   scene.lights.forEach((light, i) => {
     entities.push({
       name: ghosts.has(i) ? `ghost-light-${i}` : `light-${i}`,
