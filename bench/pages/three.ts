@@ -14,6 +14,7 @@ import {
   threeAmbient, threeLight, threeMaterial, type BenchScene, type GhostFlickerMirror, type Vec3,
 } from '../scenes/benchScene';
 import { installLinkCounter, programLinks } from './linkCounter';
+import { addThreeMirrorFloor } from './threeMirrorFloor';
 
 export interface BenchSize {
   width: number;
@@ -158,6 +159,10 @@ function load(description: BenchScene, size: BenchSize, options: BenchLoadOption
   });
   const ambient = threeAmbient(description.globalAmbient);
   scene.add(new THREE.AmbientLight(color(ambient.color), ambient.intensity));
+  const mirrorFloor = description.mirrorFloor ? addThreeMirrorFloor(scene, description.mirrorFloor, size, color) : null;
+  // The Reflector renders inside render(), whose info.reset() would drop the main pass's first draws
+  // from the count: the page resets it per frame instead (frame()).
+  if (mirrorFloor) renderer.info.autoReset = false;
 
   const { position, lookAt, fovY, near, far } = description.camera;
   const camera = new THREE.PerspectiveCamera(fovY, size.width / size.height, near, far);
@@ -182,6 +187,7 @@ function load(description: BenchScene, size: BenchSize, options: BenchLoadOption
     dispose() {
       geometries.box.dispose();
       geometries.sphere.dispose();
+      mirrorFloor?.dispose();
       for (const material of materials.values()) material.dispose();
       renderer.dispose();
       renderer.forceContextLoss();
@@ -211,6 +217,7 @@ function frame(state: Loaded, advance: boolean, shiningNow?: readonly boolean[])
       light.visible = shining[k]!;
     });
   }
+  if (!state.renderer.info.autoReset) state.renderer.info.reset();
   state.renderer.render(state.scene, state.camera);
   const gl = state.renderer.getContext();
   gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
