@@ -15,9 +15,10 @@ import {
   Color3, Color4, Engine, FreeCamera, Material, MaterialPluginBase, Mesh, PointLight, Scene, SceneInstrumentation, StandardMaterial, Vector3, VertexData,
   type AbstractMesh, type MaterialDefines,
 } from '@babylonjs/core';
-import { boxGeometry, sphereGeometry, type Geometry } from '../../src/render/geometry';
+import { boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../../src/render/geometry';
 import type { BenchScene, Vec3 } from '../scenes/benchScene';
 import { babylonAmbient, babylonFalloffZ, babylonLight, babylonMaterial } from '../scenes/babylonMapping';
+import { addBabylonMirrorFloor } from './babylonMirrorFloor';
 import { exposePeerBench, pageConfig, type EngineScene } from './peerPage';
 
 const config = pageConfig(['default', 'frozen'], 'default');
@@ -59,7 +60,7 @@ function meshOf(geometry: Geometry, name: string, scene: Scene): Mesh {
   return mesh;
 }
 
-function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene {
+function build(canvas: HTMLCanvasElement, description: BenchScene, size: { width: number; height: number }): EngineScene {
   const engine = new Engine(canvas, false, { preserveDrawingBuffer: false, stencil: false, antialias: false, doNotHandleContextLost: true }, false);
   engine.setHardwareScalingLevel(1);
   const gl = engine._gl as WebGL2RenderingContext;
@@ -74,6 +75,15 @@ function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene 
   const lightCount = description.lights.length;
   const z = babylonFalloffZ(description.lights);
   const materials = new Map<string, StandardMaterial>();
+  // What every material of the page gets, the mirror floor's too.
+  const prepareMaterial = (material: StandardMaterial): void => {
+    material.maxSimultaneousLights = lightCount;
+    // Ghostlight's triangles are counter-clockwise from the front; Babylon's default is clockwise
+    // (it culled the front faces, showing the boxes' insides).
+    material.sideOrientation = Material.CounterClockWiseSideOrientation;
+    new SeedFalloffPlugin(material, z);
+    if (config === 'frozen') material.freeze();
+  };
   const materialOf = (key: string, values: ReturnType<typeof babylonMaterial>): StandardMaterial => {
     let material = materials.get(key);
     if (material) return material;
@@ -82,12 +92,7 @@ function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene 
     material.specularColor = color3(values.specular);
     material.ambientColor = color3(values.ambient);
     material.specularPower = values.specularPower;
-    material.maxSimultaneousLights = lightCount;
-    // Ghostlight's triangles are counter-clockwise from the front; Babylon's default is clockwise
-    // (it culled the front faces, showing the boxes' insides).
-    material.sideOrientation = Material.CounterClockWiseSideOrientation;
-    new SeedFalloffPlugin(material, z);
-    if (config === 'frozen') material.freeze();
+    prepareMaterial(material);
     materials.set(key, material);
     return material;
   };
@@ -104,6 +109,12 @@ function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene 
     mesh.material = materialOf(JSON.stringify(object.material), babylonMaterial(object.material));
     return mesh;
   });
+
+  const floor = description.mirrorFloor
+    ? addBabylonMirrorFloor(scene, meshOf(planeGeometry(), 'mirror-floor', scene), description.mirrorFloor, meshes, size, prepareMaterial)
+    : null;
+  // The floor is drawn and its program checked as the objects' are.
+  const drawn = floor ? [...meshes, floor.mesh] : meshes;
 
   const ghostIndices = description.flicker?.lights ?? [];
   const lights = description.lights.map((light, i) => {
@@ -152,7 +163,7 @@ function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene 
     },
     async settle() {
       // The lights shining after the warm-up frame (its flicker step may have switched ghosts off).
-      checkCompiled(meshes, lights.filter((light) => light.isEnabled()).length);
+      checkCompiled(drawn, lights.filter((light) => light.isEnabled()).length);
       if (config !== 'frozen') return;
       await new Promise<void>((resolve, reject) => {
         scene.freezeActiveMeshes(false, resolve, (message) => reject(new Error(`Babylon.js freezeActiveMeshes: ${message}`)));
