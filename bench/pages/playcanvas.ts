@@ -15,10 +15,11 @@
 // name resolves to the debug build, whose asserts would be timed.
 
 import * as pc from 'playcanvas/build/playcanvas.mjs';
-import { boxGeometry, sphereGeometry, type Geometry } from '../../src/render/geometry';
+import { boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../../src/render/geometry';
 import type { BenchScene, Vec3 } from '../scenes/benchScene';
 import { playcanvasAmbient, playcanvasLight, playcanvasMaterial } from '../scenes/playcanvasMapping';
 import { exposePeerBench, pageConfig, type EngineScene } from './peerPage';
+import { addPlaycanvasMirrorFloor } from './playcanvasMirrorFloor';
 
 const config = pageConfig(['forward', 'clustered'], 'forward');
 
@@ -100,6 +101,9 @@ function build(canvas: HTMLCanvasElement, description: BenchScene, size: { width
   app.root.addChild(camera);
   camera.setPosition(...position);
   camera.lookAt(...lookAt);
+  const mirrorFloor = description.mirrorFloor
+    ? addPlaycanvasMirrorFloor(app, device, meshOf(device, planeGeometry()), description.mirrorFloor, camera, lights, size, new pc.Color(...description.clearColor, 1))
+    : null;
   app.start();
 
   let pointLightsShining = lights.length;
@@ -113,6 +117,7 @@ function build(canvas: HTMLCanvasElement, description: BenchScene, size: { width
       pointLightsShining += shining ? 1 : -1;
     },
     render() {
+      mirrorFloor?.update();
       app.tick(performance.now());
     },
     counts() {
@@ -121,6 +126,7 @@ function build(canvas: HTMLCanvasElement, description: BenchScene, size: { width
       return { drawCalls, lightsEvaluated: drawCalls * pointLightsShining };
     },
     dispose() {
+      mirrorFloor?.destroy();
       app.destroy();
     },
   };

@@ -19,7 +19,10 @@
 //               are scaled by (1 − r): lit·(1 − r) + r·mirror, the same but where Babylon clamps its
 //               diffuse sum before the (1 − r) (a floor never lit past 1 here).
 //   PlayCanvas  a second camera, mirrored in the floor by the page each frame, rendering the world
-//               layer (not the floor's own layer) to an RGBA8 texture of the canvas's size, applied
+//               layer (not the floor's own layer) to an sRGB8 texture of the canvas's size (linear
+//               values stored sRGB-encoded by the hardware: clamped as Ghostlight's, rounded
+//               finer in the darks, coarser in the brights; PlayCanvas decodes a plain RGBA8 one
+//               as sRGB, which darkened the first try's reflection to a fifth), applied
 //               as the floor StandardMaterial's planarReflectionMap with its view-projection as
 //               planarReflectionMatrix (PlayCanvas's planar-reflection path). StandardMaterial adds
 //               the reflection × specularity × reflectivity (fresnelModel NONE), so the lit colours
