@@ -13,7 +13,7 @@ import { mkdirSync } from 'node:fs';
 import { test } from '@playwright/test';
 import { ghostlightBench } from './ghostlightBench';
 import { requireLit } from './litPixels';
-import { mirrorQuality, rayCastOfBenchScene, rayCastText } from './mirrorReference';
+import { MIRROR_REFLECTANCE, mirrorQuality, rayCastOfBenchScene, rayCastText } from './mirrorReference';
 import { peerBench, primePeerPages, selectedPeers } from './pages/peerDriver';
 import { writePng } from './pngFile';
 import { benchScene } from './scenes/benchScene';
@@ -22,7 +22,6 @@ const OUT = 'bench/results/peers';
 const SIZE = { width: 640, height: 480 };
 const OBJECTS = 100;
 const LIGHTS = 8;
-export const MIRROR_REFLECTANCE = 0.5;
 
 const fileName = (renderer: string): string => `mirror-${renderer.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/-$/, '')}.png`;
 

@@ -7,6 +7,9 @@ import { QUALITY_PRESETS, type RenderQuality } from '../src/settings/quality';
 import type { BenchSize, PixelFrame } from './pages/threeDriver';
 import { toSceneDescription, type BenchScene } from './scenes/benchScene';
 
+/** The floor's r in the mirror benchmarks: the mirror and the lit floor weigh alike. */
+export const MIRROR_REFLECTANCE = 0.5;
+
 /** Ghostlight's high preset with its mirror drawn as the peers draw theirs: full size, all objects, no distance limit. */
 export function mirrorQuality(): RenderQuality {
   return { ...QUALITY_PRESETS.high, reflection: 'full', reflectedObjects: 'all', reflectionDistance: Infinity };
