@@ -127,6 +127,7 @@ function build(canvas: HTMLCanvasElement, description: BenchScene, size: { width
     return point;
   });
   const ghosts = ghostIndices.map((i) => lights[i]!);
+  const lightCountOf = limitLights(description, meshes, lights);
 
   const { position, lookAt, fovY, near, far } = description.camera;
   const camera = new FreeCamera('camera', new Vector3(...position), scene);
@@ -163,7 +164,7 @@ function build(canvas: HTMLCanvasElement, description: BenchScene, size: { width
     },
     async settle() {
       // The lights shining after the warm-up frame (its flicker step may have switched ghosts off).
-      checkCompiled(drawn, lights.filter((light) => light.isEnabled()).length);
+      checkCompiled(drawn, (mesh) => lightCountOf(mesh, lights.filter((light) => light.isEnabled())));
       if (config !== 'frozen') return;
       await new Promise<void>((resolve, reject) => {
         scene.freezeActiveMeshes(false, resolve, (message) => reject(new Error(`Babylon.js freezeActiveMeshes: ${message}`)));
@@ -182,22 +183,45 @@ function build(canvas: HTMLCanvasElement, description: BenchScene, size: { width
  * not link, one that fell back to fewer lights (Babylon's EffectFallbacks drop lights one by one
  * when a program fails), or a shader without the seed's falloff.
  */
-function checkCompiled(meshes: readonly AbstractMesh[], lightCount: number): void {
-  const checked = new Set<Material>();
+function checkCompiled(meshes: readonly AbstractMesh[], lightCountOf: (mesh: AbstractMesh) => number): void {
+  // Per mesh, not per material: with lights limited per mesh each mesh has a program of its own.
   for (const mesh of meshes) {
-    const material = mesh.material;
-    if (!material || checked.has(material)) continue;
-    checked.add(material);
+    const lightCount = lightCountOf(mesh);
     const effect = mesh.subMeshes[0]?.effect;
     if (!effect || !effect.isReady()) {
       throw new Error(`Babylon.js could not build its program for ${lightCount} point lights: ${effect?.getCompilationError() || 'not ready after the warm-up frame'}`);
     }
     const lastLight = `#define LIGHT${lightCount - 1}\n`;
-    if (!effect.defines.includes(lastLight)) throw new Error(`Babylon.js fell back to fewer than ${lightCount} lights (no ${lastLight.trim()} in its program)`);
-    if (!effect.fragmentSourceCode.includes('attenuation=1.0/(dot(direction,direction)/range+')) {
+    if (lightCount > 0 && !effect.defines.includes(lastLight)) throw new Error(`Babylon.js fell back to fewer than ${lightCount} lights (no ${lastLight.trim()} in its program for ${mesh.name})`);
+    if (lightCount > 0 && !effect.fragmentSourceCode.includes('attenuation=1.0/(dot(direction,direction)/range+')) {
       throw new Error('Babylon.js: the seed-falloff plugin found no linear falloff to replace; Babylon\'s lightsFragmentFunctions changed (see bench/scenes/babylonMapping.ts)');
     }
   }
+}
+
+/**
+ * The same-picture row: each object lit by Ghostlight's selection for it (description.objectLights)
+ * through light.includedOnlyMeshes. Returns, per mesh, how many of the given shining lights reach it.
+ */
+function limitLights(description: BenchScene, meshes: readonly AbstractMesh[], lights: readonly PointLight[]): (mesh: AbstractMesh, shining: readonly PointLight[]) => number {
+  const perObject = description.objectLights;
+  if (!perObject) return (_mesh, shining) => shining.length;
+  if (perObject.length !== meshes.length) throw new RangeError(`objectLights has ${perObject.length} entries for ${meshes.length} objects`);
+  // The floor is no object: limiting the lights to objects would leave it unlit.
+  if (description.mirrorFloor) throw new RangeError('objectLights with a mirror floor: the floor has no selection of its own');
+  const reaching = new Map<AbstractMesh, Set<PointLight>>();
+  lights.forEach((light, i) => {
+    const lit = meshes.filter((_, object) => perObject[object]!.includes(i));
+    // An empty includedOnlyMeshes means every mesh to Babylon: a light no object keeps is excluded from all.
+    if (lit.length > 0) light.includedOnlyMeshes = lit;
+    else light.excludedMeshes = [...meshes];
+    for (const mesh of lit) {
+      const set = reaching.get(mesh) ?? new Set<PointLight>();
+      set.add(light);
+      reaching.set(mesh, set);
+    }
+  });
+  return (mesh, shining) => shining.filter((light) => reaching.get(mesh)?.has(light) ?? false).length;
 }
 
 exposePeerBench(config === 'frozen' ? 'Babylon.js (frozen)' : 'Babylon.js', build);

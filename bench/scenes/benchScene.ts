@@ -106,6 +106,12 @@ export interface BenchScene {
   flicker: BenchFlicker | null;
   /** A reflective plane under the objects (bench/scenes/mirrorFloor.ts); absent: no floor at all. */
   mirrorFloor?: BenchMirrorFloor;
+  /**
+   * Per object, the lights (indices into `lights`, ascending) it is lit by, for a peer that can
+   * limit lights per mesh (Babylon's includedOnlyMeshes): Ghostlight's own selection, read from its
+   * page (bench/lightSelection.ts), for the same-picture row. Absent: every light lights every object.
+   */
+  objectLights?: number[][];
 }
 
 export interface BenchSceneOptions {
