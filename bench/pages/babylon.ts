@@ -164,7 +164,9 @@ function build(canvas: HTMLCanvasElement, description: BenchScene, size: { width
     },
     async settle() {
       // The lights shining after the warm-up frame (its flicker step may have switched ghosts off).
-      checkCompiled(drawn, (mesh) => lightCountOf(mesh, lights.filter((light) => light.isEnabled())));
+      const activeMeshes = scene.getActiveMeshes();
+      const shining = lights.filter((light) => light.isEnabled());
+      checkCompiled(drawn, new Set(activeMeshes.data.slice(0, activeMeshes.length)), (mesh) => lightCountOf(mesh, shining));
       if (config !== 'frozen') return;
       await new Promise<void>((resolve, reject) => {
         scene.freezeActiveMeshes(false, resolve, (message) => reject(new Error(`Babylon.js freezeActiveMeshes: ${message}`)));
@@ -183,11 +185,16 @@ function build(canvas: HTMLCanvasElement, description: BenchScene, size: { width
  * not link, one that fell back to fewer lights (Babylon's EffectFallbacks drop lights one by one
  * when a program fails), or a shader without the seed's falloff.
  */
-function checkCompiled(meshes: readonly AbstractMesh[], lightCountOf: (mesh: AbstractMesh) => number): void {
+function checkCompiled(meshes: readonly AbstractMesh[], active: ReadonlySet<AbstractMesh>, lightCountOf: (mesh: AbstractMesh) => number): void {
   // Per mesh, not per material: with lights limited per mesh each mesh has a program of its own.
+  // Only the meshes the warm-up frame drew: one outside the view has no program yet.
+  const checked = new Map<unknown, number>();
   for (const mesh of meshes) {
+    if (!active.has(mesh)) continue;
     const lightCount = lightCountOf(mesh);
     const effect = mesh.subMeshes[0]?.effect;
+    if (effect && checked.get(effect) === lightCount) continue;
+    if (effect) checked.set(effect, lightCount);
     if (!effect || !effect.isReady()) {
       throw new Error(`Babylon.js could not build its program for ${lightCount} point lights: ${effect?.getCompilationError() || 'not ready after the warm-up frame'}`);
     }
