@@ -106,7 +106,10 @@ function build(canvas: HTMLCanvasElement, description: BenchScene, size: { width
     mesh.position.set(...object.position);
     mesh.rotation.y = (object.rotationY * Math.PI) / 180;
     mesh.scaling.setAll(object.scale);
-    mesh.material = materialOf(JSON.stringify(object.material), babylonMaterial(object.material));
+    // Limited lights (the same-picture row), frozen: one material per light set too, since a frozen
+    // material keeps the program (light count and slots) of the first mesh it was drawn with.
+    const lightSet = description.objectLights && config === 'frozen' ? `|${description.objectLights[i]!.join(',')}` : '';
+    mesh.material = materialOf(JSON.stringify(object.material) + lightSet, babylonMaterial(object.material));
     return mesh;
   });
 
