@@ -15,9 +15,10 @@ import {
   Color3, Color4, Engine, FreeCamera, Material, MaterialPluginBase, Mesh, PointLight, Scene, SceneInstrumentation, StandardMaterial, Vector3, VertexData,
   type AbstractMesh, type MaterialDefines,
 } from '@babylonjs/core';
-import { boxGeometry, sphereGeometry, type Geometry } from '../../src/render/geometry';
+import { boxGeometry, planeGeometry, sphereGeometry, type Geometry } from '../../src/render/geometry';
 import type { BenchScene, Vec3 } from '../scenes/benchScene';
 import { babylonAmbient, babylonFalloffZ, babylonLight, babylonMaterial } from '../scenes/babylonMapping';
+import { addBabylonMirrorFloor } from './babylonMirrorFloor';
 import { exposePeerBench, pageConfig, type EngineScene } from './peerPage';
 
 const config = pageConfig(['default', 'frozen'], 'default');
@@ -59,7 +60,7 @@ function meshOf(geometry: Geometry, name: string, scene: Scene): Mesh {
   return mesh;
 }
 
-function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene {
+function build(canvas: HTMLCanvasElement, description: BenchScene, size: { width: number; height: number }): EngineScene {
   const engine = new Engine(canvas, false, { preserveDrawingBuffer: false, stencil: false, antialias: false, doNotHandleContextLost: true }, false);
   engine.setHardwareScalingLevel(1);
   const gl = engine._gl as WebGL2RenderingContext;
@@ -74,6 +75,15 @@ function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene 
   const lightCount = description.lights.length;
   const z = babylonFalloffZ(description.lights);
   const materials = new Map<string, StandardMaterial>();
+  // What every material of the page gets, the mirror floor's too.
+  const prepareMaterial = (material: StandardMaterial): void => {
+    material.maxSimultaneousLights = lightCount;
+    // Ghostlight's triangles are counter-clockwise from the front; Babylon's default is clockwise
+    // (it culled the front faces, showing the boxes' insides).
+    material.sideOrientation = Material.CounterClockWiseSideOrientation;
+    new SeedFalloffPlugin(material, z);
+    if (config === 'frozen') material.freeze();
+  };
   const materialOf = (key: string, values: ReturnType<typeof babylonMaterial>): StandardMaterial => {
     let material = materials.get(key);
     if (material) return material;
@@ -82,12 +92,7 @@ function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene 
     material.specularColor = color3(values.specular);
     material.ambientColor = color3(values.ambient);
     material.specularPower = values.specularPower;
-    material.maxSimultaneousLights = lightCount;
-    // Ghostlight's triangles are counter-clockwise from the front; Babylon's default is clockwise
-    // (it culled the front faces, showing the boxes' insides).
-    material.sideOrientation = Material.CounterClockWiseSideOrientation;
-    new SeedFalloffPlugin(material, z);
-    if (config === 'frozen') material.freeze();
+    prepareMaterial(material);
     materials.set(key, material);
     return material;
   };
@@ -101,9 +106,18 @@ function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene 
     mesh.position.set(...object.position);
     mesh.rotation.y = (object.rotationY * Math.PI) / 180;
     mesh.scaling.setAll(object.scale);
-    mesh.material = materialOf(JSON.stringify(object.material), babylonMaterial(object.material));
+    // Limited lights (the same-picture row), frozen: one material per light set too, since a frozen
+    // material keeps the program (light count and slots) of the first mesh it was drawn with.
+    const lightSet = description.objectLights && config === 'frozen' ? `|${description.objectLights[i]!.join(',')}` : '';
+    mesh.material = materialOf(JSON.stringify(object.material) + lightSet, babylonMaterial(object.material));
     return mesh;
   });
+
+  const floor = description.mirrorFloor
+    ? addBabylonMirrorFloor(scene, meshOf(planeGeometry(), 'mirror-floor', scene), description.mirrorFloor, meshes, size, prepareMaterial)
+    : null;
+  // The floor is drawn and its program checked as the objects' are.
+  const drawn = floor ? [...meshes, floor.mesh] : meshes;
 
   const ghostIndices = description.flicker?.lights ?? [];
   const lights = description.lights.map((light, i) => {
@@ -116,6 +130,7 @@ function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene 
     return point;
   });
   const ghosts = ghostIndices.map((i) => lights[i]!);
+  const lightCountOf = limitLights(description, meshes, lights);
 
   const { position, lookAt, fovY, near, far } = description.camera;
   const camera = new FreeCamera('camera', new Vector3(...position), scene);
@@ -152,7 +167,9 @@ function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene 
     },
     async settle() {
       // The lights shining after the warm-up frame (its flicker step may have switched ghosts off).
-      checkCompiled(meshes, lights.filter((light) => light.isEnabled()).length);
+      const activeMeshes = scene.getActiveMeshes();
+      const shining = lights.filter((light) => light.isEnabled());
+      checkCompiled(drawn, new Set(activeMeshes.data.slice(0, activeMeshes.length)), (mesh) => lightCountOf(mesh, shining));
       if (config !== 'frozen') return;
       await new Promise<void>((resolve, reject) => {
         scene.freezeActiveMeshes(false, resolve, (message) => reject(new Error(`Babylon.js freezeActiveMeshes: ${message}`)));
@@ -171,22 +188,50 @@ function build(canvas: HTMLCanvasElement, description: BenchScene): EngineScene 
  * not link, one that fell back to fewer lights (Babylon's EffectFallbacks drop lights one by one
  * when a program fails), or a shader without the seed's falloff.
  */
-function checkCompiled(meshes: readonly AbstractMesh[], lightCount: number): void {
-  const checked = new Set<Material>();
+function checkCompiled(meshes: readonly AbstractMesh[], active: ReadonlySet<AbstractMesh>, lightCountOf: (mesh: AbstractMesh) => number): void {
+  // Per mesh, not per material: with lights limited per mesh each mesh has a program of its own.
+  // Only the meshes the warm-up frame drew: one outside the view has no program yet.
+  const checked = new Map<unknown, number>();
   for (const mesh of meshes) {
-    const material = mesh.material;
-    if (!material || checked.has(material)) continue;
-    checked.add(material);
+    if (!active.has(mesh)) continue;
+    const lightCount = lightCountOf(mesh);
     const effect = mesh.subMeshes[0]?.effect;
+    if (effect && checked.get(effect) === lightCount) continue;
+    if (effect) checked.set(effect, lightCount);
     if (!effect || !effect.isReady()) {
       throw new Error(`Babylon.js could not build its program for ${lightCount} point lights: ${effect?.getCompilationError() || 'not ready after the warm-up frame'}`);
     }
     const lastLight = `#define LIGHT${lightCount - 1}\n`;
-    if (!effect.defines.includes(lastLight)) throw new Error(`Babylon.js fell back to fewer than ${lightCount} lights (no ${lastLight.trim()} in its program)`);
-    if (!effect.fragmentSourceCode.includes('attenuation=1.0/(dot(direction,direction)/range+')) {
+    if (lightCount > 0 && !effect.defines.includes(lastLight)) throw new Error(`Babylon.js fell back to fewer than ${lightCount} lights (no ${lastLight.trim()} in its program for ${mesh.name})`);
+    if (lightCount > 0 && !effect.fragmentSourceCode.includes('attenuation=1.0/(dot(direction,direction)/range+')) {
       throw new Error('Babylon.js: the seed-falloff plugin found no linear falloff to replace; Babylon\'s lightsFragmentFunctions changed (see bench/scenes/babylonMapping.ts)');
     }
   }
+}
+
+/**
+ * The same-picture row: each object lit by Ghostlight's selection for it (description.objectLights)
+ * through light.includedOnlyMeshes. Returns, per mesh, how many of the given shining lights reach it.
+ */
+function limitLights(description: BenchScene, meshes: readonly AbstractMesh[], lights: readonly PointLight[]): (mesh: AbstractMesh, shining: readonly PointLight[]) => number {
+  const perObject = description.objectLights;
+  if (!perObject) return (_mesh, shining) => shining.length;
+  if (perObject.length !== meshes.length) throw new RangeError(`objectLights has ${perObject.length} entries for ${meshes.length} objects`);
+  // The floor is no object: limiting the lights to objects would leave it unlit.
+  if (description.mirrorFloor) throw new RangeError('objectLights with a mirror floor: the floor has no selection of its own');
+  const reaching = new Map<AbstractMesh, Set<PointLight>>();
+  lights.forEach((light, i) => {
+    const lit = meshes.filter((_, object) => perObject[object]!.includes(i));
+    // An empty includedOnlyMeshes means every mesh to Babylon: a light no object keeps is excluded from all.
+    if (lit.length > 0) light.includedOnlyMeshes = lit;
+    else light.excludedMeshes = [...meshes];
+    for (const mesh of lit) {
+      const set = reaching.get(mesh) ?? new Set<PointLight>();
+      set.add(light);
+      reaching.set(mesh, set);
+    }
+  });
+  return (mesh, shining) => shining.filter((light) => reaching.get(mesh)?.has(light) ?? false).length;
 }
 
 exposePeerBench(config === 'frozen' ? 'Babylon.js (frozen)' : 'Babylon.js', build);
