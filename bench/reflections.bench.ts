@@ -4,7 +4,7 @@
 // rotated), its cost as the per-round ratio to "off", and its error against the float64 ray cast
 // with one mirror bounce (e2e/support/rayCastReference.ts), the mirror's interior apart from the
 // rest. Workloads: the mirror scene of the reflection checks (e2e/support/mirrorScene.ts) at two
-// sizes, and level 1 as played. Writes bench/results/reflections.json and .md; asserts nothing
+// sizes, the head-to-head's scene on a mirror floor, and level 1 as played. Writes bench/results/reflections.json and .md; asserts nothing
 // about time.
 
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -12,12 +12,14 @@ import { expect, test, type Browser, type Page } from '@playwright/test';
 import { parseLevel } from '../src/maze/level';
 import { QUALITY_PRESETS, type RenderQuality } from '../src/settings/quality';
 import type { PixelReadback, ShadingInputsReadback } from '../src/testing/instruments';
-import { compareToRayCast, rayCast, rayCastSceneFromDescription, type RayCastImage } from '../e2e/support/rayCastReference';
+import type { SceneDescription } from '../src/scene/description';
+import { cameraOfDescription, compareToRayCast, rayCast, rayCastSceneFromInputs, type RayCastImage } from '../e2e/support/rayCastReference';
 import { liveMazeRayCast } from '../e2e/support/liveMazeRayCast';
 import { mirrorErrorByReflected } from '../e2e/support/mirrorErrors';
 import { upscaleBilinear } from '../e2e/support/errorMeasure';
 import { mirrorScene } from '../e2e/support/mirrorScene';
 import { envInteger, median } from './interleave';
+import { benchScene, toSceneDescription } from './scenes/benchScene';
 
 const ROUNDS = envInteger('GHOSTLIGHT_BENCH_ROUNDS', 10);
 const FRAMES_PER_ROUND = 5;
@@ -72,10 +74,9 @@ interface Workload {
 }
 
 /** The room page with a scene of its own, deterministic. */
-function sceneWorkload(width: number, height: number): Workload {
-  const scene = mirrorScene();
+function sceneWorkload(name: string, scene: SceneDescription, width: number, height: number, cut: number): Workload {
   return {
-    name: `mirror scene ${width}×${height}`, width, height, options: optionsFor(4),
+    name: `${name} ${width}×${height}`, width, height, options: optionsFor(cut),
     async open(browser, quality) {
       const page = await browser.newPage({ viewport: { width: Math.max(width, 320), height: Math.max(height, 240) } });
       await page.goto(`/?scene=room&deterministic&seed=1&size=${width}x${height}`);
@@ -88,8 +89,10 @@ function sceneWorkload(width: number, height: number): Workload {
       return page;
     },
     async error(page) {
-      const frame: PixelReadback = await page.evaluate(() => window.ghostlightInstruments!.readFrame());
-      return errorOf(frame, rayCast(rayCastSceneFromDescription(scene, width, height)));
+      // The scene as it stands (a bench scene's ghosts switch their lights as it runs).
+      const { frame, inputs } = await page.evaluate(() => ({ frame: window.ghostlightInstruments!.readFrame(), inputs: window.ghostlightInstruments!.shadingInputs() as ShadingInputsReadback }));
+      const { position: _position, ...lens } = cameraOfDescription(scene);
+      return errorOf(frame, rayCast(rayCastSceneFromInputs(inputs, lens, width, height, { emitters: inputs.emitterTransformations })));
     },
   };
 }
@@ -150,7 +153,15 @@ interface Row {
   apart: FrameError['apart'];
 }
 
-const WORKLOADS = [sceneWorkload(640, 480), sceneWorkload(160, 120), levelWorkload(640, 480)];
+/** The head-to-head's scene (100 objects, 8 lights) on the peers' mirror floor (bench/scenes/mirrorFloor.ts), r = 0.5. */
+const BENCH_SCENE = toSceneDescription(benchScene({ objects: 100, lights: 8, seed: 1, mirrorFloor: { reflectance: 0.5 } }));
+
+const WORKLOADS = [
+  sceneWorkload('mirror scene', mirrorScene(), 640, 480, 4),
+  sceneWorkload('mirror scene', mirrorScene(), 160, 120, 4),
+  sceneWorkload('bench scene, 100 objects,', BENCH_SCENE, 640, 480, 12),
+  levelWorkload(640, 480),
+];
 const rows: Row[] = [];
 
 for (const workload of WORKLOADS) {
