@@ -64,13 +64,26 @@ const REFLECTIVE_BATCH = -1;
 
 /** What one pass draws with and into: the main frame's buffers, or the mirrored pass's. */
 interface Pass {
-  readonly frame: FrameInputs;
-  readonly instances: InstanceStream;
-  readonly lightSets: LightSets;
-  readonly frameBlock: FrameBlock;
+  frame: FrameInputs;
+  instances: InstanceStream;
+  lightSets: LightSets;
+  frameBlock: FrameBlock;
   /** The mirror this pass draws the scene in (mirrored pass), or the mirror drawn this frame (main pass), or null. */
-  readonly mirror: MirrorPass | null;
+  mirror: MirrorPass | null;
   readonly mirrored: boolean;
+}
+
+// The two passes' descriptions, filled in each frame (no allocation in a frame).
+const mainPass: Pass = { frame: null!, instances: null!, lightSets: null!, frameBlock: null!, mirror: null, mirrored: false };
+const mirroredPass: Pass = { frame: null!, instances: null!, lightSets: null!, frameBlock: null!, mirror: null, mirrored: true };
+
+function passOf(pass: Pass, frame: FrameInputs, buffers: { instances: InstanceStream; lightSets: LightSets; frameBlock: FrameBlock }, mirror: MirrorPass | null): Pass {
+  pass.frame = frame;
+  pass.instances = buffers.instances;
+  pass.lightSets = buffers.lightSets;
+  pass.frameBlock = buffers.frameBlock;
+  pass.mirror = mirror;
+  return pass;
 }
 
 // Scratch, grown as needed and reused, so a frame allocates nothing but a sort's view.
@@ -349,7 +362,7 @@ function drawMirrorImage(world: GhostlightWorld, renderer: Renderer, mirror: Mir
   frame.components = world.components;
   // The mirror turns every triangle over: the front faces are the clockwise ones here.
   gl.frontFace(gl.CW);
-  drawPass(world, renderer, { frame, instances: mirror.instances, lightSets: mirror.lightSets, frameBlock: mirror.frameBlock, mirror, mirrored: true });
+  drawPass(world, renderer, passOf(mirroredPass, frame, mirror, mirror));
   gl.frontFace(gl.CCW);
   frameStats.mirroredDrawCalls = frameStats.drawCalls;
   frameStats.mirroredObjects = frameStats.objectsDrawn;
@@ -374,7 +387,7 @@ export function renderSystem(world: GhostlightWorld): void {
   }
   const mirror = mirrorOfFrame(world, renderer);
   if (mirror) drawMirrorImage(world, renderer, mirror);
-  drawPass(world, renderer, { frame: world, instances: renderer.instances, lightSets: renderer.lightSets, frameBlock: renderer.frameBlock, mirror, mirrored: false });
+  drawPass(world, renderer, passOf(mainPass, world, renderer, mirror));
   // Unbound, so that next frame's mirrored pass draws into the image without it also being read.
   if (mirror) gl.bindTexture(gl.TEXTURE_2D, null);
   stats.tessellatedObjects = renderer.surfaces.used;
