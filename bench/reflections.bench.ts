@@ -7,7 +7,7 @@
 // sizes, the head-to-head's scene on a mirror floor, and level 1 as played. Writes bench/results/reflections.json and .md; asserts nothing
 // about time.
 
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { expect, test, type Browser, type Page } from '@playwright/test';
 import { parseLevel } from '../src/maze/level';
 import { QUALITY_PRESETS, type RenderQuality } from '../src/settings/quality';
@@ -201,17 +201,25 @@ for (const workload of WORKLOADS) {
           `mirror worst ${row.mirror.worst}, mean ${row.mirror.mean.toFixed(3)} over ${row.mirror.pixels} px` +
           (row.apart ? `; ${row.apart.label} in the mirror worst ${row.apart.worst} over ${row.apart.pixels} px` : ''),
       );
-      // A mirror option that drew no mirror would measure nothing.
-      if (workload.options[index]!.quality.reflection !== 'off') expect(row.mirroredDrawCalls, `${row.option} drew its mirror`).toBeGreaterThan(0);
+      // A mirror at some resolution that drew nothing would measure nothing (light sources only, or a
+      // cut-off, may rightly leave a scene's mirror empty).
+      if (['full', 'half', 'quarter'].includes(row.option)) expect(row.mirroredDrawCalls, `${row.option} drew its mirror`).toBeGreaterThan(0);
       await page.close();
     }
     writeResults();
   });
 }
 
+const RESULTS = 'bench/results/reflections.json';
+
+/** This run's rows over those a run of other workloads left (`-g` runs one workload). */
 function writeResults(): void {
   mkdirSync('bench/results', { recursive: true });
-  writeFileSync('bench/results/reflections.json', `${JSON.stringify({ date: new Date().toISOString(), rounds: ROUNDS, framesPerRound: FRAMES_PER_ROUND, rows }, null, 2)}\n`);
+  const key = (row: Row): string => `${row.workload} / ${row.option}`;
+  const earlier: Row[] = existsSync(RESULTS) ? (JSON.parse(readFileSync(RESULTS, 'utf8')) as { rows: Row[] }).rows : [];
+  const fresh = new Set(rows.map(key));
+  const all = [...earlier.filter((row) => !fresh.has(key(row))), ...rows];
+  writeFileSync(RESULTS, `${JSON.stringify({ date: new Date().toISOString(), rounds: ROUNDS, framesPerRound: FRAMES_PER_ROUND, rows: all }, null, 2)}\n`);
   const lines = [
     '# Reflection options: cost and error',
     '',
@@ -221,7 +229,7 @@ function writeResults(): void {
     '',
     '| workload | option | median ms | cost over off | draw calls (mirrored) | interior worst / mean | mirror worst / mean | reflected pellets worst |',
     '| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |',
-    ...rows.map((row) =>
+    ...all.map((row) =>
       `| ${row.workload} | ${row.option} | ${row.medianMs.toFixed(1)} | ${row.costOverOff.toFixed(2)} (${row.costRange.map((r) => r.toFixed(2)).join('–')}) | ${row.drawCalls} (${row.mirroredDrawCalls}) | ` +
         `${row.interior.worst} / ${row.interior.mean.toFixed(3)} | ${row.mirror.worst} / ${row.mirror.mean.toFixed(3)} | ${row.apart ? row.apart.worst : '–'} |`),
     '',
