@@ -10,6 +10,7 @@ import type { Vec3 } from '../src/lighting/model';
 import type { SceneDescription } from '../src/scene/description';
 import type { PixelReadback } from '../src/testing/instruments';
 import { QUALITY_PRESETS, type RenderQualityOptions } from '../src/settings/quality';
+import { frameDifference } from './support/frameDifference';
 import { openGhostlight, type GhostlightPage } from './support/ghostlightPage';
 import { GLOW, GLOW_CENTRE, mirrorScene } from './support/mirrorScene';
 import {
@@ -64,20 +65,6 @@ function worstPlaces(scene: SceneDescription, image: RayCastImage, result: Retur
 
 const idealOf = (scene: SceneDescription): RayCastImage => rayCast(rayCastSceneFromDescription(scene, WIDTH, HEIGHT));
 
-function worstDifference(a: PixelReadback, b: PixelReadback): { worst: number; pixels: number } {
-  let worst = 0;
-  let pixels = 0;
-  for (let pixel = 0; pixel < a.width * a.height; pixel++) {
-    let differs = false;
-    for (let channel = 0; channel < 3; channel++) {
-      const error = Math.abs(a.rgba[pixel * 4 + channel]! - b.rgba[pixel * 4 + channel]!);
-      worst = Math.max(worst, error);
-      if (error > 0) differs = true;
-    }
-    if (differs) pixels++;
-  }
-  return { worst, pixels };
-}
 
 /** The mean pixel centre of the mirror's pixels whose colour is `colour` within 2/255 (the GPU's own picture of a reflected emitter). */
 function centroidOfColour(frame: PixelReadback, image: RayCastImage, colour: Vec3): { x: number; y: number; count: number } {
@@ -150,8 +137,8 @@ test.describe('the mirrored pass at its extremes', () => {
     const zero = await draw(ghostlight, mirrorScene(0));
     const off = await draw(ghostlight, mirrorScene(0.5), { ...QUALITY_PRESETS.high, reflection: 'off' });
     expect(without.mirroredDrawCalls + zero.mirroredDrawCalls + off.mirroredDrawCalls, 'no mirrored pass').toBe(0);
-    expect(worstDifference(zero.frame, without.frame).pixels, 'r = 0: byte for byte').toBe(0);
-    expect(worstDifference(off.frame, without.frame).pixels, 'reflections off: byte for byte').toBe(0);
+    expect(frameDifference(zero.frame, without.frame).pixels, 'r = 0: byte for byte').toBe(0);
+    expect(frameDifference(off.frame, without.frame).pixels, 'reflections off: byte for byte').toBe(0);
     const one = await draw(ghostlight, mirrorScene(1));
     const ideal = idealOf(mirrorScene(1));
     const result = compareToRayCast(one.frame, ideal);
@@ -195,7 +182,7 @@ test.describe('the mirrored pass at its extremes', () => {
     for (const t of [[1e7, 0, 1e7], [1e7, 1e7, -1e7]] as Vec3[]) {
       const scene = translated(mirrorScene(), t);
       const far = await draw(ghostlight, scene);
-      const difference = worstDifference(far.frame, origin.frame);
+      const difference = frameDifference(far.frame, origin.frame);
       const result = compareToRayCast(far.frame, idealOf(scene));
       console.log(`at ${JSON.stringify(t)}: worst ${difference.worst}/255 against the origin's frame on ${difference.pixels} pixels; ${describeRayCastComparison('ray cast', result)}`);
       expect(far.mirroredDrawCalls).toBeGreaterThan(0);

@@ -8,6 +8,7 @@ import { expect, test } from '@playwright/test';
 import type { Vec3 } from '../src/lighting/model';
 import { MAX_COORDINATE } from '../src/lighting/limits';
 import type { SceneDescription } from '../src/scene/description';
+import { frameDifference } from './support/frameDifference';
 import { openGhostlight } from './support/ghostlightPage';
 import { openGame, type GamePage } from './support/gamePage';
 import { compareToRayCast, describeRayCastComparison, rayCast, rayCastSceneFromDescription } from './support/rayCastReference';
@@ -50,20 +51,6 @@ function translated(scene: SceneDescription, t: number): SceneDescription {
   };
 }
 
-function frameDifference(a: PixelReadback, b: PixelReadback): { worst: number; pixels: number } {
-  let worst = 0;
-  let pixels = 0;
-  for (let pixel = 0; pixel < a.width * a.height; pixel++) {
-    let differs = false;
-    for (let channel = 0; channel < 3; channel++) {
-      const error = Math.abs(a.rgba[pixel * 4 + channel]! - b.rgba[pixel * 4 + channel]!);
-      worst = Math.max(worst, error);
-      if (error > 0) differs = true;
-    }
-    if (differs) pixels++;
-  }
-  return { worst, pixels };
-}
 
 /** Offsets tried: decades up to the limit, and as far as the scene (±30 around t) can go inside it. */
 const DECADES = [0, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15].filter((t) => t < MAX_COORDINATE - 50);
