@@ -13,14 +13,21 @@ import { tessellatedMesh } from './surfaceTessellation.js';
 const centre = new Float64Array(3);
 
 /**
- * An upper bound on the radius in pixels that a sphere of `radius` at `distance` from the camera
- * covers: the perspective scale at its nearest point (at least the near plane's distance away).
+ * An upper bound on the radius in pixels that a sphere of `radius`, its centre at (dx, dy, dz) from
+ * the camera, covers: the radius times the largest pixels per world unit anywhere on the sphere.
+ * Off the view axis perspective stretches the screen, so that scale is f·(H/2)/z·√(1 + t²), z the
+ * view depth and t the tangent of the angle off the axis (the Jacobian's largest singular value),
+ * bounded here by the sphere's nearest depth and widest lateral reach.
  */
-export function pixelRadius(frame: FrameInputs, renderer: Renderer, distance: number, radius: number): number {
-  // projection[5] is 1 / tan(fovY / 2): pixels per world unit at distance 1 is that times half the height.
-  const pixelsAtUnitDistance = frame.view.projection[5]! * targetHeight(renderer) * 0.5;
-  const nearest = Math.max(distance - radius, 1e-6);
-  return (radius / nearest) * pixelsAtUnitDistance;
+export function pixelRadius(frame: FrameInputs, renderer: Renderer, dx: number, dy: number, dz: number, radius: number): number {
+  const view = frame.view.view;
+  // projection[5] is 1 / tan(fovY / 2): pixels per world unit at depth 1 on the axis is that times half the height.
+  const pixelsAtUnitDepth = frame.view.projection[5]! * targetHeight(renderer) * 0.5;
+  const depth = -(view[2]! * dx + view[6]! * dy + view[10]! * dz);
+  const lateral = Math.sqrt(Math.max(dx * dx + dy * dy + dz * dz - depth * depth, 0));
+  const nearest = Math.max(depth - radius, frame.view.near, 1e-6);
+  const widest = (lateral + radius) / nearest;
+  return ((radius * pixelsAtUnitDepth) / nearest) * Math.sqrt(1 + widest * widest);
 }
 
 // A camera this close to a face's plane (in the box's own frame, where the box is a unit cube) counts
@@ -79,7 +86,7 @@ export function libraryMesh(frame: FrameInputs, renderer: Renderer, eid: number)
   const dx = centre[0]! - camera[0]!;
   const dy = centre[1]! - camera[1]!;
   const dz = centre[2]! - camera[2]!;
-  const pixels = pixelRadius(frame, renderer, Math.sqrt(dx * dx + dy * dy + dz * dz), radius);
+  const pixels = pixelRadius(frame, renderer, dx, dy, dz, radius);
   for (let coarser = library.coarser[mesh]!; coarser >= 0 && library.facetDepth[coarser]! * pixels <= tolerance; coarser = library.coarser[coarser]!) {
     mesh = coarser;
   }
