@@ -1,14 +1,14 @@
 // What every peer page but three.js's shares (babylon.ts, playcanvas.ts): the load / run /
 // readPixels / frameStats of bench/pages/three.ts around an engine that only builds a scene and
-// draws a frame, so that each engine's page holds its mapping and nothing else. The timed frame,
-// the flicker (the GhostSystem's mirror, or independent periods) and the link counts are those of
-// the three.js page, step for step, so that the figures compare.
+// draws a frame, so that each engine's page holds its mapping and nothing else. The timed frames
+// are bench/pages/timedFrames.ts's, as the three.js page's are, so that the figures compare.
 
 import {
-  BENCH_WORLD_SEED, createGhostFlickerMirror, DEFAULT_FLICKER_EVERY, FIXED_STEP, ghostFlickerSettings, ghostMask,
+  BENCH_WORLD_SEED, createGhostFlickerMirror, DEFAULT_FLICKER_EVERY, ghostFlickerSettings,
   type BenchScene, type GhostFlickerMirror,
 } from '../scenes/benchScene';
 import { installLinkCounter, programLinks } from './linkCounter';
+import { timeFrames } from './timedFrames';
 import type { BenchLoadOptions, BenchRunOptions, BenchRunResult, BenchSize, FrameCounts, PixelFrame, ThreeBench } from './three';
 
 /** One scene as an engine holds it. */
@@ -118,32 +118,10 @@ export function exposePeerBench(engineName: string, build: BuildEngineScene): vo
     },
     run(frames: number, options: BenchRunOptions = {}): BenchRunResult {
       const state = requireLoaded('run');
-      if (!Number.isInteger(frames) || frames < 0) throw new RangeError(`${engineName} peerBench.run: frames is ${frames}; expected a whole number >= 0`);
-      if (options.flickerEvery !== undefined && state.mirror) {
-        const interval = options.flickerEvery * FIXED_STEP;
-        state.mirror.setIntervals(interval, interval);
-      }
-      const periods = options.independentFlicker;
-      if (periods && periods.length !== state.engine.ghostCount) {
-        throw new RangeError(`${engineName} peerBench.run: ${periods.length} flicker periods for ${state.engine.ghostCount} ghost lights`);
-      }
-      const shining = Array.from({ length: state.engine.ghostCount }, () => true);
-      const linksBefore = programLinks();
-      const times: number[] = [];
-      const ghostMasks: number[] = [];
-      for (let i = 0; i < frames; i++) {
-        const start = performance.now();
-        if (periods) {
-          for (let k = 0; k < periods.length; k++) shining[k] = Math.floor(i / periods[k]!) % 2 === 0;
-          frame(state, true, shining);
-        } else {
-          frame(state, true);
-        }
-        times.push(performance.now() - start);
-        if (periods) ghostMasks.push(ghostMask(shining));
-        else if (state.mirror) ghostMasks.push(ghostMask(state.mirror.shining));
-      }
-      return { times, programLinks: programLinks() - linksBefore, programLinksAtLoad: state.linksAtLoad, ghostMasks };
+      return timeFrames(`${engineName} peerBench`, {
+        ghostCount: state.engine.ghostCount, mirror: state.mirror, linksAtLoad: state.linksAtLoad,
+        frame: (shiningNow) => frame(state, true, shiningNow),
+      }, frames, options);
     },
     readPixels(): PixelFrame {
       const state = requireLoaded('readPixels');

@@ -10,10 +10,11 @@
 
 import * as THREE from 'three';
 import {
-  BENCH_WORLD_SEED, createGhostFlickerMirror, DEFAULT_FLICKER_EVERY, FIXED_STEP, ghostFlickerSettings, ghostMask,
+  BENCH_WORLD_SEED, createGhostFlickerMirror, DEFAULT_FLICKER_EVERY, ghostFlickerSettings,
   threeAmbient, threeLight, threeMaterial, type BenchScene, type GhostFlickerMirror, type Vec3,
 } from '../scenes/benchScene';
 import { installLinkCounter, programLinks } from './linkCounter';
+import { timeFrames } from './timedFrames';
 import { addThreeMirrorFloor } from './threeMirrorFloor';
 
 export interface BenchSize {
@@ -230,32 +231,10 @@ function requireLoaded(call: string): Loaded {
 
 function run(frames: number, options: BenchRunOptions = {}): BenchRunResult {
   const state = requireLoaded('run');
-  if (!Number.isInteger(frames) || frames < 0) throw new RangeError(`threeBench.run: frames is ${frames}; expected a whole number >= 0`);
-  if (options.flickerEvery !== undefined && state.mirror) {
-    const interval = options.flickerEvery * FIXED_STEP;
-    state.mirror.setIntervals(interval, interval);
-  }
-  const periods = options.independentFlicker;
-  if (periods && periods.length !== state.ghostLights.length) {
-    throw new RangeError(`threeBench.run: ${periods.length} flicker periods for ${state.ghostLights.length} ghost lights`);
-  }
-  const shining = state.ghostLights.map(() => true);
-  const linksBefore = programLinks();
-  const times: number[] = [];
-  const ghostMasks: number[] = [];
-  for (let i = 0; i < frames; i++) {
-    const start = performance.now();
-    if (periods) {
-      for (let k = 0; k < periods.length; k++) shining[k] = Math.floor(i / periods[k]!) % 2 === 0;
-      frame(state, true, shining);
-    } else {
-      frame(state, true);
-    }
-    times.push(performance.now() - start);
-    if (periods) ghostMasks.push(ghostMask(shining));
-    else if (state.mirror) ghostMasks.push(ghostMask(state.mirror.shining));
-  }
-  return { times, programLinks: programLinks() - linksBefore, programLinksAtLoad: state.linksAtLoad, ghostMasks };
+  return timeFrames('threeBench', {
+    ghostCount: state.ghostLights.length, mirror: state.mirror, linksAtLoad: state.linksAtLoad,
+    frame: (shiningNow) => frame(state, true, shiningNow),
+  }, frames, options);
 }
 
 function readPixels(): PixelFrame {
