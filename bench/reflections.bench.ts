@@ -7,7 +7,7 @@
 // sizes, the head-to-head's scene on a mirror floor, and level 1 as played. Writes bench/results/reflections.json and .md; asserts nothing
 // about time.
 
-import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { expect, test, type Browser, type Page } from '@playwright/test';
 import { parseLevel } from '../src/maze/level';
 import { QUALITY_PRESETS, type RenderQuality } from '../src/settings/quality';
@@ -19,6 +19,7 @@ import { mirrorErrorByReflected } from '../e2e/support/mirrorErrors';
 import { upscaleBilinear } from '../e2e/support/errorMeasure';
 import { mirrorScene } from '../e2e/support/mirrorScene';
 import { envInteger, median } from './interleave';
+import { readReflectionRows, REFLECTION_RESULTS, reflectionReport, type ReflectionError, type ReflectionRow } from './reflectionReport';
 import { benchScene, toSceneDescription } from './scenes/benchScene';
 
 const ROUNDS = envInteger('GHOSTLIGHT_BENCH_ROUNDS', 10);
@@ -43,15 +44,8 @@ const optionsFor = (cut: number): readonly Option[] => [
   { label: 'preset low', quality: { ...QUALITY_PRESETS.low } },
 ];
 
-/** A frame's error against the ray cast: off the mirror, on its interior (but what `apart` names), and that apart. */
-interface FrameError {
-  interior: { worst: number; mean: number };
-  mirror: { worst: number; mean: number; pixels: number };
-  apart: { label: string; worst: number; pixels: number } | null;
-}
-
 /** The frame (upscaled to the ray cast's size where a preset draws smaller, as the browser shows it) against the ray cast. */
-function errorOf(frame: PixelReadback, image: RayCastImage, apart?: { label: string; entities: ReadonlySet<number> }): FrameError {
+function errorOf(frame: PixelReadback, image: RayCastImage, apart?: { label: string; entities: ReadonlySet<number> }): ReflectionError {
   const shown = frame.width === image.width ? frame : upscaleBilinear(frame, image.width, image.height);
   const result = compareToRayCast(shown, image);
   const interior = { worst: result.interior.worst, mean: result.interior.mean };
@@ -70,7 +64,7 @@ interface Workload {
   /** Opens the page drawing this workload at `quality`. */
   open(browser: Browser, quality: RenderQuality): Promise<Page>;
   /** The frame's error against the ray cast, in the page's present state. */
-  error(page: Page): Promise<FrameError>;
+  error(page: Page): Promise<ReflectionError>;
 }
 
 /** The room page with a scene of its own, deterministic. */
@@ -139,20 +133,6 @@ function timeFrames(page: Page, frames: number): Promise<number[]> {
   }, frames);
 }
 
-interface Row {
-  workload: string;
-  option: string;
-  medianMs: number;
-  /** Median over rounds of (this option's median frame / "off"'s in the same round), and the range. */
-  costOverOff: number;
-  costRange: [number, number];
-  mirroredDrawCalls: number;
-  drawCalls: number;
-  interior: FrameError['interior'];
-  mirror: FrameError['mirror'];
-  apart: FrameError['apart'];
-}
-
 /** The head-to-head's scene (100 objects, 8 lights) on the peers' mirror floor (bench/scenes/mirrorFloor.ts), r = 0.5. */
 const BENCH_SCENE = toSceneDescription(benchScene({ objects: 100, lights: 8, seed: 1, mirrorFloor: { reflectance: 0.5 } }));
 
@@ -162,7 +142,7 @@ const WORKLOADS = [
   sceneWorkload('bench scene, 100 objects,', BENCH_SCENE, 640, 480, 12),
   levelWorkload(640, 480),
 ];
-const rows: Row[] = [];
+const rows: ReflectionRow[] = [];
 
 for (const workload of WORKLOADS) {
   test(`reflection options, ${workload.name}`, async ({ browser }) => {
@@ -188,7 +168,7 @@ for (const workload of WORKLOADS) {
         return { drawCalls, mirroredDrawCalls };
       });
       const error = await workload.error(page);
-      const row: Row = {
+      const row: ReflectionRow = {
         workload: workload.name, option: workload.options[index]!.label,
         medianMs: median(times[index]!), costOverOff: median(ratios[index]!), costRange: [Math.min(...ratios[index]!), Math.max(...ratios[index]!)],
         ...stats,
@@ -210,29 +190,13 @@ for (const workload of WORKLOADS) {
   });
 }
 
-const RESULTS = 'bench/results/reflections.json';
-
 /** This run's rows over those a run of other workloads left (`-g` runs one workload). */
 function writeResults(): void {
   mkdirSync('bench/results', { recursive: true });
-  const key = (row: Row): string => `${row.workload} / ${row.option}`;
-  const earlier: Row[] = existsSync(RESULTS) ? (JSON.parse(readFileSync(RESULTS, 'utf8')) as { rows: Row[] }).rows : [];
+  const key = (row: ReflectionRow): string => `${row.workload} / ${row.option}`;
+  const earlier = readReflectionRows()?.rows ?? [];
   const fresh = new Set(rows.map(key));
   const all = [...earlier.filter((row) => !fresh.has(key(row))), ...rows];
-  writeFileSync(RESULTS, `${JSON.stringify({ date: new Date().toISOString(), rounds: ROUNDS, framesPerRound: FRAMES_PER_ROUND, rows: all }, null, 2)}\n`);
-  const lines = [
-    '# Reflection options: cost and error',
-    '',
-    `Written by bench/reflections.bench.ts (${ROUNDS} interleaved rounds of ${FRAMES_PER_ROUND} frames per option; medians). The default preset (high) with one reflection option changed, and the medium and low presets as the player meets them. ` +
-      'Cost: the median over rounds of the option\'s median frame over "off"\'s in the same round. Error: against the float64 ray cast with one mirror bounce, in 1/255; "mirror" is the mirror\'s interior, "interior" the rest, edges left out. ' +
-      'On level 1 the ray cast\'s pellets are exact spheres (the GPU draws 6×8 facets): the mirror\'s worst leaves their reflections out, given apart. A preset drawing at less than full resolution is upscaled bilinearly first, as the browser shows it.',
-    '',
-    '| workload | option | median ms | cost over off | draw calls (mirrored) | interior worst / mean | mirror worst / mean | reflected pellets worst |',
-    '| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |',
-    ...all.map((row) =>
-      `| ${row.workload} | ${row.option} | ${row.medianMs.toFixed(1)} | ${row.costOverOff.toFixed(2)} (${row.costRange.map((r) => r.toFixed(2)).join('–')}) | ${row.drawCalls} (${row.mirroredDrawCalls}) | ` +
-        `${row.interior.worst} / ${row.interior.mean.toFixed(3)} | ${row.mirror.worst} / ${row.mirror.mean.toFixed(3)} | ${row.apart ? row.apart.worst : '–'} |`),
-    '',
-  ];
-  writeFileSync('bench/results/reflections.md', lines.join('\n'));
+  writeFileSync(REFLECTION_RESULTS, `${JSON.stringify({ date: new Date().toISOString(), rounds: ROUNDS, framesPerRound: FRAMES_PER_ROUND, rows: all }, null, 2)}\n`);
+  writeFileSync('bench/results/reflections.md', ['# Reflection options: cost and error', '', reflectionReport(ROUNDS, FRAMES_PER_ROUND, all), ''].join('\n'));
 }

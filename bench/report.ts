@@ -743,7 +743,8 @@ function groups(points: readonly ResultPoint[]): Group[] {
  * table per size and object count, each with its plot) and one SVG per such group, next to the
  * markdown so the image links are relative and the directory can be moved as a whole.
  */
-export function writeReport(results: BenchResults, directory: string, name: string): { json: string; markdown: string; svg: string[] } {
+/** `appendix`: markdown sections that follow the groups' tables (another bench's rows, such as the reflection options). */
+export function writeReport(results: BenchResults, directory: string, name: string, appendix: readonly string[] = []): { json: string; markdown: string; svg: string[] } {
   // The name becomes file names: a separator would write outside the directory.
   if (name === '' || /[\\/]/.test(name) || name === '.' || name === '..') throw new Error(`writeReport: bad report name ${JSON.stringify(name)}`);
   mkdirSync(directory, { recursive: true });
@@ -767,6 +768,7 @@ export function writeReport(results: BenchResults, directory: string, name: stri
     svg.push(path);
     md.push('', `## ${heading}`, '', `![${heading}: frame time against mean error](${encodeURI(file)})`, '', markdownTable(results, inGroup).trimEnd());
   }
+  for (const section of appendix) md.push('', section.trimEnd());
   const markdown = join(directory, `${name}.md`);
   writeFileSync(markdown, md.join('\n') + '\n');
   return { json, markdown, svg };

@@ -25,6 +25,7 @@ import { ghostlightBench, independentFlickerMask } from './ghostlightBench';
 import { threeBench, type BenchRunResult, type PixelFrame } from './pages/threeDriver';
 import { peerBench, selectedPeers } from './pages/peerDriver';
 import { litShare, requireLit } from './litPixels';
+import { readReflectionRows, reflectionReport } from './reflectionReport';
 import { flickerTable, markdownTable, parseResults, PEER, stringifyResults, writeReport, type BenchResults, type FlickerRow, type ResultPoint } from './report';
 import { benchScene, FLICKER_BUDGET, toSceneDescription, type BenchScene } from './scenes/benchScene';
 import { sphereMeshError } from '../src/render/sphereMeshError';
@@ -293,9 +294,9 @@ test.afterAll(() => {
     date: [...partials.values()].map((p) => p.date).sort()[0]!,
     machine: [...partials.values()][0]!.machine,
     notes: [
-      `${frames.join(' / ')} frames timed per point, each frame Ghostlight's step(1) or three.js's render() then a 1-pixel gl.readPixels (the GPU finished); ` +
+      `${frames.join(' / ')} frames timed per point, each frame Ghostlight's step(1) or a peer's render() then a 1-pixel gl.readPixels (the GPU finished); ` +
         `median = the ⌊n/2⌋-th of the sorted times, worst = the largest. Headless Chromium on SwiftShader (the CPU draws): other processes on the machine show in the times, the worst ones most.`,
-      `Ghostlight is timed without its per-frame gl.getError() check (ghostlightBench's glErrorCheck: false; deterministic mode makes that round trip every step, three.js never does).`,
+      `Ghostlight is timed without its per-frame gl.getError() check (ghostlightBench's glErrorCheck: false; deterministic mode makes that round trip every step, no peer does).`,
       `Scene: benchScene({ objects, lights: ${LIGHTS}, seed: ${SCENE_SEED} }), boxes and spheres under ${LIGHTS} point lights; each option set loads it afresh with setQuality before loadScene (so the tessellation applies). ` +
         `${OPTION_SETS.length} option sets up to ${ALL_SETS_UP_TO} objects, ${FEW_OPTION_SETS.length} at 5,000 (${FEW_OPTION_SETS.map((s) => s.label).join(', ')}); the presets are measured as the player meets them; where a preset is the same quality as a labelled set, the pair of rows measures one setting twice, a check on the noise.`,
       `Error: after the timed frames, one more step and the frame read back (readFrame) at the option set's own quality, against the float64 reference of the same scene ` +
@@ -306,8 +307,9 @@ test.afterAll(() => {
         `The reference is taken for every option set, in its page (the probe and the float64 shading never leave the browser).`,
       `The "ray-cast" columns hold the same frame against the ray cast of the described scene (e2e/support/rayCastReference.ts: analytic boxes and spheres, every light, float64), which shares nothing with the GPU's rasterisation, so level of detail, sphere tessellation and interpolation show there: ` +
         `worst and mean over the interior, the mean over the silhouette (pixels within 1 px of an edge in either image), and the interior pixels showing another surface or the background. The front is still taken on the surface reference's mean error.`,
-      `three.js (MeshPhongMaterial, bench/pages/three.ts) is measured against the reference of the first set (split 100% b8: standard tessellation, every light; every set with those has the same reference). Its Phong differs from the seed's formula in ways bench/scenes/benchScene.ts lists ` +
-        `(specular weighted by n·l, Schlick Fresnel on the specular colour, the other diagonal of each sphere quad), so its error is partly model, not precision.`,
+      `Each peer (three.js MeshPhongMaterial; Babylon.js StandardMaterial, default and frozen; PlayCanvas StandardMaterial, forward and clustered: bench/pages/) is measured against the reference of the first set (split 100% b8: standard tessellation, every light; every set with those has the same reference), ` +
+        `its frame first held to the lit-pixel check against Ghostlight's. Their lighting differs from the seed's formula in ways bench/scenes/benchScene.ts and the mappings (bench/scenes/*Mapping.ts) list ` +
+        `(three.js: specular weighted by n·l, Schlick Fresnel on the specular colour, the other diagonal of each sphere quad; PlayCanvas: its own falloff), so a peer's error is partly model, not precision.`,
       `Flicker (${FLICKER_SIZE.width}×${FLICKER_SIZE.height}, ${FLICKER_OBJECTS} objects, quality high, ${flickerFrames ?? '–'} frames): four of the ${LIGHTS} lights are ghosts. "GhostSystem": the game's flicker, exactly ${FLICKER_BUDGET} on, a new pick every ${FLICKER_EVERY} frames, three.js mirroring it; ` +
         `"independent": ghost k on while ⌊frame / period_k⌋ is even, periods ${FLICKER_PERIODS.join(', ')} frames, Ghostlight through Light.enabled of the lights named ghost-light-N (loaded without the GhostSystem), three.js through light.visible, so the number on changes and three.js links a program per light count it meets. See the flicker table.`,
       ...(missing.length > 0 ? [`Incomplete run: no figures for ${missing.join(', ')}.`] : []),
@@ -316,7 +318,8 @@ test.afterAll(() => {
     referenceMeshError: meshErrorOf('standard'),
     flicker,
   };
-  writeReport(results, RESULTS, NAME);
+  const reflections = readReflectionRows();
+  writeReport(results, RESULTS, NAME, reflections ? [`## Reflection options (bench/results/reflections.json, its own run of ${reflections.date})\n\n${reflectionReport(reflections.rounds, reflections.framesPerRound, reflections.rows)}`] : []);
   if (flicker.length > 0) {
     appendFileSync(`${RESULTS}/${NAME}.md`, `\n## Flicker: ${FLICKER_SIZE.width}×${FLICKER_SIZE.height}, ${FLICKER_OBJECTS} objects, quality high\n\n${flickerTable(flicker)}`);
   }
