@@ -6,8 +6,10 @@
 // so a peer drawing nothing fails the run instead of looking fast. Per workload it prints each
 // renderer's median frame and the median of the per-round ratios (Ghostlight / peer), and writes
 // bench/results/head-to-head.json: the three.js fields as before (ghostlightMedian, threeMedian,
-// ratioMedian, ratioRange) and every peer under `peers`. Part of `npm run bench`; asserts nothing
-// about time.
+// ratioMedian, ratioRange) and every peer under `peers`. The pixels × lights floor (bench/pages/floor.ts:
+// as many pixels as Ghostlight's frame covers, each shaded once with every light, nothing else) runs
+// in the same rounds, under `floor` with every renderer's per-round ratio over it. Part of
+// `npm run bench`; asserts nothing about time.
 //
 //   npx playwright test -c bench/playwright.config.ts headToHead
 //   GHOSTLIGHT_BENCH_ROUNDS=20 (rounds), GHOSTLIGHT_BENCH_PEERS=three.js,Babylon.js (peers by name)
@@ -19,7 +21,7 @@ import { benchScene } from './scenes/benchScene';
 import { ghostlightBench } from './ghostlightBench';
 import { interleaveAll, median, roundRatios } from './interleave';
 import { requireLit } from './litPixels';
-import { peerBench, primePeerPages, selectedPeers, THREE } from './pages/peerDriver';
+import { floorPage, peerBench, primePeerPages, selectedPeers, THREE } from './pages/peerDriver';
 
 const ROUNDS = Number(process.env.GHOSTLIGHT_BENCH_ROUNDS ?? 20);
 const FRAMES_PER_ROUND = 5;
@@ -43,6 +45,15 @@ interface PeerFigures {
   drawCalls: number;
 }
 
+/** The pixels × lights floor (bench/pages/floor.ts) in the same rounds, and how far above it each renderer is. */
+interface FloorFigures {
+  /** The pixels it shades: Ghostlight's lit share of the frame. */
+  pixels: number;
+  median: number;
+  /** Median over rounds of (the renderer's median frame in the round / the floor's), by renderer name. */
+  overFloor: Record<string, number>;
+}
+
 interface Row {
   width: number;
   height: number;
@@ -56,6 +67,7 @@ interface Row {
   ratioMedian: number | null;
   ratioRange: [number, number] | null;
   peers: PeerFigures[];
+  floor: FloorFigures;
 }
 
 test(`Ghostlight (${DEFAULT_QUALITY}) against every peer, interleaved`, async ({ browser }) => {
@@ -78,8 +90,14 @@ test(`Ghostlight (${DEFAULT_QUALITY}) against every peer, interleaved`, async ({
       const litShare = requireLit(peer.name, await bench.readPixels(), scene.clearColor, ghostlightLitShare);
       sides.push({ peer, page, bench, litShare });
     }
+    const pixels = Math.round(ghostlightLitShare * width * height);
+    const floorPageOpen = await browser.newPage();
+    const floor = peerBench(floorPageOpen, floorPage(pixels));
+    await floor.load(scene, size);
+    requireLit('the floor', await floor.readPixels(), scene.clearColor, ghostlightLitShare);
+    const timed = [...sides.map((side) => side.bench), floor];
     const measured = await interleaveAll(
-      [(frames: number) => ghostlight.run(frames, { glErrorCheck: false }).then((r) => r.times), ...sides.map((side) => (frames: number) => side.bench.run(frames).then((r) => r.times))],
+      [(frames: number) => ghostlight.run(frames, { glErrorCheck: false }).then((r) => r.times), ...timed.map((bench) => (frames: number) => bench.run(frames).then((r) => r.times))],
       { rounds: ROUNDS, framesPerRound: FRAMES_PER_ROUND },
     );
     const figures: PeerFigures[] = [];
@@ -91,6 +109,13 @@ test(`Ghostlight (${DEFAULT_QUALITY}) against every peer, interleaved`, async ({
       });
       await side.page.close();
     }
+    const floorIndex = timed.length;
+    const overFloor = (index: number): number => median(roundRatios(measured, index, floorIndex));
+    const floorFigures: FloorFigures = {
+      pixels, median: median(measured.times[floorIndex]!),
+      overFloor: Object.fromEntries([['Ghostlight', overFloor(0)], ...sides.map((side, i) => [side.peer.name, overFloor(i + 1)])]),
+    };
+    await floorPageOpen.close();
     await ghostlightPage.close();
     const three = figures.find((f) => f.name === THREE.name);
     const row: Row = {
@@ -98,11 +123,14 @@ test(`Ghostlight (${DEFAULT_QUALITY}) against every peer, interleaved`, async ({
       ghostlightMedian: median(measured.times[0]!), ghostlightLitShare,
       threeMedian: three?.median ?? null, ratioMedian: three?.ratioMedian ?? null, ratioRange: three?.ratioRange ?? null,
       peers: figures,
+      floor: floorFigures,
     };
     rows.push(row);
     console.log(
       `${width}×${height}, ${objects} objects: Ghostlight ${row.ghostlightMedian.toFixed(1)} ms; ` +
-        figures.map((f) => `${f.name} ${f.median.toFixed(1)} ms (ratio ${f.ratioMedian.toFixed(2)}, rounds ${f.ratioRange[0].toFixed(2)} to ${f.ratioRange[1].toFixed(2)})`).join('; '),
+        figures.map((f) => `${f.name} ${f.median.toFixed(1)} ms (ratio ${f.ratioMedian.toFixed(2)}, rounds ${f.ratioRange[0].toFixed(2)} to ${f.ratioRange[1].toFixed(2)})`).join('; ') +
+        `; the floor (${pixels} px × ${LIGHTS} lights) ${floorFigures.median.toFixed(1)} ms, each over it: ` +
+        Object.entries(floorFigures.overFloor).map(([name, ratio]) => `${name} ${ratio.toFixed(2)}`).join(', '),
     );
   }
   mkdirSync('bench/results', { recursive: true });

@@ -22,6 +22,9 @@ export const PLAYCANVAS: PeerPage = { name: 'PlayCanvas', path: '/bench/pages/pl
 export const PLAYCANVAS_CLUSTERED: PeerPage = { name: 'PlayCanvas (clustered)', path: '/bench/pages/playcanvas.html?config=clustered', global: 'peerBench', readyKey: 'peerBench' };
 export const THREE: PeerPage = { name: 'three.js', path: '/bench/pages/three.html', global: 'threeBench', readyKey: 'threeBench' };
 
+/** The pixels × lights floor (bench/pages/floor.ts), shading `pixels` pixels: as many as Ghostlight's frame covers. */
+export const floorPage = (pixels: number): PeerPage => ({ name: 'pixels × lights floor', path: `/bench/pages/floor.html?pixels=${pixels}`, global: 'peerBench', readyKey: 'peerBench' });
+
 /** Every peer configuration, three.js first (the one the tables' ratio column is taken against). */
 export const PEER_PAGES: readonly PeerPage[] = [THREE, BABYLON, BABYLON_FROZEN, PLAYCANVAS, PLAYCANVAS_CLUSTERED];
 
