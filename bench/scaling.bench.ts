@@ -12,7 +12,7 @@
 // lights on SwiftShader, or take longer than GHOSTLIGHT_SCALING_LOAD_SECONDS to) is recorded as
 // failed with its reason, the other is timed alone, and the run goes on. The results are written
 // after every point (so a run cut short keeps what it measured): bench/results/scaling.json,
-// scaling.md and the plots scaling-objects.svg and scaling-lights.svg. Prints figures and asserts
+// scaling.md and the plots scaling-{objects,lights}-WxH.svg, one per size. Prints figures and asserts
 // nothing about time; part of `npm run bench`.
 //
 // Environment (the defaults are estimated, from the head-to-head figures, to keep the whole run
@@ -37,7 +37,7 @@ import { envInteger, interleaveAll, median, roundRatios, summarise, type TimeSum
 import { requireLit } from './litPixels';
 import { peerBench, primePeerPages, selectedPeers, THREE, type PeerPage } from './pages/peerDriver';
 import type { FrameCounts, RendererBench } from './pages/threeDriver';
-import { escapeXml, PEER, svgLinePlot, type LineSeries } from './report';
+import { escapeXml, svgLinePlot, type LineSeries } from './report';
 import { benchScene, MAX_OBJECTS } from './scenes/benchScene';
 
 const ROUNDS = envInteger('GHOSTLIGHT_SCALING_ROUNDS', 8);
@@ -218,42 +218,40 @@ function describeMachine(browser: Browser): string {
   return `${type()} ${release()} ${arch()}, ${processors.length} × ${processors[0]?.model.trim() ?? 'unknown CPU'}, ${Math.round(totalmem() / 2 ** 30)} GiB; Chromium ${browser.version()} headless (SwiftShader)`;
 }
 
-function plotSeries(rows: readonly ScalingPoint[], sweep: Sweep): LineSeries[] {
-  const series: LineSeries[] = [];
-  SIZES.forEach((size, index) => {
-    for (const [renderer, name, pick] of [
-      [GHOSTLIGHT, 'Ghostlight', (p: ScalingPoint) => p.ghostlight],
-      [PEER, PEER, (p: ScalingPoint) => p.three],
-    ] as const) {
-      const here = rows.filter((p) => p.sweeps.includes(sweep) && p.size.width === size.width && p.size.height === size.height);
-      const x = (p: ScalingPoint): number => (sweep === 'objects' ? p.objects : p.lights);
-      series.push({
-        label: `${name} ${size.width}×${size.height}`,
-        renderer,
-        dashed: index > 0,
-        points: here.flatMap((p) => {
-          const outcome = pick(p);
-          return outcome.ok ? [{ x: x(p), y: outcome.figures.median }] : [];
-        }),
-        failed: here.filter((p) => !pick(p).ok).map(x),
-      });
-    }
-  });
-  return series;
+/** One line per renderer (Ghostlight, then every peer configuration) for one sweep at one size. */
+function plotSeries(rows: readonly ScalingPoint[], sweep: Sweep, size: { width: number; height: number }): LineSeries[] {
+  const here = rows.filter((p) => p.sweeps.includes(sweep) && p.size.width === size.width && p.size.height === size.height);
+  const x = (p: ScalingPoint): number => (sweep === 'objects' ? p.objects : p.lights);
+  const names = [...new Set(here.flatMap((p) => Object.keys(p.peers)))];
+  const renderers: [string, string, (p: ScalingPoint) => Outcome | undefined][] = [
+    [GHOSTLIGHT, 'Ghostlight', (p) => p.ghostlight],
+    ...names.map((name): [string, string, (p: ScalingPoint) => Outcome | undefined] => [name, name, (p) => p.peers[name]?.outcome]),
+  ];
+  return renderers.map(([renderer, label, pick]) => ({
+    label,
+    renderer,
+    // The tuned configuration of an engine shares its colour: dashed to tell it apart.
+    dashed: /\((frozen|clustered)\)$/.test(label),
+    points: here.flatMap((p) => {
+      const outcome = pick(p);
+      return outcome?.ok ? [{ x: x(p), y: outcome.figures.median }] : [];
+    }),
+    failed: here.filter((p) => pick(p)?.ok === false).map(x),
+  }));
 }
+
+const plotFile = (sweep: Sweep, size: { width: number; height: number }): string => `scaling-${sweep}-${size.width}x${size.height}.svg`;
 
 function writeResults(rows: readonly ScalingPoint[], machine: string, date: string): void {
   mkdirSync(OUT, { recursive: true });
   const settings = { rounds: ROUNDS, framesPerRound: FRAMES_PER_ROUND, pointSeconds: POINT_SECONDS, loadSeconds: LOAD_SECONDS, sweepLights: SWEEP_LIGHTS, sweepObjects: SWEEP_OBJECTS, seed: SCENE_SEED };
   writeFileSync(join(OUT, 'scaling.json'), `${JSON.stringify({ date, machine, quality: DEFAULT_QUALITY, settings, notes: NOTES, points: rows }, null, 2)}\n`);
-  writeFileSync(
-    join(OUT, 'scaling-objects.svg'),
-    svgLinePlot({ title: `Frame time against objects (${SWEEP_LIGHTS} lights)`, xTitle: 'objects in the scene', series: plotSeries(rows, 'objects') }),
-  );
-  writeFileSync(
-    join(OUT, 'scaling-lights.svg'),
-    svgLinePlot({ title: `Frame time against lights (${SWEEP_OBJECTS.toLocaleString('en-US')} objects)`, xTitle: 'point lights in the scene', series: plotSeries(rows, 'lights') }),
-  );
+  const plots = (sweep: Sweep, title: string, xTitle: string): string[] =>
+    SIZES.flatMap((size) => {
+      const file = plotFile(sweep, size);
+      writeFileSync(join(OUT, file), svgLinePlot({ title: `${title}, ${size.width}×${size.height}`, xTitle, series: plotSeries(rows, sweep, size) }));
+      return [`![${escapeXml(`${title}, ${size.width}×${size.height}`)}](${file})`, ''];
+    });
   const md = [
     '# scaling',
     '',
@@ -263,19 +261,17 @@ function writeResults(rows: readonly ScalingPoint[], machine: string, date: stri
     '',
     `## Against objects (${SWEEP_LIGHTS} lights)`,
     '',
-    `![${escapeXml('frame time against objects')}](scaling-objects.svg)`,
-    '',
+    ...plots('objects', `Frame time against objects (${SWEEP_LIGHTS} lights)`, 'objects in the scene'),
     table(rows, 'objects'),
     '',
     `## Against lights (${SWEEP_OBJECTS} objects)`,
     '',
-    `![${escapeXml('frame time against lights')}](scaling-lights.svg)`,
-    '',
+    ...plots('lights', `Frame time against lights (${SWEEP_OBJECTS.toLocaleString('en-US')} objects)`, 'point lights in the scene'),
     table(rows, 'lights'),
     '',
     '## Every peer (the same rounds)',
     '',
-    'Each configuration is timed in the same rounds as Ghostlight and three.js (bench/interleave.ts interleaveAll: every renderer in turn, the order rotated each round); the plots show Ghostlight and three.js only.',
+    'Each configuration is timed in the same rounds as Ghostlight and three.js (bench/interleave.ts interleaveAll: every renderer in turn, the order rotated each round); the plots show every one of them.',
     '',
     peersTable(rows),
     '',
@@ -351,5 +347,5 @@ test(`scaling: Ghostlight (${DEFAULT_QUALITY}) and every peer against objects an
         ` over ${measured.rounds} rounds of ${FRAMES_PER_ROUND} frames (${measured.seconds.toFixed(0)} s)`,
     );
   }
-  console.log(`scaling: wrote ${join(OUT, 'scaling.json')}, scaling.md, scaling-objects.svg, scaling-lights.svg`);
+  console.log(`scaling: wrote ${join(OUT, 'scaling.json')}, scaling.md and the plots scaling-{objects,lights}-WxH.svg`);
 });
