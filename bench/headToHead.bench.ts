@@ -8,8 +8,9 @@
 // bench/results/head-to-head.json: the three.js fields as before (ghostlightMedian, threeMedian,
 // ratioMedian, ratioRange) and every peer under `peers`. The pixels × lights floor (bench/pages/floor.ts:
 // as many pixels as Ghostlight's frame covers, each shaded once with every light, nothing else) runs
-// in the same rounds, under `floor` with every renderer's per-round ratio over it. Part of
-// `npm run bench`; asserts nothing about time.
+// in the same rounds, under `floor` with every renderer's per-round ratio over it. Ghostlight also
+// runs at lodPixelError 0 (`lodOff`: every sphere at its own mesh, the triangles every peer draws),
+// the like-for-like geometry beside the default. Part of `npm run bench`; asserts nothing about time.
 //
 //   npx playwright test -c bench/playwright.config.ts headToHead
 //   GHOSTLIGHT_BENCH_ROUNDS=20 (rounds), GHOSTLIGHT_BENCH_PEERS=three.js,Babylon.js (peers by name)
@@ -54,6 +55,18 @@ interface FloorFigures {
   overFloor: Record<string, number>;
 }
 
+/** Ghostlight at lodPixelError 0 in the same rounds. */
+interface LodOffFigures {
+  median: number;
+  /** Median over rounds of (the default's median frame / this one's). */
+  defaultOverThis: number;
+  /** Median over rounds of (this one's median frame / the peer's), by peer name. */
+  overPeer: Record<string, number>;
+  drawCalls: number;
+}
+
+const LOD_OFF = 'Ghostlight (lodPixelError 0)';
+
 interface Row {
   width: number;
   height: number;
@@ -67,6 +80,7 @@ interface Row {
   ratioMedian: number | null;
   ratioRange: [number, number] | null;
   peers: PeerFigures[];
+  lodOff: LodOffFigures;
   floor: FloorFigures;
 }
 
@@ -82,6 +96,10 @@ test(`Ghostlight (${DEFAULT_QUALITY}) against every peer, interleaved`, async ({
     const ghostlight = ghostlightBench(ghostlightPage);
     await ghostlight.load(scene, size, { quality: QUALITY_PRESETS[DEFAULT_QUALITY] });
     const ghostlightLitShare = requireLit('Ghostlight', await ghostlight.readPixels(), scene.clearColor);
+    const lodOffPage = await browser.newPage();
+    const lodOff = ghostlightBench(lodOffPage);
+    await lodOff.load(scene, size, { quality: { ...QUALITY_PRESETS[DEFAULT_QUALITY], lodPixelError: 0 } });
+    requireLit(LOD_OFF, await lodOff.readPixels(), scene.clearColor, ghostlightLitShare);
     const sides = [];
     for (const peer of peers) {
       const page = await browser.newPage();
@@ -97,7 +115,11 @@ test(`Ghostlight (${DEFAULT_QUALITY}) against every peer, interleaved`, async ({
     requireLit('the floor', await floor.readPixels(), scene.clearColor, ghostlightLitShare);
     const timed = [...sides.map((side) => side.bench), floor];
     const measured = await interleaveAll(
-      [(frames: number) => ghostlight.run(frames, { glErrorCheck: false }).then((r) => r.times), ...timed.map((bench) => (frames: number) => bench.run(frames).then((r) => r.times))],
+      [
+        (frames: number) => ghostlight.run(frames, { glErrorCheck: false }).then((r) => r.times),
+        ...timed.map((bench) => (frames: number) => bench.run(frames).then((r) => r.times)),
+        (frames: number) => lodOff.run(frames, { glErrorCheck: false }).then((r) => r.times),
+      ],
       { rounds: ROUNDS, framesPerRound: FRAMES_PER_ROUND },
     );
     const figures: PeerFigures[] = [];
@@ -110,11 +132,19 @@ test(`Ghostlight (${DEFAULT_QUALITY}) against every peer, interleaved`, async ({
       await side.page.close();
     }
     const floorIndex = timed.length;
+    const lodOffIndex = timed.length + 1;
     const overFloor = (index: number): number => median(roundRatios(measured, index, floorIndex));
     const floorFigures: FloorFigures = {
       pixels, median: median(measured.times[floorIndex]!),
-      overFloor: Object.fromEntries([['Ghostlight', overFloor(0)], ...sides.map((side, i) => [side.peer.name, overFloor(i + 1)])]),
+      overFloor: Object.fromEntries([['Ghostlight', overFloor(0)], [LOD_OFF, overFloor(lodOffIndex)], ...sides.map((side, i) => [side.peer.name, overFloor(i + 1)])]),
     };
+    const lodOffFigures: LodOffFigures = {
+      median: median(measured.times[lodOffIndex]!),
+      defaultOverThis: median(roundRatios(measured, 0, lodOffIndex)),
+      overPeer: Object.fromEntries(sides.map((side, i) => [side.peer.name, median(roundRatios(measured, lodOffIndex, i + 1))])),
+      drawCalls: (await lodOff.frameStats()).drawCalls,
+    };
+    await lodOffPage.close();
     await floorPageOpen.close();
     await ghostlightPage.close();
     const three = figures.find((f) => f.name === THREE.name);
@@ -123,13 +153,16 @@ test(`Ghostlight (${DEFAULT_QUALITY}) against every peer, interleaved`, async ({
       ghostlightMedian: median(measured.times[0]!), ghostlightLitShare,
       threeMedian: three?.median ?? null, ratioMedian: three?.ratioMedian ?? null, ratioRange: three?.ratioRange ?? null,
       peers: figures,
+      lodOff: lodOffFigures,
       floor: floorFigures,
     };
     rows.push(row);
     console.log(
       `${width}×${height}, ${objects} objects: Ghostlight ${row.ghostlightMedian.toFixed(1)} ms; ` +
         figures.map((f) => `${f.name} ${f.median.toFixed(1)} ms (ratio ${f.ratioMedian.toFixed(2)}, rounds ${f.ratioRange[0].toFixed(2)} to ${f.ratioRange[1].toFixed(2)})`).join('; ') +
-        `; the floor (${pixels} px × ${LIGHTS} lights) ${floorFigures.median.toFixed(1)} ms, each over it: ` +
+        `; ${LOD_OFF} ${lodOffFigures.median.toFixed(1)} ms (default over it ${lodOffFigures.defaultOverThis.toFixed(2)}; over each peer ` +
+        Object.entries(lodOffFigures.overPeer).map(([name, ratio]) => `${name} ${ratio.toFixed(2)}`).join(', ') +
+        `); the floor (${pixels} px × ${LIGHTS} lights) ${floorFigures.median.toFixed(1)} ms, each over it: ` +
         Object.entries(floorFigures.overFloor).map(([name, ratio]) => `${name} ${ratio.toFixed(2)}`).join(', '),
     );
   }
