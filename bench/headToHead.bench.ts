@@ -21,19 +21,13 @@ import { DEFAULT_QUALITY, QUALITY_PRESETS } from '../src/settings/quality';
 import { benchScene } from './scenes/benchScene';
 import { ghostlightBench } from './ghostlightBench';
 import { interleaveAll, median, roundRatios } from './interleave';
+import { HEAD_TO_HEAD_WORKLOADS } from './workloads';
 import { requireLit } from './litPixels';
 import { floorPage, peerBench, primePeerPages, selectedPeers, THREE } from './pages/peerDriver';
 
 const ROUNDS = Number(process.env.GHOSTLIGHT_BENCH_ROUNDS ?? 20);
 const FRAMES_PER_ROUND = 5;
 const LIGHTS = 8;
-const WORKLOADS = [
-  { width: 640, height: 480, objects: 100 },
-  { width: 640, height: 480, objects: 1_000 },
-  { width: 640, height: 480, objects: 5_000 },
-  { width: 128, height: 128, objects: 1_000 },
-  { width: 128, height: 128, objects: 5_000 },
-];
 
 interface PeerFigures {
   name: string;
@@ -89,7 +83,7 @@ test(`Ghostlight (${DEFAULT_QUALITY}) against every peer, interleaved`, async ({
   const peers = selectedPeers();
   await primePeerPages(browser, peers);
   const rows: Row[] = [];
-  for (const { width, height, objects } of WORKLOADS) {
+  for (const { width, height, objects } of HEAD_TO_HEAD_WORKLOADS) {
     const size = { width, height };
     const scene = benchScene({ objects, lights: LIGHTS, seed: 1 });
     const ghostlightPage = await browser.newPage();

@@ -11,14 +11,8 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
 import { benchScene } from './scenes/benchScene';
 import { ghostlightBench } from './ghostlightBench';
+import { HEAD_TO_HEAD_WORKLOADS } from './workloads';
 
-const WORKLOADS = [
-  { width: 640, height: 480, objects: 100 },
-  { width: 640, height: 480, objects: 1_000 },
-  { width: 640, height: 480, objects: 5_000 },
-  { width: 128, height: 128, objects: 1_000 },
-  { width: 128, height: 128, objects: 5_000 },
-];
 
 /** In the page, before its script: every lit program counts its fragments instead of shading them. */
 function countLitFragments(): void {
@@ -50,7 +44,7 @@ function countLitFragments(): void {
 test('lit fragments per covered pixel, on the head-to-head scenes', async ({ browser }) => {
   test.setTimeout(600_000);
   const rows = [];
-  for (const workload of WORKLOADS) {
+  for (const workload of HEAD_TO_HEAD_WORKLOADS) {
     const page = await browser.newPage();
     await page.addInitScript(countLitFragments);
     const scene = benchScene({ objects: workload.objects, lights: 8, seed: 1 });
