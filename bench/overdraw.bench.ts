@@ -13,7 +13,6 @@ import { benchScene } from './scenes/benchScene';
 import { ghostlightBench } from './ghostlightBench';
 import { HEAD_TO_HEAD_WORKLOADS } from './workloads';
 
-
 /** In the page, before its script: every lit program counts its fragments instead of shading them. */
 function countLitFragments(): void {
   const proto = WebGL2RenderingContext.prototype;
