@@ -41,11 +41,13 @@ export const OPTION_SETS: readonly OptionSet[] = [
   variant('split coarse', { ...split, tessellation: 'coarse' }),
   variant('fragment coarse', { ...fragment, tessellation: 'coarse' }),
   variant('split fine', { ...split, tessellation: 'fine' }),
+  // Every sphere at its own mesh, the triangles the peers draw: level of detail's cost in error.
+  variant('fragment lod 0', { ...fragment, lodPixelError: 0 }),
   // "high" is the same quality as "split 100% b8": measured twice, the pair shows the run's noise.
   ...QUALITY_NAMES.map((name): OptionSet => ({ label: name, quality: { ...QUALITY_PRESETS[name] } })),
 ];
 
-const FEW_LABELS = ['split 100% b8', 'fragment 100% b8', 'fragment 75%', 'vertex 50%', ...QUALITY_NAMES];
+const FEW_LABELS = ['split 100% b8', 'fragment 100% b8', 'fragment 75%', 'vertex 50%', 'fragment lod 0', ...QUALITY_NAMES];
 
 /** What is measured at 5,000 objects, where every set would take too long on SwiftShader. */
 export const FEW_OPTION_SETS: readonly OptionSet[] = OPTION_SETS.filter((set) => FEW_LABELS.includes(set.label));
@@ -59,5 +61,6 @@ export function optionColumns(quality: RenderQuality): Record<string, string | n
     cutoff: quality.lightCutoff,
     precision: quality.precision,
     tessellation: quality.tessellation,
+    lod: quality.lodPixelError,
   };
 }

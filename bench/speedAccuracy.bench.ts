@@ -142,6 +142,8 @@ const THREE_OPTIONS = {
   cutoff: 0,
   precision: 'highp',
   tessellation: 'standard',
+  // Every peer draws each sphere at its own mesh.
+  lod: 0,
 };
 
 for (const size of SIZES) {
