@@ -16,7 +16,7 @@ import { benchScene } from './scenes/benchScene';
 import { ghostlightBench } from './ghostlightBench';
 import { envInteger, interleaveAll, median, roundRatios } from './interleave';
 import { requireLit } from './litPixels';
-import { floorPage, peerBench, primePeerPages, selectedPeers } from './pages/peerDriver';
+import { floorPage, peerBench, primePeerPages, selectedPeers, type PeerPage } from './pages/peerDriver';
 import type { RendererBench } from './pages/threeDriver';
 
 const ROUNDS = envInteger('GHOSTLIGHT_BENCH_ROUNDS', 10);
@@ -63,19 +63,15 @@ test(`the ${FULL.width}×${FULL.height}, ${OBJECTS}-object frame split into geom
   };
   const [ghostlightShare] = await open('Ghostlight', ghostlight(QUALITY_PRESETS.high));
   await open(LOD_OFF, ghostlight({ ...QUALITY_PRESETS.high, lodPixelError: 0 }), ghostlightShare);
-  for (const peer of peers) {
-    await open(peer.name, async (size) => {
-      const bench = peerBench(await browser.newPage(), peer);
-      await bench.load(scene, size);
-      return { bench, run: (frames: number) => bench.run(frames).then((result) => result.times) };
-    }, ghostlightShare);
-  }
-  const pixelsAt = (size: typeof FULL): number => Math.round(ghostlightShare! * size.width * size.height);
-  await open('pixels × lights floor', async (size) => {
-    const bench = peerBench(await browser.newPage(), floorPage(pixelsAt(size)));
+  // A peer page, or the floor's, which is one too: its page may depend on the size (the floor's pixel count).
+  const peerPageAt = (pageAt: (size: typeof FULL) => PeerPage) => async (size: typeof FULL) => {
+    const bench = peerBench(await browser.newPage(), pageAt(size));
     await bench.load(scene, size);
     return { bench, run: (frames: number) => bench.run(frames).then((result) => result.times) };
-  }, ghostlightShare);
+  };
+  for (const peer of peers) await open(peer.name, peerPageAt(() => peer), ghostlightShare);
+  const pixelsAt = (size: typeof FULL): number => Math.round(ghostlightShare! * size.width * size.height);
+  await open('pixels × lights floor', peerPageAt((size) => floorPage(pixelsAt(size))), ghostlightShare);
 
   const measured = await interleaveAll(sides, { rounds: ROUNDS, framesPerRound: FRAMES_PER_ROUND });
   const full = (renderer: number): number => 2 * renderer;
